@@ -1,0 +1,41 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<edges>
+    <edge id="W_I1" from="W" to="I1" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I1_W" from="I1" to="W" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I1_I2" from="I1" to="I2" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I2_I1" from="I2" to="I1" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I2_I3" from="I2" to="I3" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I3_I2" from="I3" to="I2" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I3_I4" from="I3" to="I4" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I4_I3" from="I4" to="I3" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I4_I5" from="I4" to="I5" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I5_I4" from="I5" to="I4" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I5_I6" from="I5" to="I6" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I6_I5" from="I6" to="I5" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I6_E" from="I6" to="E" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="E_I6" from="E" to="I6" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="N1_I1" from="N1" to="I1" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I1_N1" from="I1" to="N1" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S1_I1" from="S1" to="I1" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I1_S1" from="I1" to="S1" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="N2_I2" from="N2" to="I2" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I2_N2" from="I2" to="N2" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S2_I2" from="S2" to="I2" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I2_S2" from="I2" to="S2" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="N3_I3" from="N3" to="I3" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I3_N3" from="I3" to="N3" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S3_I3" from="S3" to="I3" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I3_S3" from="I3" to="S3" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="N4_I4" from="N4" to="I4" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I4_N4" from="I4" to="N4" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S4_I4" from="S4" to="I4" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I4_S4" from="I4" to="S4" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="N5_I5" from="N5" to="I5" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I5_N5" from="I5" to="N5" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S5_I5" from="S5" to="I5" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I5_S5" from="I5" to="S5" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="N6_I6" from="N6" to="I6" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I6_N6" from="I6" to="N6" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="S6_I6" from="S6" to="I6" numLanes="1" speed="13.41" priority="2"/>
+    <edge id="I6_S6" from="I6" to="S6" numLanes="1" speed="13.41" priority="2"/>
+</edges>

@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<nodes>
+    <node id="W" x="0.0" y="0.0" type="priority"/>
+    <node id="I1" x="400.0" y="0.0" type="traffic_light" tl="I1"/>
+    <node id="N1" x="400.0" y="300.0" type="priority"/>
+    <node id="S1" x="400.0" y="-300.0" type="priority"/>
+    <node id="I2" x="920.0" y="0.0" type="traffic_light" tl="I2"/>
+    <node id="N2" x="920.0" y="300.0" type="priority"/>
+    <node id="S2" x="920.0" y="-300.0" type="priority"/>
+    <node id="I3" x="1480.0" y="0.0" type="traffic_light" tl="I3"/>
+    <node id="N3" x="1480.0" y="300.0" type="priority"/>
+    <node id="S3" x="1480.0" y="-300.0" type="priority"/>
+    <node id="I4" x="2020.0" y="0.0" type="traffic_light" tl="I4"/>
+    <node id="N4" x="2020.0" y="300.0" type="priority"/>
+    <node id="S4" x="2020.0" y="-300.0" type="priority"/>
+    <node id="I5" x="2560.0" y="0.0" type="traffic_light" tl="I5"/>
+    <node id="N5" x="2560.0" y="300.0" type="priority"/>
+    <node id="S5" x="2560.0" y="-300.0" type="priority"/>
+    <node id="I6" x="3100.0" y="0.0" type="traffic_light" tl="I6"/>
+    <node id="N6" x="3100.0" y="300.0" type="priority"/>
+    <node id="S6" x="3100.0" y="-300.0" type="priority"/>
+    <node id="E" x="3500.0" y="0.0" type="priority"/>
+</nodes>

@@ -1,0 +1,337 @@
+"""Typed, validated parameter sets loaded from ``data/``.
+
+Every value in ``data/*.yaml`` is stored as ``{value, unit, source}``.  This module turns a
+section of such a file into a frozen dataclass whose fields carry their allowed range; a value
+out of range, of the wrong shape or missing is rejected with a :class:`ParameterError` that names
+the field and the allowed range.
+
+Parameter sets
+--------------
+:class:`VehicleParams`, :class:`EngineParams`, :class:`MotorParams`, :class:`BatteryParams`,
+:class:`AccountingParams` (``data/prius.yaml``) and :class:`CabinParams` (``data/cabin.yaml``),
+grouped in :class:`PlantParams`; :func:`load_plant` reads them all.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field, fields
+from importlib import resources
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+
+class ParameterError(ValueError):
+    """A parameter or input is missing, malformed or outside its allowed range."""
+
+
+def _p(lo: float, hi: float, unit: str, doc: str = "", length: int | None = None):
+    """Declare a dataclass field with an allowed closed range ``[lo, hi]`` and a unit."""
+    return field(metadata={"lo": lo, "hi": hi, "unit": unit, "doc": doc, "length": length})
+
+
+def check_range(name: str, value: Any, lo: float, hi: float, unit: str = "") -> None:
+    """Raise :class:`ParameterError` unless every element of ``value`` is finite and in ``[lo, hi]``."""
+    vals = value if isinstance(value, (list, tuple)) else [value]
+    u = f" {unit}" if unit and unit != "-" else ""
+    for v in vals:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ParameterError(f"{name}: expected a number, got {v!r}")
+        if not math.isfinite(v) or v < lo or v > hi:
+            raise ParameterError(f"{name} = {v}{u} is outside the allowed range [{lo}, {hi}]{u}")
+
+
+class _Validated:
+    """Mixin: validate every declared field against its metadata after construction."""
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            md = f.metadata
+            if "lo" not in md:
+                continue
+            name = f"{type(self).SECTION}.{f.name}"
+            value = getattr(self, f.name)
+            if md["length"] is not None:
+                if not isinstance(value, (list, tuple)) or len(value) != md["length"]:
+                    raise ParameterError(f"{name}: expected a list of {md['length']} numbers, got {value!r}")
+                object.__setattr__(self, f.name, tuple(float(v) for v in value))
+            check_range(name, value, md["lo"], md["hi"], md["unit"])
+        self._check()
+
+    def _check(self) -> None:  # cross-field checks, overridden where needed
+        pass
+
+    def replace(self, **changes):
+        """Return a copy with ``changes`` applied (and validated)."""
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class VehicleParams(_Validated):
+    """Chassis and road-load parameters."""
+
+    SECTION = "vehicle"
+    mass_kg: float = _p(500.0, 5000.0, "kg", "test mass")
+    wheel_inertia_kgm2: float = _p(0.0, 10.0, "kg m^2", "rotational inertia per wheel")
+    n_wheels: int = _p(2, 8, "-")
+    wheel_radius_m: float = _p(0.1, 1.0, "m")
+    drag_coef: float = _p(0.1, 1.5, "-")
+    frontal_area_m2: float = _p(0.5, 10.0, "m^2")
+    rr_coef: float = _p(0.0, 0.05, "-", "rolling-resistance coefficient")
+    air_density_kgpm3: float = _p(0.8, 1.5, "kg/m^3")
+    gravity_mps2: float = _p(9.7, 9.9, "m/s^2")
+    trans_eff: float = _p(0.5, 1.0, "-", "driveline efficiency")
+    speed_limit_mps: float = _p(1.0, 80.0, "m/s", "largest speed accepted in a trace")
+
+    @property
+    def mass_eff_kg(self) -> float:
+        """Mass including the rotating inertia of the wheels, ``m + n J / r^2`` [kg]."""
+        return self.mass_kg + self.n_wheels * self.wheel_inertia_kgm2 / self.wheel_radius_m**2
+
+
+@dataclass(frozen=True)
+class EngineParams(_Validated):
+    """Engine on its optimal operating line."""
+
+    SECTION = "engine"
+    p_max_w: float = _p(1e3, 5e5, "W")
+    p_min_on_w: float = _p(0.0, 5e4, "W")
+    fuel_a0_w: float = _p(0.0, 2e4, "W", "fuel power at zero output (on)")
+    fuel_a1: float = _p(1.0, 10.0, "-")
+    fuel_a2_per_w: float = _p(0.0, 1e-3, "1/W")
+    eff_curve_frac: tuple = _p(0.0, 1.0, "-")
+    eff_curve_eff: tuple = _p(0.0, 0.6, "-")
+    speed_idle_rpm: float = _p(300.0, 3000.0, "rpm")
+    speed_max_rpm: float = _p(1000.0, 10000.0, "rpm")
+    fuel_lhv_jpkg: float = _p(3e7, 5e7, "J/kg")
+    fuel_density_kgpl: float = _p(0.6, 0.9, "kg/L")
+
+    def _check(self) -> None:
+        if self.p_min_on_w >= self.p_max_w:
+            raise ParameterError(
+                f"engine.p_min_on_w = {self.p_min_on_w} W must be below engine.p_max_w = {self.p_max_w} W")
+        if len(self.eff_curve_frac) != len(self.eff_curve_eff):
+            raise ParameterError("engine.eff_curve_frac and engine.eff_curve_eff must have equal length")
+
+
+@dataclass(frozen=True)
+class MotorParams(_Validated):
+    """Combined motor/generator (electric propulsion, ``P_M/G``)."""
+
+    SECTION = "motor"
+    p_max_w: float = _p(1e3, 5e5, "W", "largest motoring power (mechanical)")
+    p_regen_max_w: float = _p(0.0, 5e5, "W", "largest generating power (mechanical, magnitude)")
+    eff_curve_frac: tuple = _p(0.0, 1.0, "-")
+    eff_curve_eff: tuple = _p(0.3, 1.0, "-")
+
+    def _check(self) -> None:
+        if len(self.eff_curve_frac) != len(self.eff_curve_eff):
+            raise ParameterError("motor.eff_curve_frac and motor.eff_curve_eff must have equal length")
+
+
+@dataclass(frozen=True)
+class BatteryParams(_Validated):
+    """Battery SOC model of the paper, Eq. (3), and its operating window."""
+
+    SECTION = "battery"
+    xi: tuple = _p(-1.0, 1.0, "mixed", "the nine coefficients of Eq. (3)", length=9)
+    dt_s: float = _p(1.0, 1.0, "s", "Eq. (3) is identified at 1 s")
+    soc_min_pct: float = _p(0.0, 100.0, "%")
+    soc_max_pct: float = _p(0.0, 100.0, "%")
+    soc_init_pct: float = _p(0.0, 100.0, "%")
+    p_dis_max_w: float = _p(1e3, 5e5, "W")
+    p_chg_max_w: float = _p(1e3, 5e5, "W")
+    capacity_j: float = _p(1e5, 1e9, "J")
+
+    def _check(self) -> None:
+        if not self.soc_min_pct < self.soc_max_pct:
+            raise ParameterError(
+                f"battery.soc_min_pct = {self.soc_min_pct} % must be below battery.soc_max_pct = {self.soc_max_pct} %")
+        check_range("battery.soc_init_pct", self.soc_init_pct, self.soc_min_pct, self.soc_max_pct, "%")
+
+    @property
+    def energy_per_pct_j(self) -> float:
+        """Battery energy per SOC percent implied by Eq. (3) with the A/C off, ``1/|xi7|`` [J/%]."""
+        return 1.0 / abs(self.xi[6])
+
+
+@dataclass(frozen=True)
+class AccountingParams(_Validated):
+    """How a net SOC change is charged in the equivalent energy."""
+
+    SECTION = "accounting"
+    eta_engine_ref: float = _p(0.1, 0.6, "-")
+    eta_engine_to_battery: float = _p(0.3, 1.0, "-")
+    aux_base_w: float = _p(0.0, 5e3, "W")
+
+
+@dataclass(frozen=True)
+class CabinParams(_Validated):
+    """Control-oriented 4-state A/C and cabin model (see :mod:`hevptm.formulations.cabin`)."""
+
+    SECTION = "cabin"
+    c_cab_jpk: float = _p(1e3, 1e6, "J/K", "cabin air and light trim")
+    c_int_jpk: float = _p(1e3, 1e7, "J/K", "interior mass (seats, panels)")
+    c_shell_jpk: float = _p(1e3, 1e7, "J/K", "body shell and glazing")
+    ua_cab_int_wpk: float = _p(1.0, 2e3, "W/K")
+    ua_cab_shell_wpk: float = _p(1.0, 2e3, "W/K")
+    ua_shell_amb_wpk: float = _p(1.0, 2e3, "W/K")
+    solar_frac_int: float = _p(0.0, 1.0, "-", "share of solar load absorbed by the interior")
+    q_occupant_w: float = _p(0.0, 1e3, "W")
+    recirc_frac: float = _p(0.0, 1.0, "-", "recirculated share of the blower air")
+    ua_evap_wpk: float = _p(10.0, 5e3, "W/K", "evaporator air-side conductance")
+    cp_air_jpkgk: float = _p(1000.0, 1010.0, "J/(kg K)")
+    latent_factor: float = _p(1.0, 2.0, "-", "total/sensible evaporator load (1/SHR)")
+    tau_evap_s: float = _p(1.0, 120.0, "s", "evaporator wall time constant")
+    carnot_frac: float = _p(0.05, 0.8, "-", "compressor COP / Carnot COP")
+    dt_cond_k: float = _p(0.0, 40.0, "K", "condensing temperature above ambient")
+    bl_p0_w: float = _p(0.0, 200.0, "W")
+    bl_k_w_per_kgps3: float = _p(0.0, 1e7, "W/(kg/s)^3")
+    eta_ac_gain: float = _p(0.0, 1.0, "-", "eta_AC(v) saturation gain")
+    eta_ac_v0_mps: float = _p(0.5, 50.0, "m/s", "eta_AC(v) speed scale")
+    w_bl_min_kgps: float = _p(0.0, 1.0, "kg/s")
+    w_bl_max_kgps: float = _p(0.0, 1.0, "kg/s")
+    t_evap_sp_min_c: float = _p(-10.0, 30.0, "°C")
+    t_evap_sp_max_c: float = _p(-10.0, 30.0, "°C")
+    t_evap_min_c: float = _p(-10.0, 30.0, "°C")
+    t_evap_max_c: float = _p(-10.0, 30.0, "°C")
+    t_amb_c: float = _p(-30.0, 55.0, "°C", "default ambient")
+    q_solar_w: float = _p(0.0, 3000.0, "W", "default solar load")
+    t_cab_init_c: float = _p(-30.0, 80.0, "°C", "default initial cabin air")
+    t_int_init_c: float = _p(-30.0, 80.0, "°C")
+    t_shell_init_c: float = _p(-30.0, 80.0, "°C")
+    t_evap_init_c: float = _p(-30.0, 80.0, "°C")
+
+    def _check(self) -> None:
+        for lo, hi in (("w_bl_min_kgps", "w_bl_max_kgps"), ("t_evap_sp_min_c", "t_evap_sp_max_c"),
+                       ("t_evap_min_c", "t_evap_max_c")):
+            if getattr(self, lo) > getattr(self, hi):
+                raise ParameterError(f"cabin.{lo} must not exceed cabin.{hi}")
+
+
+@dataclass(frozen=True)
+class PlantParams:
+    """All plant parameter sets."""
+
+    vehicle: VehicleParams
+    engine: EngineParams
+    motor: MotorParams
+    battery: BatteryParams
+    accounting: AccountingParams
+    cabin: CabinParams
+
+    def replace(self, **changes) -> "PlantParams":
+        return dataclasses.replace(self, **changes)
+
+
+def _data_path(name: str) -> Path:
+    return Path(str(resources.files("hevptm.data").joinpath(name)))
+
+
+def read_param_file(path: str | Path) -> dict[str, dict[str, dict]]:
+    """Read a ``{section: {name: {value, unit, source}}}`` YAML file."""
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"parameter file not found: {path}")
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ParameterError(f"{path}: not valid YAML ({exc})") from exc
+    if not isinstance(doc, dict):
+        raise ParameterError(f"{path}: expected sections of parameters")
+    return doc
+
+
+def _build(cls, section: Mapping[str, Any], where: str):
+    if not isinstance(section, Mapping):
+        raise ParameterError(f"{where}: section '{cls.SECTION}' missing or malformed")
+    names = {f.name for f in fields(cls)}
+    unknown = set(section) - names
+    if unknown:
+        raise ParameterError(f"{where}: unknown parameter(s) {sorted(unknown)} in section '{cls.SECTION}'")
+    kwargs = {}
+    for name in names:
+        if name not in section:
+            raise ParameterError(f"{where}: parameter '{cls.SECTION}.{name}' is missing")
+        entry = section[name]
+        if not isinstance(entry, Mapping) or not {"value", "unit", "source"} <= set(entry):
+            raise ParameterError(f"{where}: '{cls.SECTION}.{name}' must have value, unit and source")
+        kwargs[name] = entry["value"]
+    return cls(**kwargs)
+
+
+def load_plant(vehicle_file: str | Path | None = None, cabin_file: str | Path | None = None) -> PlantParams:
+    """Load and validate the plant parameters.
+
+    Parameters
+    ----------
+    vehicle_file : path, optional
+        Vehicle/powertrain file (default ``data/prius.yaml``).
+    cabin_file : path, optional
+        Cabin/A/C file (default ``data/cabin.yaml``).
+    """
+    vf = Path(vehicle_file) if vehicle_file else _data_path("prius.yaml")
+    cf = Path(cabin_file) if cabin_file else _data_path("cabin.yaml")
+    vdoc, cdoc = read_param_file(vf), read_param_file(cf)
+    return PlantParams(
+        vehicle=_build(VehicleParams, vdoc.get("vehicle"), str(vf)),
+        engine=_build(EngineParams, vdoc.get("engine"), str(vf)),
+        motor=_build(MotorParams, vdoc.get("motor"), str(vf)),
+        battery=_build(BatteryParams, vdoc.get("battery"), str(vf)),
+        accounting=_build(AccountingParams, vdoc.get("accounting"), str(vf)),
+        cabin=_build(CabinParams, cdoc.get("cabin"), str(cf)),
+    )
+
+
+def param_table(files: tuple[str, ...] = ("prius.yaml", "cabin.yaml")):
+    """All parameters as a pandas frame with columns ``section, name, value, unit, source``."""
+    import pandas as pd
+
+    rows = []
+    for fname in files:
+        for sec, entries in read_param_file(_data_path(fname)).items():
+            for name, e in entries.items():
+                rows.append({"section": sec, "name": name, "value": e["value"], "unit": e["unit"],
+                             "source": e["source"]})
+    return pd.DataFrame(rows)
+
+
+@dataclass(frozen=True)
+class RuleSplitParams(_Validated):
+    """Rule-based, load-leveling, charge-sustaining power split (``data/controllers.yaml``)."""
+
+    SECTION = "rule_split"
+    soc_target_pct: float = _p(0.0, 100.0, "%")
+    p_on_w: float = _p(0.0, 2e5, "W")
+    p_off_w: float = _p(0.0, 2e5, "W")
+    v_ev_max_mps: float = _p(0.0, 60.0, "m/s")
+    soc_on_band_pct: float = _p(0.0, 50.0, "%")
+    soc_off_band_pct: float = _p(0.0, 50.0, "%")
+    k_charge_w_per_pct: float = _p(0.0, 1e5, "W/%")
+    p_charge_max_w: float = _p(0.0, 1e5, "W")
+    min_on_s: float = _p(0.0, 600.0, "s")
+    ke_buffer_frac: float = _p(0.0, 1.0, "-", "share of kinetic energy reserved for regeneration")
+
+    def _check(self) -> None:
+        if self.p_off_w > self.p_on_w:
+            raise ParameterError("rule_split.p_off_w must not exceed rule_split.p_on_w (hysteresis)")
+
+
+@dataclass(frozen=True)
+class ACBaselineParams(_Validated):
+    """Constant set-point A/C controller (``data/controllers.yaml``)."""
+
+    SECTION = "ac_baseline"
+    t_sp_c: float = _p(16.0, 32.0, "°C")
+    kp_per_k: float = _p(0.0, 10.0, "1/K")
+    ki_per_ks: float = _p(0.0, 1.0, "1/(K s)")
+
+
+def load_controllers(path: str | Path | None = None) -> tuple[RuleSplitParams, ACBaselineParams]:
+    """Load the baseline controller settings (default ``data/controllers.yaml``)."""
+    f = Path(path) if path else _data_path("controllers.yaml")
+    doc = read_param_file(f)
+    return _build(RuleSplitParams, doc.get("rule_split"), str(f)), _build(ACBaselineParams, doc.get("ac_baseline"), str(f))

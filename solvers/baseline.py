@@ -1,0 +1,122 @@
+"""Baseline ("non-CAV") controllers of the paper: constant set-point A/C, rule-based power split.
+
+Both follow the simulator's controller protocol (:mod:`hevptm.solvers.simulate`):
+
+* A/C controllers: ``reset(plant, cabin_state)`` and ``act(k, obs) -> (w_bl_kgps, t_evap_sp_c)``.
+* Power-split controllers: ``reset(plant, soc_pct)`` and ``act(k, obs) -> p_eng_w`` (0 = engine
+  off), where ``obs`` carries ``p_trac_w, p_ac_w, soc_pct, v_mps``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hevptm.formulations.params import ACBaselineParams, PlantParams, RuleSplitParams, load_controllers
+from hevptm.formulations.powertrain import mg_power_bounds_w
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    return lo if x < lo else hi if x > hi else x
+
+
+class ConstantSetpointAC:
+    """PI controller that tracks a constant cabin set-point within the actuator limits.
+
+    One PI output ``u ∈ [0, 1]`` drives both actuators in sequence: for ``u ≤ 0.5`` the blower
+    stays at its minimum and the evaporator set-point falls from its maximum to its minimum; for
+    ``u > 0.5`` the set-point stays at its minimum and the blower rises to its maximum.  During
+    cool-down the output saturates at full cooling; the integrator stops while saturated
+    (anti-windup).
+    """
+
+    name = "constant"
+
+    def __init__(self, params: ACBaselineParams | None = None, t_sp_c: float | None = None):
+        self.params = params or load_controllers()[1]
+        if t_sp_c is not None:
+            self.params = self.params.replace(t_sp_c=t_sp_c)
+        self._i = 0.0
+
+    def reset(self, plant: PlantParams, cabin_state=None) -> None:
+        self.cab = plant.cabin
+        self._i = 0.0
+
+    def command(self, u: float) -> tuple[float, float]:
+        """Actuator commands ``(W_bl [kg/s], T_evap^sp [°C])`` for a PI output ``u ∈ [0, 1]``."""
+        c = self.cab
+        if u <= 0.5:
+            return c.w_bl_min_kgps, c.t_evap_sp_max_c - (c.t_evap_sp_max_c - c.t_evap_sp_min_c) * u / 0.5
+        return c.w_bl_min_kgps + (c.w_bl_max_kgps - c.w_bl_min_kgps) * (u - 0.5) / 0.5, c.t_evap_sp_min_c
+
+    def act(self, k: int, obs: dict) -> tuple[float, float]:
+        p = self.params
+        e = obs["t_cab_c"] - p.t_sp_c
+        u_raw = p.kp_per_k * e + self._i
+        if 0.0 < u_raw < 1.0 or (u_raw >= 1.0 and e < 0) or (u_raw <= 0.0 and e > 0):
+            self._i += p.ki_per_ks * e
+        return self.command(_clip(p.kp_per_k * e + self._i, 0.0, 1.0))
+
+
+@dataclass
+class _RuleState:
+    engine_on: bool = False
+    on_time_s: float = 0.0
+
+
+class RuleBasedSplit:
+    """Rule-based, load-leveling, charge-sustaining power split.
+
+    Rules (thresholds in ``data/controllers.yaml``):
+
+    * the engine starts when the traction demand exceeds ``p_on_w``, the speed exceeds
+      ``v_ev_max_mps``, the SOC falls ``soc_on_band_pct`` below its reference while moving, or the
+      electric path cannot meet the demand; it stops (after running ``min_on_s``) when braking, or
+      when the demand is below ``p_off_w``, the speed below ``v_ev_max_mps`` and the SOC less than
+      ``soc_off_band_pct`` below its reference;
+    * when on, it delivers the traction demand and the A/C load plus a charging share
+      ``k_charge (SOC_ref(v) - SOC)`` (within ``±p_charge_max_w``; negative above the target) —
+      load leveling: the battery absorbs the transients, the engine the mean load; the reference
+      SOC is lowered at speed by the kinetic energy regenerative braking will return
+      (:meth:`soc_reference_pct`), which keeps the cycle charge-sustaining;
+    * engine power is kept in ``[p_min_on_w, p_max_w]`` and so that ``P_M/G`` respects the motor and
+      battery limits.
+    """
+
+    name = "rule"
+
+    def __init__(self, params: RuleSplitParams | None = None):
+        self.params = params or load_controllers()[0]
+        self.s = _RuleState()
+
+    def reset(self, plant: PlantParams, soc_pct: float) -> None:
+        self.plant = plant
+        self.s = _RuleState()
+
+    def soc_reference_pct(self, v_mps: float) -> float:
+        """Speed-dependent SOC target [%]: the target less a buffer for the kinetic energy that
+        regenerative braking will return, ``f_ke · ½ m v² / E_%`` (as FASTSim's regen buffer)."""
+        veh, bat = self.plant.vehicle, self.plant.battery
+        return self.params.soc_target_pct - self.params.ke_buffer_frac * 0.5 * veh.mass_eff_kg * v_mps**2 / bat.energy_per_pct_j
+
+    def act(self, k: int, obs: dict) -> float:
+        p, eng, s = self.params, self.plant.engine, self.s
+        p_trac, soc, v = obs["p_trac_w"], obs["soc_pct"], obs["v_mps"]
+        soc_ref = self.soc_reference_pct(v)
+        lo, hi = mg_power_bounds_w(obs["p_ac_w"], self.plant.motor, self.plant.battery)
+        must_on = p_trac > hi or (v > 0.5 and soc < soc_ref - p.soc_on_band_pct)
+        if not s.engine_on:
+            if must_on or p_trac > p.p_on_w or v > p.v_ev_max_mps:
+                s.engine_on, s.on_time_s = True, 0.0
+        elif s.on_time_s >= p.min_on_s and not must_on and (
+                p_trac < 0.0 or (p_trac < p.p_off_w and v <= p.v_ev_max_mps and soc > soc_ref - p.soc_off_band_pct)):
+            s.engine_on = False
+        if not s.engine_on:
+            return 0.0
+        s.on_time_s += 1.0
+        charge = _clip(p.k_charge_w_per_pct * (self.soc_reference_pct(v) - soc), -p.p_charge_max_w, p.p_charge_max_w)
+        p_eng = max(p_trac, 0.0) + obs["p_ac_w"] + charge
+        # P_M/G = P_trac - P_eng must lie in [lo, hi]
+        p_eng = _clip(p_eng, p_trac - hi, p_trac - lo)
+        return float(np.clip(p_eng, eng.p_min_on_w, eng.p_max_w))

@@ -1,0 +1,232 @@
+"""Forward simulation of the plant at 1 s: speed trace → controllers → physics → time series.
+
+This is the one scorer of every policy, baseline or optimized: each stage's result is replayed
+here and judged by the energy this simulator reports, never by an optimizer's objective.
+
+Per step ``k`` (interval ``[t_k, t_k+1)``):
+
+1. traction demand from the speed trace (:func:`hevptm.formulations.vehicle.trace_traction`);
+2. the A/C controller sets ``W_bl, T_evap^sp``; the A/C power follows from the current cabin
+   state and the step's mean speed, then the cabin states advance (Eqs. 1–2);
+3. the power-split controller sets the engine power (0 = off); the plant keeps ``P_M/G`` within
+   the motor and battery limits by moving engine power (engine on) or friction braking (braking),
+   and raises :class:`InfeasibleDemandError` when no admissible split exists;
+4. SOC advances by Eq. (3) and fuel accumulates.
+
+Row ``k`` of the time series holds the states at ``t_k`` and the powers of step ``k``;
+``soc_pct`` at row ``k+1`` follows from row ``k`` by Eq. (3).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from hevptm.formulations import cabin as cab
+from hevptm.formulations import powertrain as pt
+from hevptm.formulations.cycles import validate_trace
+from hevptm.formulations.params import PlantParams, check_range, load_plant
+from hevptm.formulations.vehicle import step_kinematics, trace_traction
+
+TIMESERIES_COLUMNS = [
+    "t_s", "v_mps", "p_wheel_w", "p_trac_w", "p_brake_w", "p_eng_w", "p_mg_w", "p_mg_elec_w", "p_bat_w",
+    "p_comp_w", "p_bl_w", "p_ac_w", "soc_pct", "fuel_rate_gps", "eng_speed_rpm", "engine_on",
+    "t_cab_c", "t_int_c", "t_shell_c", "t_evap_c", "t_evap_sp_c", "w_bl_kgps", "eta_ac",
+]
+
+
+class InfeasibleDemandError(ValueError):
+    """No admissible engine/battery split meets the demand at some second."""
+
+    def __init__(self, k: int, t_s: float, message: str):
+        super().__init__(f"infeasible power demand at t = {t_s:g} s (step {k}): {message}")
+        self.k, self.t_s = k, t_s
+
+
+@dataclass(frozen=True)
+class Ambient:
+    """Ambient conditions [°C], [W]; ``None`` takes the defaults of ``data/cabin.yaml``."""
+
+    t_amb_c: float | None = None
+    q_solar_w: float | None = None
+
+
+@dataclass
+class SimResult:
+    """Simulation output: the 1-s time series and its summary."""
+
+    timeseries: pd.DataFrame
+    summary: dict = field(default_factory=dict)
+
+
+def resolve_plant(plant: PlantParams | None) -> PlantParams:
+    return plant if plant is not None else load_plant()
+
+
+def split_step(k: int, t_s: float, p_trac_w: float, p_ac_w: float, p_eng_cmd_w: float, plant: PlantParams):
+    """Apply the plant's limits to one power-split command.
+
+    Returns
+    -------
+    (p_eng_w, p_mg_w, p_brake_extra_w): engine power, electric propulsion power and additional
+    friction braking (≤ 0) [W].
+    """
+    eng = plant.engine
+    lo, hi = pt.mg_power_bounds_w(p_ac_w, plant.motor, plant.battery)
+    p_eng = 0.0 if p_eng_cmd_w <= 0.0 else min(max(p_eng_cmd_w, eng.p_min_on_w), eng.p_max_w)
+    p_mg = p_trac_w - p_eng
+    extra_brake = 0.0
+    if p_mg > hi:
+        need = p_trac_w - hi
+        if need > eng.p_max_w:
+            raise InfeasibleDemandError(
+                k, t_s, f"traction {p_trac_w / 1e3:.1f} kW exceeds engine max {eng.p_max_w / 1e3:.1f} kW + "
+                f"electric max {hi / 1e3:.1f} kW (min of motor {plant.motor.p_max_w / 1e3:.1f} kW and battery "
+                f"{plant.battery.p_dis_max_w / 1e3:.1f} kW less A/C {p_ac_w / 1e3:.2f} kW)")
+        p_eng = max(need, eng.p_min_on_w)
+        p_mg = p_trac_w - p_eng
+    if p_mg < lo:
+        if p_eng > 0.0 and p_trac_w - lo >= eng.p_min_on_w:
+            p_eng = p_trac_w - lo
+            p_mg = lo
+        elif p_eng > 0.0 and p_trac_w >= 0.0:
+            # engine at its minimum still overcharges: run it off instead if the motor can drive
+            if lo <= p_trac_w <= hi:
+                p_eng, p_mg = 0.0, p_trac_w
+            else:
+                raise InfeasibleDemandError(k, t_s, f"charging power {-(p_trac_w - eng.p_min_on_w) / 1e3:.1f} kW "
+                                            f"exceeds the limit {-lo / 1e3:.1f} kW")
+        else:
+            p_eng = 0.0
+            extra_brake = (p_trac_w - p_eng) - lo  # < 0: the friction brakes take the rest
+            p_mg = lo
+    return p_eng, p_mg, extra_brake
+
+
+def simulate(trace: pd.DataFrame, ac_controller, split_controller, plant: PlantParams | None = None,
+             ambient: Ambient | None = None, soc0_pct: float | None = None, cabin0: dict | None = None,
+             progress: bool = False) -> SimResult:
+    """Run a speed trace through the A/C and power-split controllers and the plant.
+
+    Parameters
+    ----------
+    trace : DataFrame
+        Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s (validated).
+    ac_controller, split_controller
+        Controller objects (see :mod:`hevptm.solvers.baseline`).
+    plant : PlantParams, optional
+        Defaults to :func:`hevptm.formulations.params.load_plant`.
+    ambient : Ambient, optional
+    soc0_pct : float, optional
+        Initial SOC [%]; default ``battery.soc_init_pct``.
+    cabin0 : dict, optional
+        Initial ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C]; defaults from ``data/cabin.yaml``.
+
+    Returns
+    -------
+    SimResult
+    """
+    plant = resolve_plant(plant)
+    trace = validate_trace(trace, v_max_mps=plant.vehicle.speed_limit_mps)
+    c, bat = plant.cabin, plant.battery
+    ambient = ambient or Ambient()
+    t_amb = c.t_amb_c if ambient.t_amb_c is None else ambient.t_amb_c
+    q_sol = c.q_solar_w if ambient.q_solar_w is None else ambient.q_solar_w
+    check_range("ambient.t_amb_c", t_amb, -30.0, 55.0, "°C")
+    check_range("ambient.q_solar_w", q_sol, 0.0, 3000.0, "W")
+    soc = bat.soc_init_pct if soc0_pct is None else soc0_pct
+    check_range("soc0_pct", soc, bat.soc_min_pct, bat.soc_max_pct, "%")
+    x = {"t_cab_c": c.t_cab_init_c, "t_int_c": c.t_int_init_c, "t_shell_c": c.t_shell_init_c,
+         "t_evap_c": c.t_evap_init_c}
+    if cabin0:
+        for key, val in cabin0.items():
+            if key not in x:
+                raise ValueError(f"cabin0: unknown state '{key}'; allowed {sorted(x)}")
+            check_range(f"cabin0.{key}", val, -30.0, 80.0, "°C")
+            x[key] = float(val)
+
+    t = trace["t_s"].to_numpy()
+    v = trace["v_mps"].to_numpy()
+    n = len(t)
+    v_mean, _ = step_kinematics(v)
+    tr = trace_traction(v, plant.vehicle, plant.motor)
+    ac_controller.reset(plant, dict(x))
+    split_controller.reset(plant, soc)
+
+    cols = {name: np.zeros(n) for name in TIMESERIES_COLUMNS}
+    cols["t_s"], cols["v_mps"], cols["p_wheel_w"] = t, v, tr["p_wheel_w"]
+    t0, last = time.perf_counter(), 0.0
+    for k in range(n):
+        obs = dict(x, k=k, t_s=t[k], v_mps=v_mean[k], soc_pct=soc, t_amb_c=t_amb, q_solar_w=q_sol)
+        w_bl, t_sp = ac_controller.act(k, obs)
+        w_bl = min(max(w_bl, c.w_bl_min_kgps), c.w_bl_max_kgps)
+        t_sp = min(max(t_sp, c.t_evap_sp_min_c), c.t_evap_sp_max_c)
+        eta = cab.eta_ac(v_mean[k], c)
+        p_comp = cab.compressor_power_w(w_bl, x["t_cab_c"], t_amb, x["t_evap_c"], c) / eta
+        p_comp = max(p_comp, 0.0)
+        p_bl = cab.blower_power_w(w_bl, c)
+        p_ac = p_comp + p_bl
+        p_trac = tr["p_trac_w"][k]
+        obs.update(p_trac_w=p_trac, p_ac_w=p_ac)
+        p_eng, p_mg, extra = split_step(k, t[k], p_trac, p_ac, split_controller.act(k, obs), plant)
+        for key, val in x.items():
+            cols[key][k] = val
+        cols["t_evap_sp_c"][k], cols["w_bl_kgps"][k], cols["eta_ac"][k] = t_sp, w_bl, eta
+        cols["p_comp_w"][k], cols["p_bl_w"][k], cols["p_ac_w"][k] = p_comp, p_bl, p_ac
+        cols["p_trac_w"][k], cols["p_brake_w"][k] = p_trac - extra, tr["p_brake_w"][k] + extra
+        cols["p_eng_w"][k], cols["p_mg_w"][k], cols["soc_pct"][k] = p_eng, p_mg, soc
+        # advance the states
+        t_cab, t_int, t_sh = cab.cabin_step(x["t_cab_c"], x["t_int_c"], x["t_shell_c"], x["t_evap_c"], w_bl,
+                                            t_amb, q_sol, c)
+        x = {"t_cab_c": t_cab, "t_int_c": t_int, "t_shell_c": t_sh, "t_evap_c": cab.evap_step_c(x["t_evap_c"], t_sp, c)}
+        soc = soc + pt.soc_increment_pct(p_mg, p_ac, bat)
+        if progress and time.perf_counter() - last > 2.0:
+            last = time.perf_counter()
+            print(f"  simulate: {k + 1}/{n} s", flush=True)
+    on = cols["p_eng_w"] > 0.0
+    cols["p_trac_w"] = cols["p_eng_w"] + cols["p_mg_w"]  # after brake blending: P_trac = P_eng + P_M/G
+    cols["engine_on"] = on.astype(int)
+    cols["fuel_rate_gps"] = np.where(on, pt.engine_fuel_rate_gps(cols["p_eng_w"], plant.engine), 0.0)
+    cols["eng_speed_rpm"] = np.where(on, pt.engine_speed_rpm(cols["p_eng_w"], plant.engine), 0.0)
+    cols["p_mg_elec_w"] = pt.motor_electric_power_w(cols["p_mg_w"], plant.motor)
+    cols["p_bat_w"] = pt.battery_power_w(cols["p_mg_w"], cols["p_ac_w"])
+    ts = pd.DataFrame(cols)[TIMESERIES_COLUMNS]
+    summary = summarize(ts, soc_end_pct=soc, plant=plant, t_amb_c=t_amb, q_solar_w=q_sol)
+    summary["sim_wall_s"] = time.perf_counter() - t0
+    return SimResult(ts, summary)
+
+
+def summarize(ts: pd.DataFrame, soc_end_pct: float, plant: PlantParams, **extra) -> dict:
+    """Summary figures of a simulated time series (units in the key names)."""
+    eng, bat, acc = plant.engine, plant.battery, plant.accounting
+    dt = 1.0
+    fuel_g = float(ts["fuel_rate_gps"].sum() * dt)
+    dist_m = float(np.sum(step_kinematics(ts["v_mps"].to_numpy())[0]) * dt)
+    soc0 = float(ts["soc_pct"].iloc[0])
+    e_eq = float(pt.equivalent_energy_j(fuel_g, soc0, soc_end_pct, eng, bat, acc))
+    fuel_l = fuel_g / 1000.0 / eng.fuel_density_kgpl
+    bat_j = float(pt.battery_energy_j(soc0, soc_end_pct, bat))
+    # fuel economy with the SOC change charged as fuel (SAE J1711-style correction)
+    fuel_eq_l = e_eq / eng.fuel_lhv_jpkg / eng.fuel_density_kgpl
+    out = {
+        "distance_m": dist_m,
+        "duration_s": float(len(ts) * dt),
+        "fuel_g": fuel_g,
+        "fuel_mj": fuel_g * 1e-3 * eng.fuel_lhv_jpkg / 1e6,
+        "fuel_l": fuel_l,
+        "soc_start_pct": soc0,
+        "soc_end_pct": float(soc_end_pct),
+        "battery_energy_mj": bat_j / 1e6,
+        "energy_equiv_mj": e_eq / 1e6,
+        "fuel_economy_l_per_100km": 100.0 * fuel_eq_l / (dist_m / 1000.0) if dist_m > 0 else float("nan"),
+        "fuel_economy_mpg": (dist_m / 1609.344) / (fuel_eq_l / 3.785411784) if fuel_eq_l > 0 else float("inf"),
+        "ac_energy_mj": float(ts["p_ac_w"].sum() * dt / 1e6),
+        "mean_cabin_c": float(ts["t_cab_c"].mean()),
+        "engine_starts": int(np.sum(np.diff(ts["engine_on"].to_numpy()) > 0) + ts["engine_on"].iloc[0]),
+        "friction_brake_mj": float(-ts["p_brake_w"].sum() * dt / 1e6),
+    }
+    out.update(extra)
+    return out
