@@ -1,0 +1,48 @@
+"""Registry of the algebraic models the workbench builds, for ``hevptm export``.
+
+Each entry maps a model name to a builder that returns a Pyomo ``ConcreteModel`` for a small
+default scenario, a one-line description, and the LaTeX indexed form of the model (the builder's
+module constant ``LATEX``, or the model's ``latex`` attribute).
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class ModelEntry:
+    name: str
+    module: str
+    builder: str
+    description: str
+
+    def build(self, **kwargs):
+        mod = importlib.import_module(self.module)
+        return getattr(mod, self.builder)(**kwargs)
+
+    def latex(self) -> str | None:
+        return getattr(importlib.import_module(self.module), "LATEX", None)
+
+
+_MODELS: dict[str, ModelEntry] = {}
+
+
+def register(name: str, module: str, builder: str, description: str) -> None:
+    """Register a model builder (``module.builder(**kwargs) -> ConcreteModel``)."""
+    _MODELS[name] = ModelEntry(name, module, builder, description)
+
+
+def get(name: str) -> ModelEntry:
+    if name not in _MODELS:
+        raise KeyError(f"unknown model '{name}'; available: {', '.join(sorted(_MODELS))}")
+    return _MODELS[name]
+
+
+def names() -> list[str]:
+    return sorted(_MODELS)
+
+
+register("example", "hevptm.formulations.example", "build_example_model",
+         "minimum-energy cabin cool-down (documented example, 4-state A/C model)")

@@ -1,0 +1,105 @@
+"""The ``hevptm`` command-line interface."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from hevptm.formulations.params import ParameterError
+
+
+def _print_summary(summary: dict, keys=("distance_m", "duration_s", "fuel_g", "energy_equiv_mj", "soc_start_pct",
+                                        "soc_end_pct", "fuel_economy_mpg", "ac_energy_mj", "mean_cabin_c")) -> None:
+    for k in keys:
+        if k in summary and summary[k] is not None:
+            v = summary[k]
+            print(f"  {k:28s} {v:.4g}" if isinstance(v, float) else f"  {k:28s} {v}")
+
+
+def _cmd_simulate(args) -> int:
+    from .simulate_cycle import run_simulate
+
+    s = run_simulate(args)
+    print(f"simulated {args.cycle} -> {args.out}")
+    _print_summary(s)
+    return 0
+
+
+def _cmd_models(args) -> int:
+    from hevptm.formulations import registry
+
+    for name in registry.names():
+        print(f"{name:24s} {registry.get(name).description}")
+    return 0
+
+
+def _cmd_export(args) -> int:
+    from hevptm.formulations import export, registry
+
+    entry = registry.get(args.model)
+    model = entry.build()
+    path = export.export_model(model, args.format, args.out, name=args.model, indexed_form=entry.latex())
+    print(f"wrote {args.format} of model '{args.model}' to {path}")
+    return 0
+
+
+def _cmd_demo(args) -> int:
+    from .simulate_cycle import run_simulate
+
+    out = Path(args.out)
+    ns = argparse.Namespace(cycle="udds", out=out / "udds_baseline", t_amb=None, solar=None, soc0=None, t_sp=None)
+    s = run_simulate(ns)
+    print(f"baseline on UDDS -> {ns.out}")
+    _print_summary(s)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from hevptm.formulations import export
+
+    from .simulate_cycle import add_simulate_arguments
+
+    parser = argparse.ArgumentParser(prog="hevptm", description=(
+        "Workbench for sequential and joint optimization of speed, cabin thermal load and power split "
+        "of connected hybrid-electric vehicles."))
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("simulate", help="run a drive cycle through the baseline controllers and the plant",
+                       description="Run a speed trace through the constant-set-point A/C controller, the rule-based "
+                                   "power split and the plant at 1 s; write summary.json, timeseries.csv and plots.")
+    add_simulate_arguments(p)
+    p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("export", help="export an algebraic model for review",
+                       description="Write a model of the workbench for a small default scenario as NL, LP, GAMS, "
+                                   "MPS, LaTeX (compact indexed form) or a Markdown summary.")
+    p.add_argument("--model", required=True, help="model name (see `hevptm models`)")
+    p.add_argument("--format", required=True, choices=export.FORMATS)
+    p.add_argument("--out", required=True, type=Path, help="output file")
+    p.set_defaults(func=_cmd_export)
+
+    p = sub.add_parser("models", help="list the models that can be exported",
+                       description="List the registered algebraic models.")
+    p.set_defaults(func=_cmd_models)
+
+    p = sub.add_parser("demo", help="run the main study on the built-in data",
+                       description="Run the main study on the built-in data and write its results.")
+    p.add_argument("--out", type=Path, default=Path("results/demo"), help="output directory")
+    p.set_defaults(func=_cmd_demo)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except (ParameterError, KeyError, ValueError) as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
+        print(f"hevptm {args.command}: error: {msg}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,62 @@
+"""Plots of simulated time series (matplotlib, Agg backend, PNG files)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+PANELS = [
+    ("v_mps", "speed [m/s]"),
+    ("soc_pct", "SOC [%]"),
+    ("p_eng_w", "engine power [kW]"),
+    ("t_cab_c", "cabin air [°C]"),
+    ("p_ac_w", "A/C power [kW]"),
+]
+
+
+def _scale(col: str) -> float:
+    return 1e-3 if col.endswith("_w") else 1.0
+
+
+def plot_timeseries(runs: dict[str, pd.DataFrame], out_png: Path, title: str = "",
+                    panels=PANELS) -> Path:
+    """Stacked time-series panels, one line per run (``{label: timeseries}``)."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 2.0 * len(panels)), sharex=True)
+    for ax, (col, label) in zip(axes, panels):
+        for name, ts in runs.items():
+            if col in ts:
+                ax.plot(ts["t_s"], ts[col] * _scale(col), lw=0.9, label=name)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].set_title(title)
+    if len(runs) > 1:
+        axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    out_png = Path(out_png)
+    out_png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
+    return out_png
+
+
+def plot_each_panel(ts: pd.DataFrame, out_dir: Path, prefix: str = "") -> list[Path]:
+    """One PNG per panel of :data:`PANELS` (speed, SOC, engine power, cabin temperature, A/C power)."""
+    paths = []
+    for col, label in PANELS:
+        fig, ax = plt.subplots(figsize=(9, 2.8))
+        ax.plot(ts["t_s"], ts[col] * _scale(col), lw=0.9)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        p = Path(out_dir) / f"{prefix}{col.rsplit('_', 1)[0]}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths

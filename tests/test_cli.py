@@ -1,0 +1,94 @@
+"""Command line: simulate writes its files; bad input gets a clear error."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hevptm.formulations import export, registry
+from hevptm.formulations.cycles import TraceError, load_trace
+from hevptm.formulations.powertrain import soc_increment_pct
+from hevptm.formulations.params import load_plant
+from hevptm.studies.cli import main
+
+COLUMNS = ["t_s", "v_mps", "p_trac_w", "p_eng_w", "p_mg_w", "p_ac_w", "soc_pct", "fuel_rate_gps", "t_cab_c"]
+KEYS = ["distance_m", "duration_s", "fuel_g", "fuel_mj", "soc_start_pct", "soc_end_pct", "energy_equiv_mj",
+        "ac_energy_mj", "mean_cabin_c"]
+
+
+def test_simulate_writes_summary_timeseries_plots(tmp_path):
+    assert main(["simulate", "--cycle", "hwfet", "--out", str(tmp_path)]) == 0
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert all(k in s for k in KEYS)
+    ts = pd.read_csv(tmp_path / "timeseries.csv")
+    assert all(c in ts for c in COLUMNS)
+    assert len(ts) == s["duration_s"] == 766
+    inc = soc_increment_pct(ts["p_mg_w"].to_numpy(), ts["p_ac_w"].to_numpy(), load_plant().battery)
+    np.testing.assert_allclose(np.diff(ts["soc_pct"]), inc[:-1], atol=1e-4)  # CSV keeps 6 significant digits
+    for png in ("v.png", "soc.png", "p_eng.png", "t_cab.png", "p_ac.png"):
+        assert (tmp_path / png).stat().st_size > 1000
+    assert 16_000 < s["distance_m"] < 17_000  # HWFET is 16.5 km
+
+
+def _csv(tmp_path, df, name="t.csv"):
+    p = tmp_path / name
+    df.to_csv(p, index=False)
+    return str(p)
+
+
+@pytest.mark.parametrize("frame, message", [
+    (pd.DataFrame({"t_s": [0, 1, 2], "speed": [0, 1, 2]}), r"missing column\(s\) \['v_mps'\]"),
+    (pd.DataFrame({"t_s": [0, 1, 2], "v_mps": [0, -1, 2]}), r"v_mps = -1(.0)? m/s at row 1 is outside the allowed range \[0, 40.0\] m/s"),
+    (pd.DataFrame({"t_s": [0, 1, 2], "v_mps": [0, float("nan"), 2]}), r"v_mps must be finite numbers; row 1"),
+    (pd.DataFrame({"t_s": [0, 1, 3], "v_mps": [0, 1, 2]}), r"uniform steps of 1.0 s .* step 1->2 is 2(.0)? s"),
+])
+def test_bad_trace_is_rejected_with_field_and_range(tmp_path, frame, message, capsys):
+    path = _csv(tmp_path, frame)
+    with pytest.raises(TraceError, match=message):
+        load_trace(path)
+    assert main(["simulate", "--cycle", path, "--out", str(tmp_path / "o")]) == 2
+    assert "error" in capsys.readouterr().err
+    assert not (tmp_path / "o" / "summary.json").exists()
+
+
+def test_unknown_cycle_name(capsys):
+    assert main(["simulate", "--cycle", "nedc", "--out", "/tmp/none"]) == 2
+    assert "unknown cycle 'nedc'" in capsys.readouterr().err
+
+
+def test_every_subcommand_has_help(capsys):
+    from hevptm.studies.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    for name in sub.choices:
+        with pytest.raises(SystemExit) as e:
+            main([name, "--help"])
+        assert e.value.code == 0
+        assert "usage: hevptm " + name in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("name", registry.names())
+@pytest.mark.parametrize("fmt", ["nl", "gms", "latex", "md", "lp", "mps"])
+def test_export_every_model(tmp_path, name, fmt):
+    entry = registry.get(name)
+    model = entry.build()
+    out = tmp_path / f"{name}.{fmt}"
+    deg = export.max_degree(model)
+    holds = fmt not in ("lp", "mps") or (deg is not None and deg <= (1 if fmt == "mps" else 2))
+    if not holds:
+        with pytest.raises(export.ExportError, match="use nl or gms"):
+            export.export_model(model, fmt, out, name, entry.latex())
+        assert not out.exists()
+        return
+    export.export_model(model, fmt, out, name, entry.latex())
+    text = out.read_text()
+    assert len(text) > 200
+    if fmt == "latex":
+        assert r"\begin{aligned}" in text and r"\forall" in text  # compact indexed form
+        assert text.count(r"\\") < 400  # not one line per time step
+    if fmt == "md":
+        assert "| name | size | lower bound | upper bound |" in text and "source" in text
+        for v in model.component_objects(__import__("pyomo.environ").environ.Var, descend_into=True):
+            assert f"`{v.name}`" in text
