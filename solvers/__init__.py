@@ -1,0 +1,1 @@
+from . import ipopt_bridge  # noqa: F401
