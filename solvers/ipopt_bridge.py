@@ -82,6 +82,8 @@ __all__ = [
     "IpoptOutcome",
     "IpoptSolutionLoader",
     "PersistentIpopt",
+    "WARM_START_OPTIONS",
+    "ipopt_version",
 ]
 
 logger = logging.getLogger(__name__)
@@ -620,9 +622,7 @@ class IpoptBridge:
 
     name = "hevptm_ipopt"
 
-    def __init__(self, backend: str = BACKENDS[0], options: Mapping[str, Any] | None = None, **kwds):
-        if kwds:
-            raise TypeError(f"{type(self).__name__} got unexpected arguments {sorted(kwds)}.")
+    def __init__(self, backend: str = BACKENDS[0], options: Mapping[str, Any] | None = None):
         self.options = Bunch(backend=_check_backend(backend), **(options or {}))
 
     def available(self, exception_flag: bool = True) -> bool:
