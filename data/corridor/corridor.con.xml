@@ -1,83 +1,119 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <connections>
-    <connection from="W_I1" to="I1_S1" fromLane="0" toLane="0"/>
-    <connection from="W_I1" to="I1_I2" fromLane="0" toLane="0"/>
-    <connection from="W_I1" to="I1_I2" fromLane="1" toLane="1"/>
-    <connection from="W_I1" to="I1_N1" fromLane="1" toLane="0"/>
-    <connection from="I2_I1" to="I1_N1" fromLane="0" toLane="0"/>
-    <connection from="I2_I1" to="I1_W" fromLane="0" toLane="0"/>
-    <connection from="I2_I1" to="I1_W" fromLane="1" toLane="1"/>
-    <connection from="I2_I1" to="I1_S1" fromLane="1" toLane="0"/>
+    <connection from="W_I1" to="W_I1_bay" fromLane="0" toLane="0"/>
+    <connection from="W_I1" to="W_I1_bay" fromLane="1" toLane="1"/>
+    <connection from="W_I1" to="W_I1_bay" fromLane="1" toLane="2"/>
+    <connection from="I1_I2" to="I1_I2_bay" fromLane="0" toLane="0"/>
+    <connection from="I1_I2" to="I1_I2_bay" fromLane="1" toLane="1"/>
+    <connection from="I1_I2" to="I1_I2_bay" fromLane="1" toLane="2"/>
+    <connection from="I2_I1" to="I2_I1_bay" fromLane="0" toLane="0"/>
+    <connection from="I2_I1" to="I2_I1_bay" fromLane="1" toLane="1"/>
+    <connection from="I2_I1" to="I2_I1_bay" fromLane="1" toLane="2"/>
+    <connection from="I2_I3" to="I2_I3_bay" fromLane="0" toLane="0"/>
+    <connection from="I2_I3" to="I2_I3_bay" fromLane="1" toLane="1"/>
+    <connection from="I2_I3" to="I2_I3_bay" fromLane="1" toLane="2"/>
+    <connection from="I3_I2" to="I3_I2_bay" fromLane="0" toLane="0"/>
+    <connection from="I3_I2" to="I3_I2_bay" fromLane="1" toLane="1"/>
+    <connection from="I3_I2" to="I3_I2_bay" fromLane="1" toLane="2"/>
+    <connection from="I3_I4" to="I3_I4_bay" fromLane="0" toLane="0"/>
+    <connection from="I3_I4" to="I3_I4_bay" fromLane="1" toLane="1"/>
+    <connection from="I3_I4" to="I3_I4_bay" fromLane="1" toLane="2"/>
+    <connection from="I4_I3" to="I4_I3_bay" fromLane="0" toLane="0"/>
+    <connection from="I4_I3" to="I4_I3_bay" fromLane="1" toLane="1"/>
+    <connection from="I4_I3" to="I4_I3_bay" fromLane="1" toLane="2"/>
+    <connection from="I4_I5" to="I4_I5_bay" fromLane="0" toLane="0"/>
+    <connection from="I4_I5" to="I4_I5_bay" fromLane="1" toLane="1"/>
+    <connection from="I4_I5" to="I4_I5_bay" fromLane="1" toLane="2"/>
+    <connection from="I5_I4" to="I5_I4_bay" fromLane="0" toLane="0"/>
+    <connection from="I5_I4" to="I5_I4_bay" fromLane="1" toLane="1"/>
+    <connection from="I5_I4" to="I5_I4_bay" fromLane="1" toLane="2"/>
+    <connection from="I5_I6" to="I5_I6_bay" fromLane="0" toLane="0"/>
+    <connection from="I5_I6" to="I5_I6_bay" fromLane="1" toLane="1"/>
+    <connection from="I5_I6" to="I5_I6_bay" fromLane="1" toLane="2"/>
+    <connection from="I6_I5" to="I6_I5_bay" fromLane="0" toLane="0"/>
+    <connection from="I6_I5" to="I6_I5_bay" fromLane="1" toLane="1"/>
+    <connection from="I6_I5" to="I6_I5_bay" fromLane="1" toLane="2"/>
+    <connection from="E_I6" to="E_I6_bay" fromLane="0" toLane="0"/>
+    <connection from="E_I6" to="E_I6_bay" fromLane="1" toLane="1"/>
+    <connection from="E_I6" to="E_I6_bay" fromLane="1" toLane="2"/>
+    <connection from="W_I1_bay" to="I1_S1" fromLane="0" toLane="0"/>
+    <connection from="W_I1_bay" to="I1_I2" fromLane="0" toLane="0"/>
+    <connection from="W_I1_bay" to="I1_I2" fromLane="1" toLane="1"/>
+    <connection from="W_I1_bay" to="I1_N1" fromLane="2" toLane="0"/>
+    <connection from="I2_I1_bay" to="I1_N1" fromLane="0" toLane="0"/>
+    <connection from="I2_I1_bay" to="I1_W" fromLane="0" toLane="0"/>
+    <connection from="I2_I1_bay" to="I1_W" fromLane="1" toLane="1"/>
+    <connection from="I2_I1_bay" to="I1_S1" fromLane="2" toLane="0"/>
     <connection from="S1_I1" to="I1_I2" fromLane="0" toLane="0"/>
     <connection from="S1_I1" to="I1_N1" fromLane="0" toLane="0"/>
     <connection from="S1_I1" to="I1_W" fromLane="0" toLane="1"/>
     <connection from="N1_I1" to="I1_W" fromLane="0" toLane="0"/>
     <connection from="N1_I1" to="I1_S1" fromLane="0" toLane="0"/>
     <connection from="N1_I1" to="I1_I2" fromLane="0" toLane="1"/>
-    <connection from="I1_I2" to="I2_S2" fromLane="0" toLane="0"/>
-    <connection from="I1_I2" to="I2_I3" fromLane="0" toLane="0"/>
-    <connection from="I1_I2" to="I2_I3" fromLane="1" toLane="1"/>
-    <connection from="I1_I2" to="I2_N2" fromLane="1" toLane="0"/>
-    <connection from="I3_I2" to="I2_N2" fromLane="0" toLane="0"/>
-    <connection from="I3_I2" to="I2_I1" fromLane="0" toLane="0"/>
-    <connection from="I3_I2" to="I2_I1" fromLane="1" toLane="1"/>
-    <connection from="I3_I2" to="I2_S2" fromLane="1" toLane="0"/>
+    <connection from="I1_I2_bay" to="I2_S2" fromLane="0" toLane="0"/>
+    <connection from="I1_I2_bay" to="I2_I3" fromLane="0" toLane="0"/>
+    <connection from="I1_I2_bay" to="I2_I3" fromLane="1" toLane="1"/>
+    <connection from="I1_I2_bay" to="I2_N2" fromLane="2" toLane="0"/>
+    <connection from="I3_I2_bay" to="I2_N2" fromLane="0" toLane="0"/>
+    <connection from="I3_I2_bay" to="I2_I1" fromLane="0" toLane="0"/>
+    <connection from="I3_I2_bay" to="I2_I1" fromLane="1" toLane="1"/>
+    <connection from="I3_I2_bay" to="I2_S2" fromLane="2" toLane="0"/>
     <connection from="S2_I2" to="I2_I3" fromLane="0" toLane="0"/>
     <connection from="S2_I2" to="I2_N2" fromLane="0" toLane="0"/>
     <connection from="S2_I2" to="I2_I1" fromLane="0" toLane="1"/>
     <connection from="N2_I2" to="I2_I1" fromLane="0" toLane="0"/>
     <connection from="N2_I2" to="I2_S2" fromLane="0" toLane="0"/>
     <connection from="N2_I2" to="I2_I3" fromLane="0" toLane="1"/>
-    <connection from="I2_I3" to="I3_S3" fromLane="0" toLane="0"/>
-    <connection from="I2_I3" to="I3_I4" fromLane="0" toLane="0"/>
-    <connection from="I2_I3" to="I3_I4" fromLane="1" toLane="1"/>
-    <connection from="I2_I3" to="I3_N3" fromLane="1" toLane="0"/>
-    <connection from="I4_I3" to="I3_N3" fromLane="0" toLane="0"/>
-    <connection from="I4_I3" to="I3_I2" fromLane="0" toLane="0"/>
-    <connection from="I4_I3" to="I3_I2" fromLane="1" toLane="1"/>
-    <connection from="I4_I3" to="I3_S3" fromLane="1" toLane="0"/>
+    <connection from="I2_I3_bay" to="I3_S3" fromLane="0" toLane="0"/>
+    <connection from="I2_I3_bay" to="I3_I4" fromLane="0" toLane="0"/>
+    <connection from="I2_I3_bay" to="I3_I4" fromLane="1" toLane="1"/>
+    <connection from="I2_I3_bay" to="I3_N3" fromLane="2" toLane="0"/>
+    <connection from="I4_I3_bay" to="I3_N3" fromLane="0" toLane="0"/>
+    <connection from="I4_I3_bay" to="I3_I2" fromLane="0" toLane="0"/>
+    <connection from="I4_I3_bay" to="I3_I2" fromLane="1" toLane="1"/>
+    <connection from="I4_I3_bay" to="I3_S3" fromLane="2" toLane="0"/>
     <connection from="S3_I3" to="I3_I4" fromLane="0" toLane="0"/>
     <connection from="S3_I3" to="I3_N3" fromLane="0" toLane="0"/>
     <connection from="S3_I3" to="I3_I2" fromLane="0" toLane="1"/>
     <connection from="N3_I3" to="I3_I2" fromLane="0" toLane="0"/>
     <connection from="N3_I3" to="I3_S3" fromLane="0" toLane="0"/>
     <connection from="N3_I3" to="I3_I4" fromLane="0" toLane="1"/>
-    <connection from="I3_I4" to="I4_S4" fromLane="0" toLane="0"/>
-    <connection from="I3_I4" to="I4_I5" fromLane="0" toLane="0"/>
-    <connection from="I3_I4" to="I4_I5" fromLane="1" toLane="1"/>
-    <connection from="I3_I4" to="I4_N4" fromLane="1" toLane="0"/>
-    <connection from="I5_I4" to="I4_N4" fromLane="0" toLane="0"/>
-    <connection from="I5_I4" to="I4_I3" fromLane="0" toLane="0"/>
-    <connection from="I5_I4" to="I4_I3" fromLane="1" toLane="1"/>
-    <connection from="I5_I4" to="I4_S4" fromLane="1" toLane="0"/>
+    <connection from="I3_I4_bay" to="I4_S4" fromLane="0" toLane="0"/>
+    <connection from="I3_I4_bay" to="I4_I5" fromLane="0" toLane="0"/>
+    <connection from="I3_I4_bay" to="I4_I5" fromLane="1" toLane="1"/>
+    <connection from="I3_I4_bay" to="I4_N4" fromLane="2" toLane="0"/>
+    <connection from="I5_I4_bay" to="I4_N4" fromLane="0" toLane="0"/>
+    <connection from="I5_I4_bay" to="I4_I3" fromLane="0" toLane="0"/>
+    <connection from="I5_I4_bay" to="I4_I3" fromLane="1" toLane="1"/>
+    <connection from="I5_I4_bay" to="I4_S4" fromLane="2" toLane="0"/>
     <connection from="S4_I4" to="I4_I5" fromLane="0" toLane="0"/>
     <connection from="S4_I4" to="I4_N4" fromLane="0" toLane="0"/>
     <connection from="S4_I4" to="I4_I3" fromLane="0" toLane="1"/>
     <connection from="N4_I4" to="I4_I3" fromLane="0" toLane="0"/>
     <connection from="N4_I4" to="I4_S4" fromLane="0" toLane="0"/>
     <connection from="N4_I4" to="I4_I5" fromLane="0" toLane="1"/>
-    <connection from="I4_I5" to="I5_S5" fromLane="0" toLane="0"/>
-    <connection from="I4_I5" to="I5_I6" fromLane="0" toLane="0"/>
-    <connection from="I4_I5" to="I5_I6" fromLane="1" toLane="1"/>
-    <connection from="I4_I5" to="I5_N5" fromLane="1" toLane="0"/>
-    <connection from="I6_I5" to="I5_N5" fromLane="0" toLane="0"/>
-    <connection from="I6_I5" to="I5_I4" fromLane="0" toLane="0"/>
-    <connection from="I6_I5" to="I5_I4" fromLane="1" toLane="1"/>
-    <connection from="I6_I5" to="I5_S5" fromLane="1" toLane="0"/>
+    <connection from="I4_I5_bay" to="I5_S5" fromLane="0" toLane="0"/>
+    <connection from="I4_I5_bay" to="I5_I6" fromLane="0" toLane="0"/>
+    <connection from="I4_I5_bay" to="I5_I6" fromLane="1" toLane="1"/>
+    <connection from="I4_I5_bay" to="I5_N5" fromLane="2" toLane="0"/>
+    <connection from="I6_I5_bay" to="I5_N5" fromLane="0" toLane="0"/>
+    <connection from="I6_I5_bay" to="I5_I4" fromLane="0" toLane="0"/>
+    <connection from="I6_I5_bay" to="I5_I4" fromLane="1" toLane="1"/>
+    <connection from="I6_I5_bay" to="I5_S5" fromLane="2" toLane="0"/>
     <connection from="S5_I5" to="I5_I6" fromLane="0" toLane="0"/>
     <connection from="S5_I5" to="I5_N5" fromLane="0" toLane="0"/>
     <connection from="S5_I5" to="I5_I4" fromLane="0" toLane="1"/>
     <connection from="N5_I5" to="I5_I4" fromLane="0" toLane="0"/>
     <connection from="N5_I5" to="I5_S5" fromLane="0" toLane="0"/>
     <connection from="N5_I5" to="I5_I6" fromLane="0" toLane="1"/>
-    <connection from="I5_I6" to="I6_S6" fromLane="0" toLane="0"/>
-    <connection from="I5_I6" to="I6_E" fromLane="0" toLane="0"/>
-    <connection from="I5_I6" to="I6_E" fromLane="1" toLane="1"/>
-    <connection from="I5_I6" to="I6_N6" fromLane="1" toLane="0"/>
-    <connection from="E_I6" to="I6_N6" fromLane="0" toLane="0"/>
-    <connection from="E_I6" to="I6_I5" fromLane="0" toLane="0"/>
-    <connection from="E_I6" to="I6_I5" fromLane="1" toLane="1"/>
-    <connection from="E_I6" to="I6_S6" fromLane="1" toLane="0"/>
+    <connection from="I5_I6_bay" to="I6_S6" fromLane="0" toLane="0"/>
+    <connection from="I5_I6_bay" to="I6_E" fromLane="0" toLane="0"/>
+    <connection from="I5_I6_bay" to="I6_E" fromLane="1" toLane="1"/>
+    <connection from="I5_I6_bay" to="I6_N6" fromLane="2" toLane="0"/>
+    <connection from="E_I6_bay" to="I6_N6" fromLane="0" toLane="0"/>
+    <connection from="E_I6_bay" to="I6_I5" fromLane="0" toLane="0"/>
+    <connection from="E_I6_bay" to="I6_I5" fromLane="1" toLane="1"/>
+    <connection from="E_I6_bay" to="I6_S6" fromLane="2" toLane="0"/>
     <connection from="S6_I6" to="I6_E" fromLane="0" toLane="0"/>
     <connection from="S6_I6" to="I6_N6" fromLane="0" toLane="0"/>
     <connection from="S6_I6" to="I6_I5" fromLane="0" toLane="1"/>

@@ -1,19 +1,31 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="W_I1" from="W" to="I1" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="W_I1" from="W" to="W_I1_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="W_I1_bay" from="W_I1_bay" to="I1" numLanes="3" speed="17.88" priority="3"/>
     <edge id="I1_W" from="I1" to="W" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I1_I2" from="I1" to="I2" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I2_I1" from="I2" to="I1" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I2_I3" from="I2" to="I3" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I3_I2" from="I3" to="I2" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I3_I4" from="I3" to="I4" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I4_I3" from="I4" to="I3" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I4_I5" from="I4" to="I5" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I5_I4" from="I5" to="I4" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I5_I6" from="I5" to="I6" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="I6_I5" from="I6" to="I5" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I1_I2" from="I1" to="I1_I2_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I1_I2_bay" from="I1_I2_bay" to="I2" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I2_I1" from="I2" to="I2_I1_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I2_I1_bay" from="I2_I1_bay" to="I1" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I2_I3" from="I2" to="I2_I3_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I2_I3_bay" from="I2_I3_bay" to="I3" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I3_I2" from="I3" to="I3_I2_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I3_I2_bay" from="I3_I2_bay" to="I2" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I3_I4" from="I3" to="I3_I4_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I3_I4_bay" from="I3_I4_bay" to="I4" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I4_I3" from="I4" to="I4_I3_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I4_I3_bay" from="I4_I3_bay" to="I3" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I4_I5" from="I4" to="I4_I5_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I4_I5_bay" from="I4_I5_bay" to="I5" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I5_I4" from="I5" to="I5_I4_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I5_I4_bay" from="I5_I4_bay" to="I4" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I5_I6" from="I5" to="I5_I6_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I5_I6_bay" from="I5_I6_bay" to="I6" numLanes="3" speed="17.88" priority="3"/>
+    <edge id="I6_I5" from="I6" to="I6_I5_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="I6_I5_bay" from="I6_I5_bay" to="I5" numLanes="3" speed="17.88" priority="3"/>
     <edge id="I6_E" from="I6" to="E" numLanes="2" speed="17.88" priority="3"/>
-    <edge id="E_I6" from="E" to="I6" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="E_I6" from="E" to="E_I6_bay" numLanes="2" speed="17.88" priority="3"/>
+    <edge id="E_I6_bay" from="E_I6_bay" to="I6" numLanes="3" speed="17.88" priority="3"/>
     <edge id="N1_I1" from="N1" to="I1" numLanes="1" speed="13.41" priority="2"/>
     <edge id="I1_N1" from="I1" to="N1" numLanes="1" speed="13.41" priority="2"/>
     <edge id="S1_I1" from="S1" to="I1" numLanes="1" speed="13.41" priority="2"/>

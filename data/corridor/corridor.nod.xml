@@ -20,4 +20,16 @@
     <node id="N6" x="3100.0" y="300.0" type="priority"/>
     <node id="S6" x="3100.0" y="-300.0" type="priority"/>
     <node id="E" x="3500.0" y="0.0" type="priority"/>
+    <node id="W_I1_bay" x="320.0" y="0.0" type="priority"/>
+    <node id="I1_I2_bay" x="840.0" y="0.0" type="priority"/>
+    <node id="I2_I1_bay" x="480.0" y="0.0" type="priority"/>
+    <node id="I2_I3_bay" x="1400.0" y="0.0" type="priority"/>
+    <node id="I3_I2_bay" x="1000.0" y="0.0" type="priority"/>
+    <node id="I3_I4_bay" x="1940.0" y="0.0" type="priority"/>
+    <node id="I4_I3_bay" x="1560.0" y="0.0" type="priority"/>
+    <node id="I4_I5_bay" x="2480.0" y="0.0" type="priority"/>
+    <node id="I5_I4_bay" x="2100.0" y="0.0" type="priority"/>
+    <node id="I5_I6_bay" x="3020.0" y="0.0" type="priority"/>
+    <node id="I6_I5_bay" x="2640.0" y="0.0" type="priority"/>
+    <node id="E_I6_bay" x="3180.0" y="0.0" type="priority"/>
 </nodes>

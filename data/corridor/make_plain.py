@@ -17,6 +17,9 @@ HERE = Path(__file__).resolve().parent
 INTERSECTION_X_M = (400.0, 920.0, 1480.0, 2020.0, 2560.0, 3100.0)
 #: West and east ends of the modeled arterial [m].
 WEST_X_M, EAST_X_M = 0.0, 3500.0
+#: Length of the exclusive left-turn bay on each arterial approach, measured from the
+#: intersection centre [m]; the approach is two lanes upstream of it and three along it.
+BAY_LENGTH_M = 80.0
 #: Cross-street length north and south of the arterial [m].
 CROSS_LENGTH_M = 300.0
 #: Arterial speed limit, 40 mph [m/s]; cross streets 30 mph [m/s].
@@ -26,11 +29,12 @@ MAIN_SPEED_MPS, CROSS_SPEED_MPS = 17.88, 13.41
 CYCLE_S = 100
 MAIN_GREEN_S = (58, 60, 52, 60, 56, 58)
 YELLOW_S, ALL_RED_S = 4, 2
-#: Eastbound progression speed used to set the offsets [m/s].
-PROGRESSION_MPS = 15.6
+#: Eastbound progression speed used to set the offsets [m/s] (below the free speed: a
+#: two-way compromise, so eastbound platoons meet some reds).
+PROGRESSION_MPS = 11.0
 
 #: Entry volumes [veh/h]: arterial ends and (north, south) cross-street approaches.
-EB_ENTRY_VPH, WB_ENTRY_VPH = 1150, 800
+EB_ENTRY_VPH, WB_ENTRY_VPH = 1350, 900
 CROSS_ENTRY_VPH = ((180, 220), (260, 200), (380, 340), (220, 240), (200, 260), (240, 200))
 #: Turning ratios (right, left) for arterial and cross-street approaches [-].
 MAIN_TURNS = (0.08, 0.06)
@@ -50,6 +54,8 @@ def nodes_xml() -> str:
         rows.append(f'    <node id="N{k}" x="{x}" y="{CROSS_LENGTH_M}" type="priority"/>')
         rows.append(f'    <node id="S{k}" x="{x}" y="{-CROSS_LENGTH_M}" type="priority"/>')
     rows.append(f'    <node id="E" x="{EAST_X_M}" y="0.0" type="priority"/>')
+    for u, v, x_bay in _bay_nodes():
+        rows.append(f'    <node id="{_bay(u, v)}" x="{x_bay}" y="0.0" type="priority"/>')
     return "<nodes>\n" + "\n".join(rows) + "\n</nodes>\n"
 
 
@@ -57,15 +63,53 @@ def _main_chain():
     return ["W", *_node_ids(), "E"]
 
 
+def _bay(u: str, v: str) -> str:
+    """Id of the node (and edge) where the left-turn bay of approach u→v starts."""
+    return f"{u}_{v}_bay"
+
+
+def _node_x(node: str) -> float:
+    chain = _main_chain()
+    xs = [WEST_X_M, *INTERSECTION_X_M, EAST_X_M]
+    return xs[chain.index(node)]
+
+
+def _bay_nodes():
+    """(upstream node, intersection, bay-node x) for every arterial approach to a signal."""
+    chain = _main_chain()
+    out = []
+    for a, b in zip(chain[:-1], chain[1:]):
+        for u, v in ((a, b), (b, a)):
+            if v.startswith("I"):
+                sign = 1.0 if _node_x(u) < _node_x(v) else -1.0
+                out.append((u, v, _node_x(v) - sign * BAY_LENGTH_M))
+    return out
+
+
+def main_edges(u: str, v: str) -> list[str]:
+    """Edges of the arterial link u→v (upstream part and left-turn bay if v is a signal)."""
+    return [f"{u}_{v}", _bay(u, v)] if v.startswith("I") else [f"{u}_{v}"]
+
+
 def edges_xml() -> str:
     chain = _main_chain()
     rows = []
     for a, b in zip(chain[:-1], chain[1:]):
         for u, v in ((a, b), (b, a)):
-            rows.append(
-                f'    <edge id="{u}_{v}" from="{u}" to="{v}" numLanes="2" '
-                f'speed="{MAIN_SPEED_MPS}" priority="3"/>'
-            )
+            if v.startswith("I"):
+                rows.append(
+                    f'    <edge id="{u}_{v}" from="{u}" to="{_bay(u, v)}" numLanes="2" '
+                    f'speed="{MAIN_SPEED_MPS}" priority="3"/>'
+                )
+                rows.append(
+                    f'    <edge id="{_bay(u, v)}" from="{_bay(u, v)}" to="{v}" numLanes="3" '
+                    f'speed="{MAIN_SPEED_MPS}" priority="3"/>'
+                )
+            else:
+                rows.append(
+                    f'    <edge id="{u}_{v}" from="{u}" to="{v}" numLanes="2" '
+                    f'speed="{MAIN_SPEED_MPS}" priority="3"/>'
+                )
     for k in range(1, len(INTERSECTION_X_M) + 1):
         for c in (f"N{k}", f"S{k}"):
             for u, v in ((c, f"I{k}"), (f"I{k}", c)):
@@ -81,10 +125,10 @@ def _approaches(k: int):
     chain = _main_chain()
     w, e, n, s, i = chain[k - 1], chain[k + 1], f"N{k}", f"S{k}", f"I{k}"
     return [
-        (f"{w}_{i}", [(0, f"{i}_{s}", 0, "r"), (0, f"{i}_{e}", 0, "t"),
-                      (1, f"{i}_{e}", 1, "t"), (1, f"{i}_{n}", 0, "l")]),
-        (f"{e}_{i}", [(0, f"{i}_{n}", 0, "r"), (0, f"{i}_{w}", 0, "t"),
-                      (1, f"{i}_{w}", 1, "t"), (1, f"{i}_{s}", 0, "l")]),
+        (_bay(w, i), [(0, f"{i}_{s}", 0, "r"), (0, f"{i}_{e}", 0, "t"),
+                      (1, f"{i}_{e}", 1, "t"), (2, f"{i}_{n}", 0, "l")]),
+        (_bay(e, i), [(0, f"{i}_{n}", 0, "r"), (0, f"{i}_{w}", 0, "t"),
+                      (1, f"{i}_{w}", 1, "t"), (2, f"{i}_{s}", 0, "l")]),
         (f"{s}_{i}", [(0, f"{i}_{e}", 0, "r"), (0, f"{i}_{n}", 0, "t"),
                       (0, f"{i}_{w}", 1, "l")]),
         (f"{n}_{i}", [(0, f"{i}_{w}", 0, "r"), (0, f"{i}_{s}", 0, "t"),
@@ -108,6 +152,11 @@ def _phase_states(k: int):
 
 def connections_xml() -> str:
     rows = []
+    for u, v, _ in _bay_nodes():
+        for fl, tl_ in ((0, 0), (1, 1), (1, 2)):
+            rows.append(
+                f'    <connection from="{u}_{v}" to="{_bay(u, v)}" fromLane="{fl}" toLane="{tl_}"/>'
+            )
     for k in range(1, len(INTERSECTION_X_M) + 1):
         for in_edge, links in _approaches(k):
             for fl, out_edge, tl_, _ in links:
@@ -152,7 +201,7 @@ def _routes_from(k_in: int, heading: int, first_edges: list[str], p0: float):
     k = k_in
     while True:
         nxt = k + heading
-        edges.append(f"{chain[k]}_{chain[nxt]}")
+        edges.extend(main_edges(chain[k], chain[nxt]))
         if nxt in (0, n + 1):
             out.append((edges, p))
             return out
@@ -185,7 +234,7 @@ def routes_xml() -> str:
         'speedFactor="normc(1.0,0.1,0.8,1.2)"/>',
         '    <vType id="eco" vClass="passenger" carFollowModel="Krauss" sigma="0.0" '
         'tau="1.0" accel="2.6" decel="4.5" emergencyDecel="9.0" length="5.0" minGap="2.5" '
-        'speedFactor="1.0" color="0,200,0"/>',
+        'speedFactor="1.0" speedDev="0" color="0,200,0"/>',
         f'    <route id="eco_eb" edges="{" ".join(_routes_from(0, +1, [], 1.0)[-1][0])}"/>',
         f'    <route id="eco_wb" edges="{" ".join(_routes_from(n + 1, -1, [], 1.0)[-1][0])}"/>',
     ]
