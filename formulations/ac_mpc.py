@@ -1,0 +1,391 @@
+"""Two-layer A/C MPC for eco-cooling (paper §IV-B): scheduling NLP (Eq. 5) and piloting NLP (Eq. 6).
+
+Both layers are Pyomo models over the 4-state cabin model of :mod:`hevptm.formulations.cabin`
+(the physics functions are called, never re-typed).  They are built as *blocks* over a time set
+so that a larger model can compose them (joint co-optimization), and as stand-alone models (block
+plus objective) for the receding-horizon loop of :mod:`hevptm.solvers.hmpc` and for export.
+
+Everything that changes between receding-horizon solves is a Pyomo ``Var`` whose lower and upper
+bounds are equal ("parameter variables"), so that the persistent IPOPT bridge
+(``hevptm_ipopt_persistent``) compiles the model once and only reads bounds afterwards:
+
+* the initial state ``t_cab[0], t_int[0], t_shell[0], t_evap[0]`` (full state measurement),
+* the speed preview as the A/C efficiency ``eta[i] = η_AC(V)`` per model step,
+* ambient temperature ``t_amb[i]`` and solar load ``q_sol[i]``,
+* the comfort upper limit ``t_ul[i]`` (scheduling) or the reference ``t_ref[i]`` (piloting).
+
+Use :func:`set_param` to set one of them.
+
+Scheduling layer (Eq. 5), horizon ``H_l`` with model step ``Δ`` (default 180 s, 5 s)::
+
+    min  Σ_i Δ [ P_comp,i/η_i + P_bl,i + B (η_i - 1)/(ε_i + D) + ρ_ε ε_i + w_v (s_i + r_i) ]
+         + H_l λ (T_sp - mean_i T_cab,i)²
+    s.t. x_{i+1} = f(x_i, u_i; T_amb, Q_sol, Δ)                (Eqs. 1-2, cabin.cabin_step/evap_step_c)
+         T_LL - r_i <= T_cab,i <= T_UL,i - ε_i + s_i,   s_i, r_i >= 0
+         0 <= T_evap,i <= 12 °C,  0.05 <= W_bl <= 0.15 kg/s,  3 <= T_evap^sp <= 10 °C,  0 <= ε <= 3 °C
+
+Deviations from Eq. (5), all documented in ``data/ac_mpc.yaml``: (i) the comfort bounds are soft
+(exact penalty ``w_v``) because a hot cabin starts above ``T_UL``; (ii) a tiny ``ρ_ε ε`` term makes
+ε unique where ``η_AC = 1`` (standstill), where the IOCH term vanishes; (iii) the model step is
+``Δ`` (coarser than the plant's 1 s) to meet the real-time budget.
+
+Piloting layer (Eq. 6), horizon ``H_s`` at 1 s::
+
+    min  Σ_{i<H_s} (P_comp,i/η_i + P_bl,i) + w_c Σ_{i=1..H_s} (T_cab,i - T_ref,i)²,
+         T_ref,i = T_UL - ε(i|k)  (from the scheduling layer)
+
+The paper's Eq. (6) writes ``P_comp``; we divide by ``η_AC`` so that the piloting cost is the drawn
+electrical power, as in Eq. (5) and the plant.
+
+References
+----------
+Hwang, Amini, Kolmanovsky et al., "Sequential optimization of speed, thermal load, and power split
+in connected HEVs", ACC 2019, §IV-B, Eqs. (5)-(6).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyomo.environ as pyo
+
+from . import cabin as cab
+from .params import CabinParams, ParameterError, _build, _data_path, _p, _Validated, load_plant, read_param_file
+from .vehicle import step_kinematics
+
+__all__ = [
+    "ACMPCParams", "load_ac_mpc", "add_cabin_dynamics", "add_scheduling_block", "add_piloting_block",
+    "build_scheduling_model", "build_piloting_model", "build_ac_scheduling_model",
+    "build_ac_piloting_model", "set_param", "eta_preview", "block_means", "LATEX_SCHEDULING",
+    "LATEX_PILOTING", "SCHEDULING_LATEX", "PILOTING_LATEX",
+]
+
+
+@dataclass(frozen=True)
+class ACMPCParams(_Validated):
+    """Weights, horizons and comfort limits of the two-layer A/C MPC (``data/ac_mpc.yaml``)."""
+
+    SECTION = "ac_mpc"
+    t_sp_c: float = _p(16.0, 32.0, "°C", "requested cabin set-point T_sp")
+    t_ll_c: float = _p(10.0, 32.0, "°C", "comfort lower limit T_LL")
+    t_ul_offset_c: float = _p(0.0, 5.0, "K", "T_UL - T_sp")
+    cooldown_rate_c_per_s: float = _p(0.0, 1.0, "K/s", "cool-down ramp of the comfort upper limit (0: constant)")
+    eps_max_c: float = _p(0.0, 10.0, "K", "upper bound of the slack eps")
+    h_long_s: float = _p(5.0, 1800.0, "s", "scheduling horizon H_l")
+    h_short_s: float = _p(2.0, 600.0, "s", "piloting horizon H_s")
+    dt_sched_s: float = _p(1.0, 30.0, "s", "scheduling model step")
+    b_ioch_wk: float = _p(0.0, 1e6, "W K", "IOCH weight B")
+    d_ioch_k: float = _p(1e-3, 100.0, "K", "IOCH constant D")
+    lambda_sp_w_per_k2: float = _p(0.0, 1e7, "W/K^2", "set-point weight lambda")
+    rho_eps_w_per_k: float = _p(0.0, 1e4, "W/K", "regularization of eps")
+    w_viol_w_per_k: float = _p(0.0, 1e8, "W/K", "comfort violation penalty")
+    w_c_w_per_k2: float = _p(0.0, 1e9, "W/K^2", "piloting tracking weight w_c")
+    qp_r_wbl_w_per_kgps2: float = _p(0.0, 1e10, "W/(kg/s)^2")
+    qp_r_tsp_w_per_k2: float = _p(0.0, 1e6, "W/K^2")
+    ipopt_max_iter: int = _p(1, 10000, "-")
+    ipopt_tol: float = _p(1e-12, 1e-2, "-")
+
+    @property
+    def t_ul_c(self) -> float:
+        """Comfort upper limit ``T_UL = T_sp + offset`` [°C]."""
+        return self.t_sp_c + self.t_ul_offset_c
+
+    def _check(self) -> None:
+        if self.t_ll_c >= self.t_sp_c:
+            raise ParameterError(f"ac_mpc.t_ll_c = {self.t_ll_c} must be below ac_mpc.t_sp_c = {self.t_sp_c}")
+        if self.h_short_s > self.h_long_s:
+            raise ParameterError("ac_mpc.h_short_s must not exceed ac_mpc.h_long_s")
+        n = self.h_long_s / self.dt_sched_s
+        if abs(n - round(n)) > 1e-9:
+            raise ParameterError(f"ac_mpc.h_long_s = {self.h_long_s} s must be a multiple of "
+                                 f"ac_mpc.dt_sched_s = {self.dt_sched_s} s")
+        if abs(self.h_short_s - round(self.h_short_s)) > 1e-9:
+            raise ParameterError(f"ac_mpc.h_short_s = {self.h_short_s} s must be a whole number of seconds")
+
+    @property
+    def n_sched(self) -> int:
+        """Number of scheduling model steps ``H_l / Δ``."""
+        return int(round(self.h_long_s / self.dt_sched_s))
+
+    @property
+    def n_pilot(self) -> int:
+        """Number of piloting steps (1 s each)."""
+        return int(round(self.h_short_s))
+
+
+def load_ac_mpc(path: str | Path | None = None) -> ACMPCParams:
+    """Load and validate the A/C MPC parameters (default ``data/ac_mpc.yaml``)."""
+    f = Path(path) if path else _data_path("ac_mpc.yaml")
+    return _build(ACMPCParams, read_param_file(f).get("ac_mpc"), str(f))
+
+
+# --------------------------------------------------------------------------------------------
+# helpers
+
+
+def set_param(var, value: float) -> None:
+    """Set a "parameter variable" (a ``VarData``): equal lower and upper bounds and value."""
+    value = float(value)
+    var.setlb(value)
+    var.setub(value)
+    var.set_value(value, skip_validation=True)
+
+
+def _pvar(b, name, index, value, doc):
+    """Add a parameter variable (equal bounds) indexed by ``index``."""
+    v = pyo.Var(index, doc=doc, initialize=value)
+    b.add_component(name, v)
+    for i in index:
+        set_param(v[i], value)
+    return v
+
+
+def eta_preview(v_mps) -> np.ndarray:
+    """Per-step mean speed of a speed trace, as the simulator uses it [m/s] (for ``η_AC``)."""
+    return step_kinematics(np.asarray(v_mps, dtype=float))[0]
+
+
+def block_means(values: np.ndarray, start: int, n_blocks: int, block: int) -> np.ndarray:
+    """Means of ``values[start + j*block : start + (j+1)*block]`` for ``j < n_blocks``; beyond the
+    end of ``values`` the last value is held."""
+    values = np.asarray(values, dtype=float)
+    idx = np.minimum(np.arange(start, start + n_blocks * block), len(values) - 1)
+    return values[idx].reshape(n_blocks, block).mean(axis=1)
+
+
+# --------------------------------------------------------------------------------------------
+# blocks
+
+
+def add_cabin_dynamics(b, n_steps: int, dt_s: float, cabin: CabinParams, eta=None, x0: dict | None = None):
+    """Add the 4-state cabin model (Eqs. 1-2) over ``n_steps`` steps of ``dt_s`` to block ``b``.
+
+    Components added: sets ``K = {0..n}`` (state nodes) and ``U = {0..n-1}`` (input steps);
+    state Vars ``t_cab, t_int, t_shell, t_evap`` [°C] on ``K``; inputs ``w_bl`` [kg/s] and
+    ``t_evap_sp`` [°C] on ``U`` with the actuator bounds; parameter variables ``t_amb``,
+    ``q_sol`` and (unless ``eta`` is given) ``eta`` on ``U``; constraints ``dyn_cab, dyn_int,
+    dyn_shell, dyn_evap``; expressions ``p_comp_w, p_bl_w, p_ac_w`` [W] on ``U``.
+
+    Parameters
+    ----------
+    b : Block
+    n_steps : int
+    dt_s : float
+        Model step [s].
+    cabin : CabinParams
+    eta : indexed component or mapping, optional
+        ``η_AC`` per input step supplied by a larger model (e.g. an expression of its speed
+        variable).  Default: parameter variables ``b.eta`` at 1 (standstill).
+    x0 : dict, optional
+        Initial ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C]; the state at node 0 is fixed by
+        equal bounds.  Default from ``data/cabin.yaml``.
+    """
+    if n_steps < 1:
+        raise ParameterError(f"n_steps = {n_steps} must be at least 1")
+    c = cabin
+    x0 = x0 or {"t_cab_c": c.t_cab_init_c, "t_int_c": c.t_int_init_c, "t_shell_c": c.t_shell_init_c,
+                "t_evap_c": c.t_evap_init_c}
+    b.dt_s = dt_s
+    b.K = pyo.RangeSet(0, n_steps, doc="state nodes i (time k + i*dt)")
+    b.U = pyo.RangeSet(0, n_steps - 1, doc="input steps i")
+    b.t_cab = pyo.Var(b.K, initialize=x0["t_cab_c"], doc="cabin air temperature T_cab [°C]")
+    b.t_int = pyo.Var(b.K, initialize=x0["t_int_c"], doc="interior mass temperature T_int [°C]")
+    b.t_shell = pyo.Var(b.K, initialize=x0["t_shell_c"], doc="shell temperature T_shell [°C]")
+    b.t_evap = pyo.Var(b.K, initialize=x0["t_evap_c"], doc="evaporator wall temperature T_evap [°C]")
+    b.w_bl = pyo.Var(b.U, bounds=(c.w_bl_min_kgps, c.w_bl_max_kgps), initialize=0.5 * (c.w_bl_min_kgps + c.w_bl_max_kgps),
+                     doc="blower air flow W_bl [kg/s]")
+    b.t_evap_sp = pyo.Var(b.U, bounds=(c.t_evap_sp_min_c, c.t_evap_sp_max_c),
+                          initialize=0.5 * (c.t_evap_sp_min_c + c.t_evap_sp_max_c),
+                          doc="evaporator wall set-point T_evap^sp [°C]")
+    for name, key in (("t_cab", "t_cab_c"), ("t_int", "t_int_c"), ("t_shell", "t_shell_c"), ("t_evap", "t_evap_c")):
+        set_param(getattr(b, name)[0], x0[key])
+    _pvar(b, "t_amb", b.U, c.t_amb_c, "ambient temperature preview T_amb [°C] (parameter: lb == ub)")
+    _pvar(b, "q_sol", b.U, c.q_solar_w, "solar load preview Q_sol [W] (parameter: lb == ub)")
+    if eta is None:
+        _pvar(b, "eta", b.U, 1.0, "A/C efficiency factor preview eta_AC(V) [-] (parameter: lb == ub)")
+        eta = b.eta
+
+    def _step(b, i):
+        return cab.cabin_step(b.t_cab[i], b.t_int[i], b.t_shell[i], b.t_evap[i], b.w_bl[i], b.t_amb[i],
+                              b.q_sol[i], c, dt_s=dt_s)
+
+    b.dyn_cab = pyo.Constraint(b.U, rule=lambda b, i: b.t_cab[i + 1] == _step(b, i)[0],
+                               doc="cabin air energy balance, Eq. (1) [°C]")
+    b.dyn_int = pyo.Constraint(b.U, rule=lambda b, i: b.t_int[i + 1] == _step(b, i)[1],
+                               doc="interior mass energy balance, Eq. (1) [°C]")
+    b.dyn_shell = pyo.Constraint(b.U, rule=lambda b, i: b.t_shell[i + 1] == _step(b, i)[2],
+                                 doc="shell energy balance, Eq. (1) [°C]")
+    b.dyn_evap = pyo.Constraint(b.U, rule=lambda b, i: b.t_evap[i + 1] == cab.evap_step_c(b.t_evap[i], b.t_evap_sp[i], c, dt_s=dt_s),
+                                doc="evaporator wall lag, Eq. (2) [°C]")
+    b.p_comp_w = pyo.Expression(b.U, rule=lambda b, i: cab.compressor_power_w(b.w_bl[i], b.t_cab[i], b.t_amb[i], b.t_evap[i], c) / eta[i],
+                                doc="compressor electrical power P_comp/eta_AC [W]")
+    b.p_bl_w = pyo.Expression(b.U, rule=lambda b, i: cab.blower_power_w(b.w_bl[i], c), doc="blower power P_bl [W]")
+    b.p_ac_w = pyo.Expression(b.U, rule=lambda b, i: b.p_comp_w[i] + b.p_bl_w[i], doc="A/C electrical load P_A/C [W]")
+    return b
+
+
+def add_scheduling_block(b, cabin: CabinParams, mp: ACMPCParams, n_steps: int | None = None,
+                         dt_s: float | None = None, eta=None, x0: dict | None = None):
+    """Add the scheduling layer of Eq. (5) (without objective) to block ``b``.
+
+    Adds :func:`add_cabin_dynamics` plus: slack ``eps`` [K] on ``K`` in ``[0, eps_max]``,
+    comfort-violation slacks ``viol_hi, viol_lo`` [K] >= 0, parameter variables ``t_ul`` [°C]
+    (comfort upper limit per node), the soft comfort constraints ``comfort_hi, comfort_lo``, the
+    evaporator bounds ``0 <= t_evap <= 12 °C`` (as Var bounds on nodes >= 1), and the cost
+    expressions (in J, i.e. summed over the seconds of the horizon) ``cost_power_j``,
+    ``cost_ioch_j``, ``cost_sp_j``, ``cost_reg_j`` and their sum ``cost_j``.
+    """
+    n = mp.n_sched if n_steps is None else int(n_steps)
+    dt = mp.dt_sched_s if dt_s is None else float(dt_s)
+    add_cabin_dynamics(b, n, dt, cabin, eta=eta, x0=x0)
+    eta = b.eta if eta is None else eta
+    c = cabin
+    for i in b.K:
+        if i > 0:
+            b.t_evap[i].setlb(c.t_evap_min_c)
+            b.t_evap[i].setub(c.t_evap_max_c)
+    b.eps = pyo.Var(b.K, bounds=(0.0, mp.eps_max_c), initialize=0.5, doc="IOCH slack eps: upper bound T_UL - eps [K]")
+    b.viol_hi = pyo.Var(b.K, bounds=(0.0, None), initialize=0.0, doc="violation of T_cab <= T_UL - eps [K]")
+    b.viol_lo = pyo.Var(b.K, bounds=(0.0, None), initialize=0.0, doc="violation of T_cab >= T_LL [K]")
+    _pvar(b, "t_ul", b.K, mp.t_ul_c, "comfort upper limit T_UL [°C] (parameter: lb == ub)")
+    b.comfort_hi = pyo.Constraint(b.K, rule=lambda b, i: b.t_cab[i] - b.t_ul[i] + b.eps[i] - b.viol_hi[i] <= 0,
+                                  doc="T_cab <= T_UL - eps (soft) [°C]")
+    b.comfort_lo = pyo.Constraint(b.K, rule=lambda b, i: b.t_cab[i] + b.viol_lo[i] >= mp.t_ll_c,
+                                  doc="T_cab >= T_LL (soft) [°C]")
+    H = n * dt
+    b.cost_power_j = pyo.Expression(expr=dt * sum(b.p_ac_w[i] for i in b.U), doc="A/C energy [J]")
+    b.cost_ioch_j = pyo.Expression(expr=dt * sum(mp.b_ioch_wk * (eta[i] - 1.0) / (b.eps[i] + mp.d_ioch_k) for i in b.U),
+                                   doc="IOCH term B (eta-1)/(eps+D) [J]")
+    b.mean_t_cab = pyo.Expression(expr=sum(b.t_cab[i] for i in b.K) / (n + 1), doc="mean cabin temperature [°C]")
+    b.cost_sp_j = pyo.Expression(expr=H * mp.lambda_sp_w_per_k2 * (mp.t_sp_c - b.mean_t_cab) ** 2,
+                                 doc="set-point term lambda (T_sp - mean T_cab)^2 summed over the horizon [J]")
+    b.cost_reg_j = pyo.Expression(expr=dt * sum(mp.rho_eps_w_per_k * b.eps[i]
+                                                 + mp.w_viol_w_per_k * (b.viol_hi[i] + b.viol_lo[i]) for i in b.K),
+                                  doc="eps regularization and comfort-violation penalty [J]")
+    b.cost_j = pyo.Expression(expr=b.cost_power_j + b.cost_ioch_j + b.cost_sp_j + b.cost_reg_j,
+                              doc="scheduling cost of Eq. (5) [J]")
+    return b
+
+
+def add_piloting_block(b, cabin: CabinParams, mp: ACMPCParams, n_steps: int | None = None, eta=None,
+                       x0: dict | None = None):
+    """Add the piloting layer of Eq. (6) (without objective) to block ``b`` at 1 s.
+
+    Adds :func:`add_cabin_dynamics` plus the reference parameter variables ``t_ref`` [°C] on
+    ``K`` (``T_UL - ε(i|k)`` from the scheduling layer), and ``cost_power_j``, ``cost_track_j``
+    and ``cost_j`` [J].
+    """
+    n = mp.n_pilot if n_steps is None else int(n_steps)
+    add_cabin_dynamics(b, n, 1.0, cabin, eta=eta, x0=x0)
+    _pvar(b, "t_ref", b.K, mp.t_ul_c, "reference T_UL - eps(i|k) from the scheduling layer [°C] (parameter)")
+    b.cost_power_j = pyo.Expression(expr=sum(b.p_ac_w[i] for i in b.U), doc="A/C energy [J]")
+    b.cost_track_j = pyo.Expression(expr=mp.w_c_w_per_k2 * sum((b.t_cab[i] - b.t_ref[i]) ** 2 for i in b.K if i > 0),
+                                    doc="tracking term w_c (T_cab - T_ref)^2 [J]")
+    b.cost_j = pyo.Expression(expr=b.cost_power_j + b.cost_track_j, doc="piloting cost of Eq. (6) [J]")
+    return b
+
+
+# --------------------------------------------------------------------------------------------
+# stand-alone models
+
+OBJECTIVE_SCALE_J = 1e3  # objectives in kJ
+
+
+def build_scheduling_model(cabin: CabinParams | None = None, mp: ACMPCParams | None = None,
+                           n_steps: int | None = None, dt_s: float | None = None,
+                           eta: np.ndarray | None = None, x0: dict | None = None) -> pyo.ConcreteModel:
+    """Stand-alone scheduling NLP of Eq. (5): :func:`add_scheduling_block` plus ``min cost_j``.
+
+    Parameters
+    ----------
+    eta : array, optional
+        ``η_AC`` per model step (length ``n_steps``); default 1 (standstill).
+    """
+    cabin = cabin or load_plant().cabin
+    mp = mp or load_ac_mpc()
+    m = pyo.ConcreteModel(name="ac_scheduling")
+    add_scheduling_block(m, cabin, mp, n_steps=n_steps, dt_s=dt_s, x0=x0)
+    if eta is not None:
+        eta = np.asarray(eta, dtype=float)
+        if eta.shape != (len(m.U),):
+            raise ParameterError(f"eta: expected {len(m.U)} values (one per model step), got shape {eta.shape}")
+        for i in m.U:
+            set_param(m.eta[i], eta[i])
+    m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (5) cost [kJ]")
+    return m
+
+
+def build_piloting_model(cabin: CabinParams | None = None, mp: ACMPCParams | None = None,
+                         n_steps: int | None = None, eta: np.ndarray | None = None,
+                         t_ref: np.ndarray | None = None, x0: dict | None = None) -> pyo.ConcreteModel:
+    """Stand-alone piloting NLP of Eq. (6): :func:`add_piloting_block` plus ``min cost_j``."""
+    cabin = cabin or load_plant().cabin
+    mp = mp or load_ac_mpc()
+    m = pyo.ConcreteModel(name="ac_piloting")
+    add_piloting_block(m, cabin, mp, n_steps=n_steps, x0=x0)
+    if eta is not None:
+        for i in m.U:
+            set_param(m.eta[i], np.asarray(eta, dtype=float)[i])
+    if t_ref is not None:
+        for i in m.K:
+            set_param(m.t_ref[i], np.asarray(t_ref, dtype=float)[i])
+    m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (6) cost [kJ]")
+    return m
+
+
+def _default_speed(n_s: int) -> np.ndarray:
+    """Small default scenario: 40 s stop, then 20 m/s cruise (per-second speeds)."""
+    v = np.full(n_s + 1, 20.0)
+    v[: min(40, n_s)] = 0.0
+    return v
+
+
+def build_ac_scheduling_model(n_steps: int = 12, dt_s: float = 5.0) -> pyo.ConcreteModel:
+    """Export scenario: 60 s scheduling horizon (12 × 5 s), cabin at 30 °C, stop then 20 m/s."""
+    cabin, mp = load_plant().cabin, load_ac_mpc()
+    eta_s = cab.eta_ac(eta_preview(_default_speed(int(n_steps * dt_s))), cabin)
+    return build_scheduling_model(cabin, mp, n_steps=n_steps, dt_s=dt_s,
+                                  eta=block_means(eta_s, 0, n_steps, int(round(dt_s))))
+
+
+def build_ac_piloting_model(n_steps: int = 10) -> pyo.ConcreteModel:
+    """Export scenario: 10 s piloting horizon, cabin at 30 °C, reference T_UL = 27 °C, standstill."""
+    return build_piloting_model(n_steps=n_steps)
+
+
+LATEX_SCHEDULING = r"""
+\paragraph{A/C scheduling layer (Eq.~5).} Sets: nodes $i \in \mathcal{K}=\{0,\dots,N\}$, steps
+$i \in \mathcal{U}=\{0,\dots,N-1\}$, $N = H_l/\Delta$.
+\begin{align*}
+\min_{T^{sp}_{evap}, W_{bl}, \epsilon, s, r}\;& \sum_{i\in\mathcal{U}} \Delta\Big[\tfrac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})
+  + \mathscr{B}\tfrac{\eta_{AC,i}-1}{\epsilon_i+\mathscr{D}}\Big]
+  + \sum_{i\in\mathcal{K}}\Delta\big[\rho_\epsilon \epsilon_i + w_v(s_i+r_i)\big]
+  + H_l\,\lambda\Big(T^{sp}_{cab} - \tfrac{1}{N+1}\sum_{i\in\mathcal{K}} T_{cab,i}\Big)^2 \\
+\text{s.t.}\;& (T_{cab},T_{int},T_{shell})_{i+1} = f_{T_{cab}}(T_{cab,i},T_{int,i},T_{shell,i},T_{evap,i},W_{bl,i};T_{amb,i},Q_{sol,i},\Delta) && i\in\mathcal{U}\\
+& T_{evap,i+1} = T_{evap,i} + (1-e^{-\Delta/\tau_e})(T^{sp}_{evap,i}-T_{evap,i}) && i\in\mathcal{U}\\
+& T^{LL}_{cab} - r_i \le T_{cab,i} \le T^{UL}_{cab,i} - \epsilon_i + s_i,\quad s_i, r_i \ge 0 && i\in\mathcal{K}\\
+& 0 \le T_{evap,i} \le 12\,^\circ\mathrm{C} && i\in\mathcal{K}\setminus\{0\}\\
+& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && i\in\mathcal{U}\\
+& 0 \le \epsilon_i \le 3\,^\circ\mathrm{C} && i\in\mathcal{K}\\
+& x_0 = x(k)\ \text{(measured)},\ \eta_{AC,i} = \eta_{AC}(\bar V_{k+i})\ \text{(speed preview)}
+\end{align*}
+"""
+
+LATEX_PILOTING = r"""
+\paragraph{A/C piloting layer (Eq.~6).} Sets: nodes $i \in \mathcal{K}=\{0,\dots,H_s\}$, steps
+$i \in \mathcal{U}=\{0,\dots,H_s-1\}$ of 1 s.
+\begin{align*}
+\min_{T^{sp}_{evap}, W_{bl}}\;& \sum_{i\in\mathcal{U}} \Big[\tfrac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})\Big]
+  + w_c \sum_{i\in\mathcal{K}\setminus\{0\}} \big(T_{cab,i} - (T^{UL}_{cab} - \epsilon(i|k))\big)^2 \\
+\text{s.t.}\;& (T_{cab},T_{int},T_{shell})_{i+1} = f_{T_{cab}}(\cdot_i; T_{amb,i}, Q_{sol,i}, 1\,\mathrm{s}),\quad
+  T_{evap,i+1} = f_{T_{evap}}(T_{evap,i}, T^{sp}_{evap,i}) && i\in\mathcal{U}\\
+& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && i\in\mathcal{U}\\
+& x_0 = x(k)\ \text{(measured)}
+\end{align*}
+"""
+
+#: aliases
+SCHEDULING_LATEX = LATEX_SCHEDULING
+PILOTING_LATEX = LATEX_PILOTING

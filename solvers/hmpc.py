@@ -1,0 +1,550 @@
+"""Hierarchical (two-layer) A/C MPC in closed loop: scheduling NLP + piloting NLP or QP.
+
+:class:`HMPCController` follows the simulator's A/C controller protocol
+(``reset(plant, cabin_state)``, ``act(k, obs) -> (w_bl_kgps, t_evap_sp_c)``), so::
+
+    from hevptm.solvers.simulate import simulate
+    from hevptm.solvers.baseline import RuleBasedSplit
+    ctrl = HMPCController(trace)                    # speed preview = the trace (held beyond its end)
+    res = simulate(trace, ctrl, RuleBasedSplit())   # the simulator scores it
+    log = ctrl.log_frame()                          # per-step reference, eps, solve times, status
+
+Per step ``k`` (1 s):
+
+1. **State**: full state measurement — ``T_cab, T_int, T_shell, T_evap`` are read from ``obs``
+   (the simulator exposes them); ambient and solar from ``obs`` too, held over the horizons.
+2. **Scheduling** (every ``sched_period_s`` steps): the Eq. (5) NLP of
+   :func:`hevptm.formulations.ac_mpc.build_scheduling_model` over ``H_l`` with model step ``Δ``
+   (default 180 s, 5 s), ``η_AC`` from the speed preview averaged over each step, solved by the
+   persistent IPOPT bridge with warm start.  Its plan ``ε(t)`` is kept in absolute time and
+   interpolated linearly to 1 s.
+3. **Piloting** at 1 s over ``H_s`` (default 30 s) tracking ``T_ref(t) = T_UL(t) − ε(t)``: the
+   Eq. (6) NLP (:class:`PilotingNLP`) or its linearization about the current trajectory solved
+   by OSQP (:class:`PilotingQP`).  The first input is applied.
+
+Failure handling: a solve that raises, does not converge (IPOPT not optimal, OSQP not solved) or
+is failed on purpose by ``fault_injector(k, layer)`` leaves that layer on its previous plan
+shifted by one step (the plans are stored in absolute time); the failure is logged.  After three
+consecutive failed steps the constant set-point PI (:class:`~hevptm.solvers.baseline.ConstantSetpointAC`)
+takes over (bumpless: its integrator is set to reproduce the last command) until both layers
+solve again.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+import pyomo.environ as pyo
+import scipy.sparse as sp
+from pyomo.opt import TerminationCondition
+
+from hevptm.formulations import ac_mpc as am
+from hevptm.formulations import cabin as cab
+from hevptm.formulations.params import CabinParams, ParameterError, PlantParams, check_range
+from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.solvers.ipopt_bridge import PersistentIpopt
+
+__all__ = ["HMPCController", "SchedulingNLP", "PilotingNLP", "PilotingQP", "LayerResult", "PILOTING_KINDS", "comfort_upper_limit_c"]
+
+PILOTING_KINDS = ("nlp", "qp")
+STATE_KEYS = ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")
+
+
+@dataclass
+class LayerResult:
+    """Outcome of one layer solve: ``ok``, solver ``status``, wall time [s], iterations, and the plan."""
+
+    ok: bool
+    status: str
+    solve_s: float
+    iterations: int = 0
+    plan: dict | None = None
+
+
+def _ipopt_options(mp: am.ACMPCParams, extra: dict | None) -> dict:
+    opts = {"print_level": 0, "max_iter": int(mp.ipopt_max_iter), "tol": float(mp.ipopt_tol)}
+    opts.update(extra or {})
+    return opts
+
+
+class _PersistentLayer:
+    """Common code of the two NLP layers: persistent IPOPT, parameter updates, status check."""
+
+    def __init__(self, model, mp, ipopt_options=None, backend="casadi"):
+        self.m = model
+        self.opt = PersistentIpopt(model, backend=backend, options=_ipopt_options(mp, ipopt_options))
+        self._last = {}
+
+    def reset_warm_start(self):
+        self.opt.reset_warm_start()
+
+    def _set_vec(self, name, comp, values):
+        values = np.asarray(values, dtype=float)
+        last = self._last.get(name)
+        if last is not None and last.shape == values.shape and np.array_equal(last, values):
+            return
+        for i, val in zip(comp.index_set(), values.tolist()):
+            am.set_param(comp[i], val)
+        self._last[name] = values
+
+    def _set_x0(self, x0):
+        m = self.m
+        for name, key in zip(("t_cab", "t_int", "t_shell", "t_evap"), STATE_KEYS):
+            am.set_param(getattr(m, name)[0], x0[key])
+
+    def _run(self) -> tuple[bool, str, int]:
+        try:
+            res = self.opt.solve()
+        except Exception as exc:  # noqa: BLE001 - any solver error is a failed step
+            self.opt.reset_warm_start()
+            return False, f"error: {type(exc).__name__}: {exc}", 0
+        tc = res.solver.termination_condition
+        ok = tc == TerminationCondition.optimal
+        if not ok:
+            self.opt.reset_warm_start()
+        return ok, str(res.solver.return_status), int(res.solver.iterations or 0)
+
+
+class SchedulingNLP(_PersistentLayer):
+    """Scheduling layer, Eq. (5), compiled once and re-solved with new bounds.
+
+    ``solve(x0, eta, t_amb_c, q_solar_w, t_ul)`` with ``eta`` per model step and ``t_ul`` per
+    node returns a :class:`LayerResult` whose plan has ``eps_c, t_cab_c`` (nodes) and
+    ``w_bl_kgps, t_evap_sp_c`` (steps).
+    """
+
+    def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, ipopt_options=None, backend="casadi"):
+        self.n, self.dt = mp.n_sched, mp.dt_sched_s
+        super().__init__(am.build_scheduling_model(cabin, mp), mp, ipopt_options, backend)
+
+    def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ul) -> LayerResult:
+        t0 = time.perf_counter()
+        m = self.m
+        self._set_x0(x0)
+        self._set_vec("eta", m.eta, eta)
+        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
+        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+        self._set_vec("t_ul", m.t_ul, t_ul)
+        ok, status, it = self._run()
+        plan = None
+        if ok:
+            plan = {"eps_c": np.array([m.eps[i].value for i in m.K]),
+                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K]),
+                    "w_bl_kgps": np.array([m.w_bl[i].value for i in m.U]),
+                    "t_evap_sp_c": np.array([m.t_evap_sp[i].value for i in m.U])}
+        return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
+
+
+class PilotingNLP(_PersistentLayer):
+    """Piloting layer, Eq. (6), as an NLP (persistent IPOPT).
+
+    ``solve(x0, eta, t_amb_c, q_solar_w, t_ref)`` (``eta`` per step, ``t_ref`` per node) returns
+    a :class:`LayerResult` whose plan has ``u`` (steps × [W_bl, T_evap^sp]) and ``t_cab_c``.
+    """
+
+    kind = "nlp"
+
+    def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, ipopt_options=None, backend="casadi"):
+        self.n = mp.n_pilot
+        super().__init__(am.build_piloting_model(cabin, mp), mp, ipopt_options, backend)
+
+    def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ref) -> LayerResult:
+        t0 = time.perf_counter()
+        m = self.m
+        self._set_x0(x0)
+        self._set_vec("eta", m.eta, eta)
+        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
+        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+        self._set_vec("t_ref", m.t_ref, t_ref)
+        ok, status, it = self._run()
+        plan = None
+        if ok:
+            plan = {"u": np.array([[m.w_bl[i].value, m.t_evap_sp[i].value] for i in m.U]),
+                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K])}
+        return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
+
+
+class PilotingQP:
+    """Piloting layer, Eq. (6), linearized about the current trajectory and solved by OSQP.
+
+    Real-time iteration: the previous input plan shifted by one step (``ū``) is rolled out from
+    the measured state through the plant functions (``x̄``); dynamics and power are linearized
+    about ``(x̄, ū)`` by central differences of the same physics functions
+    (:mod:`hevptm.formulations.cabin`) and one convex QP in the deviations is solved::
+
+        min  Σ_i ∇P_i·(δx_i, δu_i) + w_c Σ_{i>=1} (x̄_cab,i + δx_cab,i − T_ref,i)²
+             + r_W δW_i² + r_T δT^sp_i²                     (trust region, data/ac_mpc.yaml)
+        s.t. δx_{i+1} = A_i δx_i + B_i δu_i,  δx_0 = 0,  u_min <= ū_i + δu_i <= u_max
+
+    The sparsity pattern is fixed, so OSQP is set up once and later only updated and
+    warm-started.
+    """
+
+    kind = "qp"
+
+    def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, osqp_settings: dict | None = None):
+        import osqp
+
+        self.c, self.mp, self.n = cabin, mp, mp.n_pilot
+        self.settings = {"verbose": False, "eps_abs": 1e-6, "eps_rel": 1e-6, "max_iter": 20000,
+                         "polishing": True, "warm_starting": True}
+        self.settings.update(osqp_settings or {})
+        self._osqp = osqp
+        self._solver = None
+        self.u_bar = None
+        self.u_lo = np.array([cabin.w_bl_min_kgps, cabin.t_evap_sp_min_c])
+        self.u_hi = np.array([cabin.w_bl_max_kgps, cabin.t_evap_sp_max_c])
+        self._build_pattern()
+
+    # --- physics (the same functions as the plant) -------------------------------------
+    def _f(self, X, U, t_amb, q_sol):
+        c = self.c
+        tc, ti, ts = cab.cabin_step(X[..., 0], X[..., 1], X[..., 2], X[..., 3], U[..., 0], t_amb, q_sol, c)
+        te = cab.evap_step_c(X[..., 3], U[..., 1], c)
+        return np.stack(np.broadcast_arrays(tc, ti, ts, te), axis=-1)
+
+    def _p(self, X, U, eta, t_amb):
+        c = self.c
+        return cab.compressor_power_w(U[..., 0], X[..., 0], t_amb, X[..., 3], c) / eta + cab.blower_power_w(U[..., 0], c)
+
+    # --- QP structure ----------------------------------------------------------------------
+    def _build_pattern(self):
+        n = self.n
+        nu, nx = 2 * n, 4 * n
+        self.nz = nu + nx
+        rows, cols = [], []
+        # dynamics rows 4i..4i+3: δx_{i+1} − A_i δx_i − B_i δu_i = 0
+        for i in range(n):
+            for r in range(4):
+                row = 4 * i + r
+                rows.append(row), cols.append(nu + 4 * i + r)  # δx_{i+1}
+                if i > 0:
+                    for cc in range(4):
+                        rows.append(row), cols.append(nu + 4 * (i - 1) + cc)  # −A_i δx_i
+                for cc in range(2):
+                    rows.append(row), cols.append(2 * i + cc)  # −B_i δu_i
+        for j in range(nu):  # input bounds
+            rows.append(4 * n + j), cols.append(j)
+        self._rows, self._cols = np.array(rows), np.array(cols)
+        self.m_rows = 4 * n + nu
+        probe = sp.csc_matrix((np.arange(1, len(rows) + 1, dtype=float), (self._rows, self._cols)),
+                              shape=(self.m_rows, self.nz))
+        self._perm = probe.data.astype(int) - 1
+        self._A = probe
+
+    def _a_data(self, A, B):
+        n = self.n
+        data = []
+        for i in range(n):
+            for r in range(4):
+                data.append(1.0)
+                if i > 0:
+                    data.extend((-A[i, r, :]).tolist())
+                data.extend((-B[i, r, :]).tolist())
+        data.extend([1.0] * (2 * n))
+        return np.asarray(data)[self._perm]
+
+    def _jacobians(self, X, U, eta, t_amb, q_sol):
+        """Central-difference Jacobians of the step map and the power at (X[:-1], U)."""
+        Xs = X[:-1]
+        hx = np.array([1e-4, 1e-4, 1e-4, 1e-4])
+        hu = np.array([1e-6, 1e-4])
+        n = self.n
+        A = np.empty((n, 4, 4)); B = np.empty((n, 4, 2))
+        gx = np.empty((n, 4)); gu = np.empty((n, 2))
+        for j in range(4):
+            d = np.zeros(4); d[j] = hx[j]
+            A[:, :, j] = (self._f(Xs + d, U, t_amb, q_sol) - self._f(Xs - d, U, t_amb, q_sol)) / (2 * hx[j])
+            gx[:, j] = (self._p(Xs + d, U, eta, t_amb) - self._p(Xs - d, U, eta, t_amb)) / (2 * hx[j])
+        for j in range(2):
+            d = np.zeros(2); d[j] = hu[j]
+            B[:, :, j] = (self._f(Xs, U + d, t_amb, q_sol) - self._f(Xs, U - d, t_amb, q_sol)) / (2 * hu[j])
+            gu[:, j] = (self._p(Xs, U + d, eta, t_amb) - self._p(Xs, U - d, eta, t_amb)) / (2 * hu[j])
+        return A, B, gx, gu
+
+    def rollout(self, x0: np.ndarray, U: np.ndarray, t_amb, q_sol) -> np.ndarray:
+        """States at nodes 0..n from ``x0`` under inputs ``U`` (plant functions) [°C]."""
+        X = np.empty((self.n + 1, 4))
+        X[0] = x0
+        for i in range(self.n):
+            X[i + 1] = self._f(X[i], U[i], t_amb, q_sol)
+        return X
+
+    def reset_warm_start(self):
+        self.u_bar = None
+
+    def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ref) -> LayerResult:
+        t0 = time.perf_counter()
+        n, mp = self.n, self.mp
+        eta = np.asarray(eta, dtype=float)
+        t_ref = np.asarray(t_ref, dtype=float)
+        if self.u_bar is None:
+            self.u_bar = np.tile(0.5 * (self.u_lo + self.u_hi), (n, 1))
+        U = self.u_bar
+        X = self.rollout(np.array([x0[k] for k in STATE_KEYS]), U, t_amb_c, q_solar_w)
+        A, B, gx, gu = self._jacobians(X, U, eta, t_amb_c, q_solar_w)
+        nu = 2 * n
+        scale = 1e-3  # cost in kW-s
+        P = np.zeros(self.nz)
+        q = np.zeros(self.nz)
+        P[0:nu:2] = 2 * mp.qp_r_wbl_w_per_kgps2
+        P[1:nu:2] = 2 * mp.qp_r_tsp_w_per_k2
+        q[:nu] = gu.reshape(-1)
+        # state gradients of the power at nodes 1..n-1 (node 0 is fixed)
+        q[nu:nu + 4 * (n - 1)] += gx[1:].reshape(-1)
+        cab_idx = nu + 4 * np.arange(n)  # δT_cab at nodes 1..n
+        P[cab_idx] += 2 * mp.w_c_w_per_k2
+        q[cab_idx] += 2 * mp.w_c_w_per_k2 * (X[1:, 0] - t_ref[1:])
+        P = scale * P + 1e-9  # tiny regularization: strictly convex, full diagonal pattern
+        q *= scale
+        l = np.zeros(self.m_rows); u = np.zeros(self.m_rows)
+        l[4 * n:] = (self.u_lo - U).reshape(-1)
+        u[4 * n:] = (self.u_hi - U).reshape(-1)
+        Ax = self._a_data(A, B)
+        try:
+            if self._solver is None:
+                self._A.data = Ax
+                self._solver = self._osqp.OSQP()
+                idx = np.arange(self.nz)
+                self._solver.setup(P=sp.csc_matrix((P, (idx, idx)), shape=(self.nz, self.nz)), q=q, A=self._A.copy(), l=l, u=u, **self.settings)
+            else:
+                self._solver.update(Px=P, Ax=Ax, q=q, l=l, u=u)
+            res = self._solver.solve(raise_error=False)
+            status = str(res.info.status)
+            ok = status == "solved"
+        except Exception as exc:  # noqa: BLE001
+            return LayerResult(False, f"error: {type(exc).__name__}: {exc}", time.perf_counter() - t0)
+        plan = None
+        if ok:
+            z = res.x
+            U_new = np.clip(U + z[:nu].reshape(n, 2), self.u_lo, self.u_hi)
+            X_lin = X.copy()
+            X_lin[1:] += z[nu:].reshape(n, 4)
+            plan = {"u": U_new, "t_cab_c": X_lin[:, 0]}
+            self.u_bar = np.vstack([U_new[1:], U_new[-1:]])  # shifted linearization point
+        else:
+            self.u_bar = None
+        return LayerResult(ok, status, time.perf_counter() - t0, int(res.info.iter), plan)
+
+
+def comfort_upper_limit_c(t_s, t_ul_c: float, t_cab0_c: float, rate_c_per_s: float) -> np.ndarray:
+    """Comfort upper limit ``T_UL(t) = max(T_UL, T_cab(0) − r t)`` [°C] (``r = 0``: constant ``T_UL``).
+
+    Parameters
+    ----------
+    t_s : array
+        Time since the A/C start [s].
+    t_ul_c : float
+        Steady upper limit ``T_sp + offset`` [°C].
+    t_cab0_c : float
+        Cabin temperature at the start [°C].
+    rate_c_per_s : float
+        Cool-down ramp rate [K/s].
+    """
+    t_s = np.asarray(t_s, dtype=float)
+    if rate_c_per_s <= 0.0:
+        return np.full(t_s.shape, float(t_ul_c))
+    return np.maximum(t_ul_c, max(t_cab0_c, t_ul_c) - rate_c_per_s * t_s)
+
+
+def _speed_preview(preview) -> Callable[[np.ndarray], np.ndarray]:
+    """Turn a trace frame, speed array or callable into ``f(k_array) -> step mean speed [m/s]``."""
+    if callable(preview):
+        return lambda k: np.asarray(preview(np.asarray(k)), dtype=float)
+    if isinstance(preview, pd.DataFrame):
+        if "v_mps" not in preview.columns:
+            raise ParameterError("speed preview: frame needs a 'v_mps' column")
+        preview = preview["v_mps"].to_numpy()
+    v = np.asarray(preview, dtype=float)
+    if v.ndim != 1 or len(v) == 0 or not np.all(np.isfinite(v)) or np.any(v < 0):
+        raise ParameterError("speed preview: expected a non-empty 1-D array of finite speeds >= 0 m/s")
+    v_mean = am.eta_preview(v)
+    return lambda k: v_mean[np.minimum(np.asarray(k, dtype=int), len(v_mean) - 1)]
+
+
+class HMPCController:
+    """Two-layer A/C MPC for eco-cooling as an A/C controller of the simulator.
+
+    Parameters
+    ----------
+    preview : DataFrame, array or callable
+        Speed preview: a trace (``v_mps`` column), per-second speeds [m/s], or a function of the
+        step index array returning the step mean speed [m/s].  Beyond the end of a trace or
+        array the last speed is held.
+    params : ACMPCParams, optional
+        Default :func:`hevptm.formulations.ac_mpc.load_ac_mpc`.
+    piloting : {"nlp", "qp"}
+        Piloting layer: Eq. (6) NLP (IPOPT) or its linearized QP (OSQP).
+    sched_period_s : int
+        Scheduling update period [steps of 1 s] (default 1: every step).
+    cooldown_rate_c_per_s : float, optional
+        If > 0, the comfort upper limit descends from the initial cabin temperature at this rate
+        to ``T_UL`` (cool-down ramp, :func:`comfort_upper_limit_c`); 0 keeps ``T_UL`` constant.
+        Default ``params.cooldown_rate_c_per_s``.
+    fault_injector : callable, optional
+        ``fault_injector(k, layer) -> bool`` with ``layer`` in ``{"scheduling", "piloting"}``;
+        ``True`` makes that solve count as failed (for testing the fallback).
+    ipopt_options : dict, optional
+        Extra IPOPT options for both NLP layers.
+    backend : str
+        IPOPT bridge back-end (default ``"casadi"``).
+
+    Notes
+    -----
+    Full state measurement is assumed: the four cabin states are read from the simulator's
+    observation at every step.
+    """
+
+    name = "hmpc"
+    MAX_FAILS = 3
+
+    def __init__(self, preview, params: am.ACMPCParams | None = None, piloting: str = "nlp",
+                 sched_period_s: int = 1, cooldown_rate_c_per_s: float | None = None,
+                 fault_injector: Callable[[int, str], bool] | None = None,
+                 ipopt_options: dict | None = None, backend: str = "casadi"):
+        if piloting not in PILOTING_KINDS:
+            raise ParameterError(f"piloting = {piloting!r}; allowed {PILOTING_KINDS}")
+        check_range("sched_period_s", sched_period_s, 1, 3600, "s")
+        if int(sched_period_s) != sched_period_s:
+            raise ParameterError(f"sched_period_s = {sched_period_s} must be a whole number of steps")
+        self.mp = params or am.load_ac_mpc()
+        if cooldown_rate_c_per_s is None:
+            cooldown_rate_c_per_s = self.mp.cooldown_rate_c_per_s
+        check_range("cooldown_rate_c_per_s", cooldown_rate_c_per_s, 0.0, 1.0, "K/s")
+        self.piloting_kind = piloting
+        self.sched_period = int(sched_period_s)
+        self.cooldown_rate = float(cooldown_rate_c_per_s)
+        self.fault_injector = fault_injector
+        self.ipopt_options = ipopt_options
+        self.backend = backend
+        self.v_preview = _speed_preview(preview)
+        self._cabin = None
+        self.sched = self.pilot = None
+        self.log: list[dict] = []
+
+    # --- comfort limit --------------------------------------------------------------------
+    def t_ul_at(self, t_s) -> np.ndarray:
+        """Comfort upper limit ``T_UL(t)`` [°C] (constant, or the cool-down ramp)."""
+        return comfort_upper_limit_c(t_s, self.mp.t_ul_c, self.t_cab0, self.cooldown_rate)
+
+    # --- protocol -------------------------------------------------------------------------
+    def reset(self, plant: PlantParams, cabin_state: dict | None = None) -> None:
+        """Build (first call or new cabin parameters) and compile both layers; clear the plans."""
+        c = plant.cabin
+        if self._cabin is not c or self.sched is None:
+            self.sched = SchedulingNLP(c, self.mp, self.ipopt_options, self.backend)
+            self.pilot = (PilotingNLP(c, self.mp, self.ipopt_options, self.backend) if self.piloting_kind == "nlp"
+                          else PilotingQP(c, self.mp))
+            self._cabin = c
+        else:
+            self.sched.reset_warm_start()
+            self.pilot.reset_warm_start()
+        self.cab = c
+        x = cabin_state or {}
+        self.t_cab0 = max(float(x.get("t_cab_c", c.t_cab_init_c)), self.mp.t_ul_c)
+        self.baseline = ConstantSetpointAC(t_sp_c=self.mp.t_sp_c)
+        self.baseline.reset(plant, cabin_state)
+        self.sched_plan = None   # (node times [s], eps nodes)
+        self.pilot_plan = None   # (k of the plan, u array)
+        self.u_last = (0.5 * (c.w_bl_min_kgps + c.w_bl_max_kgps), c.t_evap_sp_min_c)
+        self.fail_streak = 0
+        self.in_baseline = False
+        self.log = []
+
+    def eps_at(self, t_s) -> np.ndarray:
+        """Scheduled ``ε(t)`` [K] from the current plan (held beyond its end; ``T_UL − T_sp``
+        before any plan exists)."""
+        t_s = np.asarray(t_s, dtype=float)
+        if self.sched_plan is None:
+            return np.full(t_s.shape, self.mp.t_ul_c - self.mp.t_sp_c)
+        times, eps = self.sched_plan
+        return np.interp(t_s, times, eps)
+
+    def _faulty(self, k, layer) -> bool:
+        return bool(self.fault_injector and self.fault_injector(k, layer))
+
+    def act(self, k: int, obs: dict) -> tuple[float, float]:
+        mp, c = self.mp, self.cab
+        x0 = {key: float(obs[key]) for key in STATE_KEYS}
+        t_amb, q_sol = float(obs["t_amb_c"]), float(obs["q_solar_w"])
+        row = {"k": k, "sched_solved": False, "sched_ok": True, "sched_status": "", "sched_solve_s": math.nan,
+               "sched_iters": 0}
+        step_failed = False
+        # --- scheduling -------------------------------------------------------------
+        if k % self.sched_period == 0:
+            n, dt = mp.n_sched, mp.dt_sched_s
+            block = int(round(dt))
+            eta_s = cab.eta_ac(self.v_preview(np.arange(k, k + n * block)), c)
+            eta = eta_s.reshape(n, block).mean(axis=1)
+            node_t = k + dt * np.arange(n + 1)
+            if self._faulty(k, "scheduling"):
+                res = LayerResult(False, "injected_failure", 0.0)
+            else:
+                res = self.sched.solve(x0, eta, t_amb, q_sol, self.t_ul_at(node_t))
+            row.update(sched_solved=True, sched_ok=res.ok, sched_status=res.status, sched_solve_s=res.solve_s,
+                       sched_iters=res.iterations)
+            if res.ok:
+                self.sched_plan = (node_t, res.plan["eps_c"])
+            else:
+                step_failed = True
+        # --- piloting ---------------------------------------------------------------
+        ns = mp.n_pilot
+        t_nodes = k + np.arange(ns + 1, dtype=float)
+        t_ref = self.t_ul_at(t_nodes) - self.eps_at(t_nodes)
+        eta_p = cab.eta_ac(self.v_preview(np.arange(k, k + ns)), c)
+        if self._faulty(k, "piloting"):
+            pres = LayerResult(False, "injected_failure", 0.0)
+            if isinstance(self.pilot, PilotingQP):
+                self.pilot.reset_warm_start()
+        else:
+            pres = self.pilot.solve(x0, eta_p, t_amb, q_sol, t_ref)
+        if pres.ok:
+            u = tuple(float(v) for v in pres.plan["u"][0])
+            self.pilot_plan = (k, pres.plan["u"])
+        else:
+            step_failed = True
+            if self.pilot_plan is not None and k - self.pilot_plan[0] < len(self.pilot_plan[1]):
+                u = tuple(float(v) for v in self.pilot_plan[1][k - self.pilot_plan[0]])
+            else:
+                u = self.u_last
+        # --- fallback logic ---------------------------------------------------------
+        self.fail_streak = self.fail_streak + 1 if step_failed else 0
+        if self.fail_streak >= self.MAX_FAILS:
+            if not self.in_baseline:
+                self._bumpless(obs)
+                self.in_baseline = True
+            u = self.baseline.act(k, obs)
+            mode = "baseline"
+        else:
+            self.in_baseline = False
+            mode = "shifted" if step_failed else "mpc"
+        u = (min(max(u[0], c.w_bl_min_kgps), c.w_bl_max_kgps), min(max(u[1], c.t_evap_sp_min_c), c.t_evap_sp_max_c))
+        self.u_last = u
+        eps_k = float(self.eps_at(k))
+        t_ul_k = float(self.t_ul_at(k))
+        row.update(t_ul_c=t_ul_k, eps_c=eps_k, t_cab_ref_c=t_ul_k - eps_k, pilot_ok=pres.ok,
+                   pilot_status=pres.status, pilot_solve_s=pres.solve_s, pilot_iters=pres.iterations,
+                   mode=mode, fail_streak=self.fail_streak)
+        self.log.append(row)
+        return u
+
+    def _bumpless(self, obs):
+        """Set the PI integrator so that its output reproduces the last MPC command."""
+        c, b = self.cab, self.baseline
+        w, tsp = self.u_last
+        if w <= c.w_bl_min_kgps + 1e-9:
+            u = 0.5 * (c.t_evap_sp_max_c - tsp) / (c.t_evap_sp_max_c - c.t_evap_sp_min_c)
+        else:
+            u = 0.5 + 0.5 * (w - c.w_bl_min_kgps) / (c.w_bl_max_kgps - c.w_bl_min_kgps)
+        e = obs["t_cab_c"] - b.params.t_sp_c
+        b._i = u - b.params.kp_per_k * e
+
+    def log_frame(self) -> pd.DataFrame:
+        """Per-step log: ``k, t_ul_c, eps_c, t_cab_ref_c, mode, fail_streak``, and per layer
+        ``*_ok, *_status, *_solve_s`` [s], ``*_iters`` (``sched_solved`` marks scheduling steps)."""
+        return pd.DataFrame(self.log)

@@ -1,0 +1,314 @@
+"""Stage II study: eco-cooling with the two-layer A/C MPC against the constant set-point baseline.
+
+``hevptm cabin --cycle {udds,hwfet,PATH.csv} --controller {constant,hmpc} [--piloting {nlp,qp}] --out DIR``
+
+Both A/C controllers drive the same plant through :func:`hevptm.solvers.simulate.simulate` with the
+rule-based power split; the simulator scores them.  Writes into ``DIR``:
+
+* ``summary.json`` — the simulator's summary keys plus ``controller``, ``piloting``,
+  ``comfort_violation_c_s`` (∫ excursion above ``T_UL(t)`` and below ``T_LL`` over the whole run),
+  ``comfort_violation_after_cooldown_c_s``, ``max_excursion_after_cooldown_c``, ``cooldown_end_s``,
+  ``mean_cabin_after_cooldown_c``, ``solve_time_p50_s``, ``solve_time_max_s`` (per step, both
+  layers), ``failed_solves``, and for ``hmpc`` the baseline's figures and the savings
+  (``ac_energy_saving_pct``, ``energy_saving_pct``) and the paper's signatures (``signatures``);
+* ``timeseries.csv`` — the simulator's columns plus ``t_cab_ref_c, t_ul_c, eps_c`` (and the MPC's
+  per-step ``mode`` and solve times); ``timeseries_constant.csv`` for the baseline when comparing;
+* ``cabin_fig9.png`` — cabin temperature (with ``T_UL(t) − ε`` and the comfort limits) and A/C
+  power of both controllers, as the paper's Fig. 9.
+
+``T_UL(t)``: the comfort upper limit, ``max(T_sp + 1, T_cab(0) − r t)`` with the cool-down ramp
+``r`` (``data/ac_mpc.yaml``, ``--cooldown-rate``); cool-down ends when ``T_UL(t)`` reaches its
+steady value (with ``r = 0``: when the cabin first reaches ``T_UL``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hevptm.formulations import ac_mpc as am
+from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.solvers.hmpc import HMPCController, comfort_upper_limit_c
+from hevptm.solvers.simulate import Ambient, simulate
+
+__all__ = ["add_cabin_arguments", "run_cabin", "run_controller", "comfort_metrics", "signatures",
+           "compare_piloting", "plot_fig9"]
+
+CONTROLLERS = ("constant", "hmpc")
+
+_DEFAULTS = {"cycle": "udds", "controller": "hmpc", "piloting": "nlp", "sched_period": 1,
+             "cooldown_rate": None, "t_ul": None, "h_long": None, "h_short": None, "dt_sched": None,
+             "t_amb": None, "q_solar": None, "soc0": None, "compare_piloting": False, "no_plot": False,
+             "params": None}
+
+
+def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add the ``hevptm cabin`` options to an argparse (sub)parser (``--out`` is the CLI's)."""
+    parser.add_argument("--cycle", default="udds", help="speed trace: udds, hwfet or a CSV with t_s,v_mps")
+    parser.add_argument("--controller", choices=CONTROLLERS, default="hmpc", help="A/C controller")
+    parser.add_argument("--piloting", choices=("nlp", "qp"), default="nlp",
+                        help="H-MPC piloting layer: Eq. (6) NLP (IPOPT) or linearized QP (OSQP)")
+    parser.add_argument("--sched-period", type=int, default=1, help="scheduling update period [s]")
+    parser.add_argument("--cooldown-rate", type=float, default=None,
+                        help="cool-down ramp of the comfort upper limit [K/s] (0: constant T_UL)")
+    parser.add_argument("--t-ul", type=float, default=None, help="comfort upper limit T_UL [°C] (default T_sp + 1)")
+    parser.add_argument("--h-long", type=float, default=None, help="scheduling horizon H_l [s] (default 180)")
+    parser.add_argument("--h-short", type=float, default=None, help="piloting horizon H_s [s] (default 30)")
+    parser.add_argument("--dt-sched", type=float, default=None, help="scheduling model step [s] (default 5)")
+    parser.add_argument("--t-amb", type=float, default=None, help="ambient temperature [°C]")
+    parser.add_argument("--q-solar", type=float, default=None, help="solar load [W]")
+    parser.add_argument("--soc0", type=float, default=None, help="initial SOC [%%]")
+    parser.add_argument("--params", default=None, help="A/C MPC parameter file (default data/ac_mpc.yaml)")
+    parser.add_argument("--compare-piloting", action="store_true",
+                        help="with --controller hmpc: also run the other piloting layer and write piloting_comparison.csv")
+    parser.add_argument("--no-plot", action="store_true", help="skip the figure")
+    return parser
+
+
+def _args(args) -> argparse.Namespace:
+    d = dict(_DEFAULTS)
+    d.update(vars(args) if isinstance(args, argparse.Namespace) else dict(args or {}))
+    return argparse.Namespace(**d)
+
+
+def mpc_params(a) -> am.ACMPCParams:
+    """A/C MPC parameters from the file and the command-line overrides."""
+    mp = am.load_ac_mpc(a.params)
+    changes = {}
+    if a.t_ul is not None:
+        changes["t_ul_offset_c"] = a.t_ul - mp.t_sp_c
+    for key, name in (("h_long", "h_long_s"), ("h_short", "h_short_s"), ("dt_sched", "dt_sched_s"),
+                      ("cooldown_rate", "cooldown_rate_c_per_s")):
+        if getattr(a, key) is not None:
+            changes[name] = getattr(a, key)
+    return mp.replace(**changes) if changes else mp
+
+
+def comfort_metrics(ts: pd.DataFrame, mp: am.ACMPCParams, t_ul_c: np.ndarray, ramp_end_s: float | None) -> dict:
+    """Comfort figures of a run against ``T_LL`` and ``T_UL(t)`` (1-s rows) [K s], [K], [°C]."""
+    t, tc = ts["t_s"].to_numpy(), ts["t_cab_c"].to_numpy()
+    exc = np.maximum(tc - t_ul_c, 0.0) + np.maximum(mp.t_ll_c - tc, 0.0)
+    if ramp_end_s is None:  # constant T_UL: cool-down ends when the cabin first reaches it
+        inside = np.nonzero(tc <= t_ul_c)[0]
+        k_end = int(inside[0]) if len(inside) else len(tc)
+    else:
+        k_end = int(np.searchsorted(t - t[0], ramp_end_s))
+    after = slice(k_end, None)
+    return {
+        "comfort_violation_c_s": float(exc.sum()),
+        "comfort_violation_after_cooldown_c_s": float(exc[after].sum()),
+        "max_excursion_after_cooldown_c": float(exc[after].max()) if k_end < len(tc) else 0.0,
+        "cooldown_end_s": float(t[k_end] - t[0]) if k_end < len(tc) else float("nan"),
+        "mean_cabin_after_cooldown_c": float(tc[after].mean()) if k_end < len(tc) else float("nan"),
+    }
+
+
+def run_controller(trace: pd.DataFrame, controller: str, mp: am.ACMPCParams, piloting: str = "nlp",
+                   sched_period: int = 1, plant=None, ambient: Ambient | None = None, soc0_pct=None,
+                   fault_injector=None, progress: bool = False):
+    """Simulate one A/C controller with the rule-based split; returns ``(timeseries, summary)``.
+
+    The time series carries ``t_cab_ref_c, t_ul_c, eps_c`` (for ``constant``: ``T_sp``, ``T_UL(t)``
+    and ``T_UL(t) − T_sp``) and, for ``hmpc``, the controller log columns.
+    """
+    plant = plant or load_plant()
+    ambient = ambient or Ambient()
+    t0_wall = time.perf_counter()
+    if controller == "constant":
+        ctrl = ConstantSetpointAC(t_sp_c=mp.t_sp_c)
+    elif controller == "hmpc":
+        ctrl = HMPCController(trace, params=mp, piloting=piloting, sched_period_s=sched_period,
+                              fault_injector=fault_injector)
+    else:
+        raise ParameterError(f"controller = {controller!r}; allowed {CONTROLLERS}")
+    res = simulate(trace, ctrl, RuleBasedSplit(), plant=plant, ambient=ambient, soc0_pct=soc0_pct, progress=progress)
+    wall = time.perf_counter() - t0_wall
+    ts = res.timeseries.copy()
+    t_rel = ts["t_s"].to_numpy() - ts["t_s"].iloc[0]
+    t_cab0 = float(ts["t_cab_c"].iloc[0])
+    t_ul = comfort_upper_limit_c(t_rel, mp.t_ul_c, t_cab0, mp.cooldown_rate_c_per_s)
+    ramp_end = (max(t_cab0 - mp.t_ul_c, 0.0) / mp.cooldown_rate_c_per_s) if mp.cooldown_rate_c_per_s > 0 else None
+    summary = dict(res.summary)
+    summary.update(controller=controller, piloting=piloting if controller == "hmpc" else None,
+                   loop_wall_s=wall, real_time_factor=wall / len(ts))
+    if controller == "hmpc":
+        log = ctrl.log_frame()
+        ts["t_ul_c"] = log["t_ul_c"].to_numpy()
+        ts["eps_c"] = log["eps_c"].to_numpy()
+        ts["t_cab_ref_c"] = log["t_cab_ref_c"].to_numpy()
+        for col in ("mode", "sched_ok", "pilot_ok", "sched_solve_s", "pilot_solve_s", "sched_iters", "pilot_iters"):
+            ts[f"mpc_{col}"] = log[col].to_numpy()
+        step_s = np.nan_to_num(log["sched_solve_s"].to_numpy()) + log["pilot_solve_s"].to_numpy()
+        failed = int((~log["sched_ok"]).sum() + (~log["pilot_ok"]).sum())
+        summary.update(
+            solve_time_p50_s=float(np.median(step_s)), solve_time_max_s=float(np.max(step_s)),
+            sched_solve_time_p50_s=float(np.nanmedian(log["sched_solve_s"])),
+            sched_solve_time_max_s=float(np.nanmax(log["sched_solve_s"])),
+            pilot_solve_time_p50_s=float(np.median(log["pilot_solve_s"])),
+            pilot_solve_time_max_s=float(np.max(log["pilot_solve_s"])),
+            failed_solves=failed, baseline_fallback_steps=int((log["mode"] == "baseline").sum()),
+            tracking_rmse_c=float(np.sqrt(np.mean((ts["t_cab_c"] - ts["t_cab_ref_c"]).to_numpy()[1:] ** 2))))
+    else:
+        ts["t_ul_c"] = t_ul
+        ts["t_cab_ref_c"] = mp.t_sp_c
+        ts["eps_c"] = t_ul - mp.t_sp_c
+        summary.update(solve_time_p50_s=0.0, solve_time_max_s=0.0, failed_solves=0)
+    summary.update(comfort_metrics(ts, mp, t_ul, ramp_end))
+    summary.update(t_sp_c=mp.t_sp_c, t_ul_c=mp.t_ul_c, t_ll_c=mp.t_ll_c, cooldown_rate_c_per_s=mp.cooldown_rate_c_per_s)
+    return ts, summary
+
+
+def signatures(ts: pd.DataFrame, summary: dict, base_ts: pd.DataFrame | None = None, v_fast_mps: float = 15.0) -> dict:
+    """The paper's Fig. 9 signatures, measured after cool-down (see the module docstring).
+
+    * ``ref_mean_stopped_c`` / ``ref_mean_fast_c``: mean scheduled upper bound ``T_UL − ε`` while
+      stopped (< 0.1 m/s) and while faster than ``v_fast_mps``; ``ref_rise_at_stops_c`` their
+      difference (> 0: the bound rises at stops and falls while driving fast);
+    * ``cooldown_rms_to_t_ul_c``: RMS of ``T_cab − T_UL(t)`` during cool-down (the cabin follows
+      the upper bound), and the same for the baseline when given;
+    * ``mean_cabin_diff_c``: mean cabin temperature after cool-down minus the baseline's.
+    """
+    k_end = int(np.searchsorted(ts["t_s"].to_numpy() - ts["t_s"].iloc[0], summary["cooldown_end_s"]))
+    after = ts.iloc[k_end:]
+    v = after["v_mps"].to_numpy()
+    ref = after["t_cab_ref_c"].to_numpy()
+    out = {"ref_mean_stopped_c": float(ref[v < 0.1].mean()) if np.any(v < 0.1) else float("nan"),
+           "ref_mean_fast_c": float(ref[v > v_fast_mps].mean()) if np.any(v > v_fast_mps) else float("nan")}
+    out["ref_rise_at_stops_c"] = out["ref_mean_stopped_c"] - out["ref_mean_fast_c"]
+    out["ref_max_c"] = float(ref.max())
+    cd = ts.iloc[:max(k_end, 1)]
+    out["cooldown_rms_to_t_ul_c"] = float(np.sqrt(np.mean((cd["t_cab_c"] - cd["t_ul_c"]) ** 2)))
+    if base_ts is not None:
+        cdb = base_ts.iloc[:max(k_end, 1)]
+        out["baseline_cooldown_rms_to_t_ul_c"] = float(np.sqrt(np.mean((cdb["t_cab_c"] - cdb["t_ul_c"]) ** 2)))
+        out["mean_cabin_diff_c"] = float(after["t_cab_c"].mean() - base_ts.iloc[k_end:]["t_cab_c"].mean())
+    return out
+
+
+def _savings(summary: dict, base: dict) -> dict:
+    return {
+        "baseline_ac_energy_mj": base["ac_energy_mj"],
+        "baseline_energy_equiv_mj": base["energy_equiv_mj"],
+        "baseline_mean_cabin_after_cooldown_c": base["mean_cabin_after_cooldown_c"],
+        "baseline_comfort_violation_c_s": base["comfort_violation_c_s"],
+        "ac_energy_saving_pct": 100.0 * (1.0 - summary["ac_energy_mj"] / base["ac_energy_mj"]),
+        "energy_saving_pct": 100.0 * (1.0 - summary["energy_equiv_mj"] / base["energy_equiv_mj"]),
+    }
+
+
+def compare_piloting(trace: pd.DataFrame, mp: am.ACMPCParams, plant=None, ambient=None, soc0_pct=None,
+                     sched_period: int = 1, base: dict | None = None, progress: bool = False) -> pd.DataFrame:
+    """NLP vs QP piloting on the same run: A/C and total energy, tracking error, solve times."""
+    rows = []
+    for kind in ("nlp", "qp"):
+        ts, s = run_controller(trace, "hmpc", mp, piloting=kind, sched_period=sched_period, plant=plant,
+                               ambient=ambient, soc0_pct=soc0_pct, progress=progress)
+        row = {"piloting": kind, "ac_energy_mj": s["ac_energy_mj"], "energy_equiv_mj": s["energy_equiv_mj"],
+               "tracking_rmse_c": s["tracking_rmse_c"], "mean_cabin_after_cooldown_c": s["mean_cabin_after_cooldown_c"],
+               "max_excursion_after_cooldown_c": s["max_excursion_after_cooldown_c"],
+               "pilot_solve_time_p50_s": s["pilot_solve_time_p50_s"], "pilot_solve_time_max_s": s["pilot_solve_time_max_s"],
+               "solve_time_p50_s": s["solve_time_p50_s"], "solve_time_max_s": s["solve_time_max_s"],
+               "failed_solves": s["failed_solves"], "real_time_factor": s["real_time_factor"]}
+        if base is not None:
+            row.update(ac_energy_saving_pct=_savings(s, base)["ac_energy_saving_pct"],
+                       energy_saving_pct=_savings(s, base)["energy_saving_pct"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def plot_fig9(path: Path, runs: dict[str, pd.DataFrame], mp: am.ACMPCParams, title: str = "") -> None:
+    """Cabin temperature and A/C power of the controllers (paper Fig. 9)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True, gridspec_kw={"height_ratios": [1, 2, 2]})
+    first = next(iter(runs.values()))
+    axes[0].plot(first["t_s"], first["v_mps"], color="k", lw=0.8)
+    axes[0].set_ylabel("speed [m/s]")
+    colors = {"constant": "tab:blue", "hmpc": "tab:red"}
+    for name, ts in runs.items():
+        col = colors.get(name.split()[0], None)
+        axes[1].plot(ts["t_s"], ts["t_cab_c"], color=col, lw=1.2, label=f"T_cab, {name}")
+        axes[2].plot(ts["t_s"], ts["p_ac_w"] / 1e3, color=col, lw=0.9, label=name)
+        if name.startswith("hmpc"):
+            axes[1].plot(ts["t_s"], ts["t_cab_ref_c"], color=col, lw=0.8, ls="--", label="T_UL − ε (scheduled)")
+    axes[1].plot(first["t_s"], first["t_ul_c"], color="0.3", lw=0.8, ls=":", label="T_UL(t)")
+    axes[1].axhline(mp.t_sp_c, color="tab:blue", lw=0.6, ls=":", label="T_sp")
+    axes[1].set_ylabel("cabin air [°C]")
+    axes[1].set_ylim(mp.t_sp_c - 2.0, max(mp.t_ul_c + 0.5, float(first["t_cab_c"].max()) + 0.3))
+    axes[1].legend(loc="upper right", fontsize=8, ncol=2)
+    axes[2].set_ylabel("A/C power [kW]")
+    axes[2].set_xlabel("time [s]")
+    axes[2].legend(loc="upper right", fontsize=8)
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _json_default(o):
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(type(o))
+
+
+def run_cabin(args, out_dir) -> dict:
+    """Run the Stage II study (see the module docstring); returns the summary written to
+    ``summary.json``.  ``args`` is an argparse namespace from :func:`add_cabin_arguments` or a
+    dict of the same keys (``cycle, controller, piloting, sched_period, ...``)."""
+    a = _args(args)
+    out = Path(out_dir)
+    mp = mpc_params(a)
+    plant = load_plant()
+    trace = load_trace(a.cycle, v_max_mps=plant.vehicle.speed_limit_mps)
+    ambient = Ambient(t_amb_c=a.t_amb, q_solar_w=a.q_solar)
+    kw = dict(plant=plant, ambient=ambient, soc0_pct=a.soc0)
+    print(f"cabin: {a.cycle}, {len(trace)} s, controller {a.controller}"
+          + (f" ({a.piloting} piloting, scheduling every {a.sched_period} s)" if a.controller == "hmpc" else ""), flush=True)
+    base_ts, base = run_controller(trace, "constant", mp, **kw)
+    if a.controller == "constant":
+        ts, summary = base_ts, base
+        runs = {"constant": base_ts}
+        comparison = None
+    else:
+        ts, summary = run_controller(trace, "hmpc", mp, piloting=a.piloting, sched_period=a.sched_period,
+                                     progress=True, **kw)
+        summary.update(_savings(summary, base))
+        summary["signatures"] = signatures(ts, summary, base_ts)
+        runs = {"constant": base_ts, f"hmpc ({a.piloting})": ts}
+        comparison = None
+        if a.compare_piloting:
+            comparison = compare_piloting(trace, mp, sched_period=a.sched_period, base=base, **kw)
+    summary["cycle"] = str(a.cycle)
+    # write only when everything has succeeded
+    out.mkdir(parents=True, exist_ok=True)
+    ts.to_csv(out / "timeseries.csv", index=False)
+    if a.controller == "hmpc":
+        base_ts.to_csv(out / "timeseries_constant.csv", index=False)
+    if comparison is not None:
+        comparison.to_csv(out / "piloting_comparison.csv", index=False)
+        summary["piloting_comparison"] = comparison.to_dict(orient="records")
+    if not a.no_plot:
+        plot_fig9(out / "cabin_fig9.png", runs, mp, title=f"Stage II eco-cooling, {a.cycle}")
+    with open(out / "summary.json", "w") as fh:
+        json.dump(summary, fh, indent=2, default=_json_default)
+    return summary
+
+
+if __name__ == "__main__":  # pragma: no cover
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_cabin_arguments(p)
+    p.add_argument("--out", required=True)
+    ns = p.parse_args()
+    s = run_cabin(ns, ns.out)
+    print(json.dumps({k: v for k, v in s.items() if not isinstance(v, (dict, list))}, indent=1, default=_json_default))
