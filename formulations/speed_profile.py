@@ -1,0 +1,842 @@
+"""Stage I: eco-driving speed profile to a signalized stop bar, paper §IV-A, Eq. (4).
+
+The approach to an intersection is planned as the trigonometric speed profile of Barth et al.
+(2011), used by the paper::
+
+    V(t) = v_p - v_r cos(m t)                               t in [0, t_p)
+    V(t) = v_p - v_r (m/n) cos[n (t + pi/(2n) - t_p)]       t in [t_p, t_q)        (Eq. 4)
+    V(t) = v_p + v_r m/n                                    t in [t_q, t_arr]
+
+with ``v_r = v_p - v0``.  Its parameters ``(v_p, m, n)`` are fitted by a small NLP
+(:func:`build_speed_fit_model`, solved by IPOPT in :func:`solve_speed_fit`) that closes the
+distance to the stop bar exactly, respects acceleration, deceleration, jerk and speed limits, and
+minimises the traction fuel of the segment computed by the plant physics.
+:func:`plan_approach` chooses among the paper's four profile types — ``cruise``, ``speed_up``,
+``slow_down`` and ``stop`` — from the green window and returns a :class:`SpeedPlan`.
+
+Continuity (derived here; the paper states the profile only)
+------------------------------------------------------------
+* Piece 1 reaches ``v_p`` at ``t_p`` only if ``cos(m t_p) = 0``: ``t_p = pi / (2 m)``.  There its
+  acceleration ``v_r m sin(m t)`` peaks at ``v_r m``.
+* Piece 2 is ``v_p + v_r (m/n) sin(n (t - t_p))``: it starts at ``v_p`` with acceleration
+  ``v_r m`` (speed and acceleration continuous at ``t_p``) and must end at its extremum, where the
+  acceleration is zero, to join the constant piece smoothly: ``n (t_q - t_p) = pi/2``, i.e.
+  ``t_q = t_p + pi / (2 n)``.  The cruise speed is then ``v_c = v_p + v_r m / n``.
+* Jerk is ``v_r m^2 cos(m t)`` on piece 1 (peak ``|v_r| m^2`` at ``t = 0``) and
+  ``-v_r m n sin(n (t - t_p))`` on piece 2 (peak ``|v_r| m n`` at ``t_q``); it is continuous at
+  ``t_p`` (zero on both sides) and jumps at ``0`` and ``t_q``.
+* The profile is monotone: ``v_c - v_p`` has the sign of ``v_r = v_p - v0``, so ``v_p`` lies
+  between ``v0`` and ``v_c``; its extreme speeds are ``v0`` and ``v_c``.
+
+Deviation from the paper: the speed level ``v_p``
+-------------------------------------------------
+The paper sets ``v_p = d_stop / t_arr``.  Integrating Eq. (4) (:func:`profile_distance`) gives::
+
+    D = v_p t_q - v_r/m + v_r m/n^2 + v_c (t_arr - t_q)
+
+which equals ``v_p t_arr = d_stop`` only on a one-parameter curve of ``(m, n)``; for other
+``(m, n)`` the vehicle misses the stop bar.  Here ``v_p`` is a **decision variable** and the
+distance closure ``D = d_stop`` is an equality constraint of the fit (``D`` is linear in ``v_p``,
+so ``v_p`` is determined by ``(m, n)`` and the fit has two degrees of freedom).  The paper's choice
+is the special case ``fix_vp_to_mean=True`` of :func:`build_speed_fit_model`, which adds
+``v_p = d_stop / t_arr`` and keeps the closure; the free fit is a relaxation of it and is never
+worse.
+
+Objective (a Stage I proxy)
+---------------------------
+The power split is decided later (Stage III), so the fit minimises the fuel that the engine on its
+optimal operating line would burn to supply the **positive** traction power, plus the
+fuel-equivalent of the change in kinetic energy at the stop bar (a profile that sheds speed must
+regain it after the intersection; one that arrives faster carries energy onward)::
+
+    J = sum_pieces sum_k  P_f,marg( [P_trac(V_k, a_k)]^+ ) dt_k  +  a1 * P_trac( ½ m_eff (v0² - v_c²) )
+
+``P_trac`` is :func:`hevptm.formulations.vehicle.traction_power_w` of
+:func:`~hevptm.formulations.vehicle.wheel_power_w`; ``P_f,marg`` is
+:func:`hevptm.formulations.powertrain.engine_fuel_power_w` with ``on = 0`` (``a1 P + a2 P^2``:
+the no-load term ``a0`` is left out because the hybrid stops its engine when no traction is
+demanded, and over a fixed horizon it would be a constant anyway).  Pieces 1 and 2 are sampled at
+``n_energy_samples`` midpoints each *in their own phase* (``m t`` resp. ``n (t - t_p)`` in
+``[0, pi/2]``), so the samples are smooth functions of the decision variables while the piece
+durations change; the cruise piece is constant and integrated exactly.
+
+References
+----------
+M. Barth, S. Mandava, K. Boriboonsomsin, H. Xia, "Dynamic ECO-driving for arterial corridors",
+IEEE Forum on Integrated and Sustainable Transportation Systems, 2011.
+Paper: shared/reference/sequential-ptm-paper.tex, §IV-A, Eq. (4).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pyomo.environ as pyo
+
+from . import ops
+from .params import PlantParams, load_plant
+from .powertrain import engine_fuel_power_w
+from .vehicle import traction_power_w, wheel_power_w
+
+PROFILE_TYPES = ("cruise", "speed_up", "slow_down", "stop")
+FIT_TYPES = ("speed_up", "slow_down")
+
+#: Default driving limits (chosen: comfortable-driving values; Barth et al. bound the same
+#: quantities through ``m`` and ``n`` but the paper gives no numbers).
+DEFAULT_A_MAX_MPS2 = 2.0     # peak acceleration [m/s^2]
+DEFAULT_B_MAX_MPS2 = 3.0     # peak deceleration [m/s^2]
+DEFAULT_J_MAX_MPS3 = 2.0     # peak jerk [m/s^3]
+MIN_CRUISE_FRAC = 0.7        # paper §IV-A: minimum cruise speed, fraction of the speed limit
+DEFAULT_SMOOTH_W = 20.0      # width of the smooth positive parts in the NLP [W]
+MIN_ENERGY_SAMPLES = 10       # energy samples per trigonometric piece, at least
+
+
+def default_energy_samples(t_arr_s: float) -> int:
+    """Samples per trigonometric piece giving a step of at most 1 s: ``max(10, ceil(t_arr / 1 s))``."""
+    return max(MIN_ENERGY_SAMPLES, int(math.ceil(t_arr_s)))
+
+LATEX = r"""
+\begin{aligned}
+&\min_{v_p,\,m,\,n} && \sum_{j\in\{1,2\}}\sum_{k\in\mathcal{K}} \frac{T_j}{N}\,
+   P_{f}\!\Big(\big[P_{trac}\big(P_{wh}(V_{jk},a_{jk})\big)\big]^{+}\Big)
+   + P_{f}\big([P_{trac}(P_{wh}(v_c,0))]^{+}\big)\,(t_{arr}-t_q)
+   + a_1\,P_{trac}\!\big(\tfrac12 m_{eff}(v_0^2-v_c^2)\big) \\
+&\text{where} && v_r=v_p-v_0,\quad t_p=\tfrac{\pi}{2m},\quad t_q=t_p+\tfrac{\pi}{2n},\quad
+   v_c=v_p+v_r\tfrac{m}{n},\quad T_1=t_p,\; T_2=t_q-t_p,\quad
+   \phi_k=\tfrac{\pi}{2}\tfrac{k+1/2}{N},\;\mathcal{K}=\{0,\dots,N-1\}\\
+&&& V_{1k}=v_p-v_r\cos\phi_k,\;\; a_{1k}=v_r m\sin\phi_k,\qquad
+    V_{2k}=v_p-v_r\tfrac{m}{n}\cos(\phi_k+\tfrac{\pi}{2}),\;\; a_{2k}=v_r m\sin(\phi_k+\tfrac{\pi}{2})
+    \quad\text{(Eq. 4)}\\
+&\text{s.t.} && v_p t_q - \tfrac{v_r}{m} + \tfrac{v_r m}{n^2} + v_c\,(t_{arr}-t_q) = d_{stop}
+    \quad\text{(distance closure)}\\
+&&& t_q \le t_{arr},\qquad -b_{max} \le v_r m \le a_{max},\qquad
+    |v_r|\,m^2 \le j_{max},\quad |v_r|\,m\,n \le j_{max}\\
+&&& v_{min} \le v_c \le v_{lim},\qquad v_{min}=0.7\,v_{lim},\qquad
+    v_p\in[v_0,v_{lim}]\ (\text{speed up}),\ \ v_p\in[v_{min},v_0]\ (\text{slow down})\\
+&&& \big(\text{paper's choice, optional: } v_p = d_{stop}/t_{arr}\big)
+\end{aligned}
+"""
+
+
+# ------------------------------------------------------------------------------------- profile
+@dataclass(frozen=True)
+class ProfileParams:
+    """Parameters of the Eq. (4) profile; fields may be numbers or Pyomo expressions.
+
+    Attributes
+    ----------
+    v0_mps : initial speed [m/s]
+    vp_mps : speed level ``v_p`` reached at ``t_p`` [m/s]
+    m_radps, n_radps : angular rates ``m``, ``n`` of pieces 1 and 2 [rad/s]
+    t_arr_s : arrival time at the stop bar, relative to the start of the plan [s]
+    """
+
+    v0_mps: float
+    vp_mps: float
+    m_radps: float
+    n_radps: float
+    t_arr_s: float
+
+    @property
+    def vr_mps(self):
+        """``v_r = v_p - v0`` [m/s]."""
+        return self.vp_mps - self.v0_mps
+
+    @property
+    def t_p_s(self):
+        """End of piece 1, ``pi / (2 m)`` [s]."""
+        return 0.5 * math.pi / self.m_radps
+
+    @property
+    def t_q_s(self):
+        """End of piece 2 (start of cruise), ``t_p + pi / (2 n)`` [s]."""
+        return self.t_p_s + 0.5 * math.pi / self.n_radps
+
+    @property
+    def v_cruise_mps(self):
+        """Cruise (final) speed ``v_c = v_p + v_r m / n`` [m/s]."""
+        return self.vp_mps + self.vr_mps * self.m_radps / self.n_radps
+
+
+def piece_kinematics(piece: int, phase_rad, p: ProfileParams):
+    """Speed and acceleration on piece 1 or 2 of Eq. (4) at a given phase.
+
+    Parameters
+    ----------
+    piece : {1, 2}
+    phase_rad : float or array
+        ``m t`` on piece 1, ``n (t - t_p)`` on piece 2, each in ``[0, pi/2]`` [rad].  Numeric
+        (the phases are fixed sample points in the NLP).
+    p : ProfileParams
+        Numbers or Pyomo expressions.
+
+    Returns
+    -------
+    (v_mps, a_mps2) : speed [m/s] and acceleration [m/s^2].
+
+    Notes
+    -----
+    Piece 1: ``V = v_p - v_r cos(phase)``, ``a = v_r m sin(phase)``.
+    Piece 2: ``V = v_p - v_r (m/n) cos(phase + pi/2)``, ``a = v_r m sin(phase + pi/2)``
+    (Eq. 4 with ``n (t + pi/(2n) - t_p) = phase + pi/2``).
+    """
+    if piece == 1:
+        return p.vp_mps - p.vr_mps * np.cos(phase_rad), p.vr_mps * p.m_radps * np.sin(phase_rad)
+    if piece == 2:
+        arg = phase_rad + 0.5 * math.pi
+        return (p.vp_mps - p.vr_mps * (p.m_radps / p.n_radps) * np.cos(arg),
+                p.vr_mps * p.m_radps * np.sin(arg))
+    raise ValueError(f"piece = {piece!r} is not a trigonometric piece; allowed: 1, 2")
+
+
+def _profile_kinematics(t_s, p: ProfileParams):
+    """Speed [m/s] and acceleration [m/s^2] of a numeric profile at times ``t_s`` [s]."""
+    t = np.asarray(t_s, dtype=float)
+    tp, tq = p.t_p_s, p.t_q_s
+    ph1 = np.clip(p.m_radps * t, 0.0, 0.5 * math.pi)
+    ph2 = np.clip(p.n_radps * (t - tp), 0.0, 0.5 * math.pi)
+    v1, a1 = piece_kinematics(1, ph1, p)
+    v2, a2 = piece_kinematics(2, ph2, p)
+    v = np.where(t < tp, v1, np.where(t < tq, v2, p.v_cruise_mps))
+    a = np.where(t < tp, a1, np.where(t < tq, a2, 0.0))
+    return v, a
+
+
+def profile_speed(t_s, p: ProfileParams):
+    """Speed of the Eq. (4) profile [m/s] at times ``t_s`` [s] (numeric parameters).
+
+    Times before 0 give ``v0``'s piece-1 value at phase 0 (= ``v0``); times after ``t_arr`` hold the
+    cruise speed.  Pyomo models use :func:`piece_kinematics` at fixed phases instead, because
+    the piece boundaries ``t_p``, ``t_q`` are themselves variables there.
+    """
+    v, _ = _profile_kinematics(t_s, p)
+    return float(v) if np.ndim(v) == 0 else v
+
+
+def profile_accel(t_s, p: ProfileParams):
+    """Acceleration of the Eq. (4) profile [m/s^2] at times ``t_s`` [s] (numeric parameters)."""
+    _, a = _profile_kinematics(t_s, p)
+    return float(a) if np.ndim(a) == 0 else a
+
+
+def _piece_distances(p: ProfileParams):
+    """Distances covered on pieces 1 and 2 [m] (numbers or Pyomo expressions)."""
+    d1 = p.vp_mps * p.t_p_s - p.vr_mps / p.m_radps
+    d2 = p.vp_mps * (p.t_q_s - p.t_p_s) + p.vr_mps * p.m_radps / (p.n_radps * p.n_radps)
+    return d1, d2
+
+
+def profile_distance(p: ProfileParams, t_s=None):
+    """Distance travelled by the Eq. (4) profile from 0 to ``t_s`` [m], in closed form.
+
+    Parameters
+    ----------
+    p : ProfileParams
+        Numbers, or Pyomo expressions when ``t_s`` is None.
+    t_s : float or array, optional
+        End time(s) [s] (numeric parameters).  Default: ``t_arr`` (total distance).
+
+    Notes
+    -----
+    ``D1(t) = v_p t - (v_r/m) sin(m t)`` for ``t <= t_p`` (``D1(t_p) = v_p t_p - v_r/m``);
+    ``D2(t) = v_p (t - t_p) + (v_r m / n^2) (1 - cos(n (t - t_p)))`` for ``t_p < t <= t_q``
+    (``D2(t_q) = v_p (t_q - t_p) + v_r m / n^2``);
+    ``D3(t) = v_c (t - t_q)`` afterwards.  Total
+    ``D = v_p t_q - v_r/m + v_r m/n^2 + v_c (t_arr - t_q)``.
+    """
+    d1, d2 = _piece_distances(p)
+    if t_s is None:
+        return d1 + d2 + p.v_cruise_mps * (p.t_arr_s - p.t_q_s)
+    t = np.asarray(t_s, dtype=float)
+    tp, tq = p.t_p_s, p.t_q_s
+    m, n, vp, vr = p.m_radps, p.n_radps, p.vp_mps, p.vr_mps
+    t1 = np.clip(t, 0.0, tp)
+    t2 = np.clip(t - tp, 0.0, tq - tp)
+    t3 = np.maximum(t - tq, 0.0)
+    out = (vp * t1 - vr / m * np.sin(m * t1)
+           + vp * t2 + vr * m / n**2 * (1.0 - np.cos(n * t2))
+           + p.v_cruise_mps * t3)
+    return float(out) if out.ndim == 0 else out
+
+
+def peak_accel_mps2(p: ProfileParams):
+    """Signed peak acceleration ``v_r m`` [m/s^2], reached at ``t_p`` (numbers or Pyomo).
+
+    Positive for a speed-up profile (peak acceleration), negative for a slow-down or stop profile
+    (its magnitude is the peak deceleration).
+    """
+    return p.vr_mps * p.m_radps
+
+
+def peak_jerks_mps3(p: ProfileParams):
+    """Signed jerk peaks ``(v_r m^2, v_r m n)`` [m/s^3] of pieces 1 (at 0) and 2 (at ``t_q``).
+
+    Notes
+    -----
+    Piece 1: ``j = v_r m^2 cos(m t)``; piece 2: ``j = -v_r m n sin(n (t - t_p))``.  The peak
+    magnitude of the profile is ``|v_r| m max(m, n)``.
+    """
+    return p.vr_mps * p.m_radps * p.m_radps, p.vr_mps * p.m_radps * p.n_radps
+
+
+def closing_vp_mps(v0_mps: float, d_stop_m: float, t_arr_s: float, m_radps: float, n_radps: float) -> float:
+    """The speed level ``v_p`` [m/s] for which the profile with rates ``m, n`` closes ``d_stop``.
+
+    :func:`profile_distance` is affine in ``v_p`` for fixed ``(v0, m, n, t_arr)``, so two
+    evaluations of it give the root.
+    """
+    def dist(vp):
+        return profile_distance(ProfileParams(v0_mps, vp, m_radps, n_radps, t_arr_s))
+
+    d0 = dist(0.0)
+    return (d_stop_m - d0) / (dist(1.0) - d0)
+
+
+# ------------------------------------------------------------------------------------ energy
+def _positive(x, smooth_w):
+    """``max(x, 0)``: exact for numbers when ``smooth_w`` is None, else smooth (``ops.smooth_pos``)."""
+    if smooth_w is None:
+        return np.maximum(x, 0.0)
+    return ops.smooth_pos(x, smooth_w)
+
+
+def _traction_w(v_mps, a_mps2, plant: PlantParams, smooth_w):
+    """Traction power [W] at speed ``v`` [m/s] and acceleration ``a`` [m/s^2] (vehicle physics)."""
+    return traction_power_w(wheel_power_w(v_mps, a_mps2, plant.vehicle), plant.vehicle, smooth_w=smooth_w)
+
+
+def _fuel_of_traction_w(p_trac_w, plant: PlantParams, smooth_w):
+    """Marginal fuel power [W] of the positive part of a traction power [W]."""
+    return engine_fuel_power_w(_positive(p_trac_w, smooth_w), plant.engine, on=0.0)
+
+
+def energy_samples(p: ProfileParams, n_samples: int | None = None):
+    """Quadrature samples of the profile: ``(key, v_mps, a_mps2, dt_s)`` per sample.
+
+    ``key`` is ``(piece, k)`` for the midpoint samples ``k = 0..N-1`` of pieces 1 and 2 (phase
+    ``(pi/2)(k + 1/2)/N``, weight ``T_piece / N``) and ``(3, 0)`` for the cruise piece (weight
+    ``t_arr - t_q``).  Values are numbers or Pyomo expressions, as the fields of ``p``.
+    ``n_samples`` None: :func:`default_energy_samples` of ``t_arr`` (a step of at most 1 s).
+    """
+    if n_samples is None:
+        n_samples = default_energy_samples(float(p.t_arr_s))
+    if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) or n_samples < 1:
+        raise ValueError(f"n_energy_samples = {n_samples!r} is outside the allowed range [1, inf) (integer)")
+    phases = 0.5 * math.pi * (np.arange(n_samples) + 0.5) / n_samples
+    out = []
+    for piece, dur in ((1, p.t_p_s), (2, p.t_q_s - p.t_p_s)):
+        for k, ph in enumerate(phases):
+            v, a = piece_kinematics(piece, float(ph), p)
+            out.append(((piece, k), v, a, dur / n_samples))
+    out.append(((3, 0), p.v_cruise_mps, 0.0, p.t_arr_s - p.t_q_s))
+    return out
+
+
+def segment_fuel_j(p: ProfileParams, plant: PlantParams, n_samples: int | None = None,
+                   smooth_w: float | None = None):
+    """Marginal traction fuel energy [J] of the profile from 0 to ``t_arr``.
+
+    Parameters
+    ----------
+    p : ProfileParams
+        Numbers or Pyomo expressions.
+    plant : PlantParams
+    n_samples : int, optional
+        Midpoint samples per trigonometric piece (in phase; :func:`energy_samples`); default
+        :func:`default_energy_samples`.
+    smooth_w : float, optional
+        Width [W] of the smooth positive parts; required for Pyomo expressions.  None (numbers
+        only) uses exact positive parts.
+
+    Notes
+    -----
+    ``E_f = sum_{j=1,2} (T_j/N) sum_k P_f([P_trac(V_jk, a_jk)]^+) + P_f([P_trac(v_c, 0)]^+) (t_arr - t_q)``
+    with ``T_1 = t_p``, ``T_2 = t_q - t_p``, midpoint phases ``phi_k = (pi/2)(k + 1/2)/N`` and
+    ``P_f(P) = a1 P + a2 P^2`` (:func:`~hevptm.formulations.powertrain.engine_fuel_power_w`,
+    ``on = 0``).  The midpoint rule in phase is the midpoint rule in time on each piece.
+    The NLP evaluates the same sum with the traction powers as auxiliary variables.
+    """
+    return sum(_fuel_of_traction_w(_traction_w(v, a, plant, smooth_w), plant, smooth_w) * dt
+               for _, v, a, dt in energy_samples(p, n_samples))
+
+
+def exit_energy_fuel_j(p: ProfileParams, plant: PlantParams, smooth_w: float | None = None):
+    """Fuel-equivalent [J] of the kinetic energy lost between the start and the stop bar.
+
+    Notes
+    -----
+    ``E_ke = a1 · P_trac(½ m_eff (v0² - v_c²))``: the lost kinetic energy must be supplied again
+    through the driveline (``/ η_t``) at the engine's marginal fuel rate ``a1`` at low power; a
+    gain is credited as recoverable through the driveline (``· η_t``).  ``traction_power_w`` is
+    applied to an energy here, so ``smooth_w`` is a width in [J].
+    """
+    dke = 0.5 * plant.vehicle.mass_eff_kg * (p.v0_mps**2 - p.v_cruise_mps**2)
+    return plant.engine.fuel_a1 * traction_power_w(dke, plant.vehicle, smooth_w=smooth_w)
+
+
+def approach_cost_j(p: ProfileParams, plant: PlantParams, n_samples: int | None = None,
+                    smooth_w: float | None = None):
+    """Stage I objective [J]: :func:`segment_fuel_j` + :func:`exit_energy_fuel_j`."""
+    return segment_fuel_j(p, plant, n_samples, smooth_w) + exit_energy_fuel_j(p, plant, smooth_w)
+
+
+# ---------------------------------------------------------------------------------- validation
+def _check(name: str, value, lo: float, hi: float, unit: str, lo_open: bool = False) -> float:
+    """Return ``value`` as float or raise ValueError naming ``name`` and the allowed range."""
+    lo_b, u = ("(" if lo_open else "["), (f" {unit}" if unit else "")
+    rng = f"{lo_b}{lo}, {hi}]{u}"
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ValueError(f"{name}: expected a finite number in the allowed range {rng}, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v) or v < lo or v > hi or (lo_open and v == lo):
+        raise ValueError(f"{name} = {value}{u} is outside the allowed range {rng}")
+    return v
+
+
+@dataclass(frozen=True)
+class DrivingLimits:
+    """Limits of a fit: speed limit [m/s], peak acceleration/deceleration [m/s^2], jerk [m/s^3]."""
+
+    v_limit_mps: float
+    a_max_mps2: float = DEFAULT_A_MAX_MPS2
+    b_max_mps2: float = DEFAULT_B_MAX_MPS2
+    j_max_mps3: float = DEFAULT_J_MAX_MPS3
+    min_cruise_frac: float = MIN_CRUISE_FRAC
+
+    def __post_init__(self):
+        _check("v_limit_mps", self.v_limit_mps, 0.0, 100.0, "m/s", lo_open=True)
+        _check("a_max_mps2", self.a_max_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
+        _check("b_max_mps2", self.b_max_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
+        _check("j_max_mps3", self.j_max_mps3, 0.0, 50.0, "m/s^3", lo_open=True)
+        _check("min_cruise_frac", self.min_cruise_frac, 0.0, 1.0, "", lo_open=True)
+
+    @property
+    def v_min_mps(self) -> float:
+        """Minimum cruise speed ``min_cruise_frac * v_limit`` [m/s] (paper: 70 %)."""
+        return self.min_cruise_frac * self.v_limit_mps
+
+
+# ------------------------------------------------------------------------------------ the NLP
+def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s: float = 22.0,
+                          profile_type: str = "speed_up", v_limit_mps: float = 20.0,
+                          a_max_mps2: float = DEFAULT_A_MAX_MPS2, b_max_mps2: float = DEFAULT_B_MAX_MPS2,
+                          j_max_mps3: float = DEFAULT_J_MAX_MPS3, min_cruise_frac: float = MIN_CRUISE_FRAC,
+                          plant: PlantParams | None = None,
+                          n_energy_samples: int | None = None,
+                          fix_vp_to_mean: bool = False,
+                          smooth_w: float = DEFAULT_SMOOTH_W) -> pyo.ConcreteModel:
+    """Pyomo NLP fitting the Eq. (4) parameters ``(v_p, m, n)`` for one approach.
+
+    Parameters
+    ----------
+    v0_mps : float
+        Initial speed [m/s], in ``[0, v_limit]``.
+    d_stop_m : float
+        Distance to the stop bar [m], > 0.
+    t_arr_s : float
+        Arrival time at the stop bar, from now [s], > 0.
+    profile_type : {"speed_up", "slow_down"}
+        Direction of the speed change: ``v_p >= v0`` or ``v_p <= v0``.
+    v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac : float
+        Speed limit [m/s], peak acceleration and deceleration [m/s^2], peak jerk [m/s^3],
+        minimum cruise speed as a fraction of the limit [-] (see :class:`DrivingLimits`).
+    plant : PlantParams, optional
+        Default :func:`~hevptm.formulations.params.load_plant`.
+    n_energy_samples : int, optional
+        Energy samples per trigonometric piece (>= 1); default :func:`default_energy_samples`
+        (each piece lasts at most ``t_arr``, so the step is at most 1 s).
+    fix_vp_to_mean : bool
+        Add the paper's ``v_p = d_stop / t_arr`` (see module notes).
+    smooth_w : float
+        Width of the smooth positive parts [W] (the kinetic-energy term uses it in [J]).
+
+    Returns
+    -------
+    ConcreteModel with variables ``vp``, ``m``, ``n``, expressions ``t_p``, ``t_q``, ``v_c``,
+    ``distance``, ``fuel_j``, ``exit_fuel_j``, objective ``cost`` [kJ] and attribute ``profile``
+    (:class:`ProfileParams` of Pyomo expressions), ``latex``.
+
+    Raises
+    ------
+    ValueError
+        Invalid input, or bounds that leave no admissible ``v_p`` for the profile type.
+
+    Notes
+    -----
+    See :data:`LATEX` and the module notes for the model and the derivation of the limits.
+    """
+    lim = DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac)
+    v0 = _check("v0_mps", v0_mps, 0.0, lim.v_limit_mps, "m/s")
+    d = _check("d_stop_m", d_stop_m, 0.0, 1e5, "m", lo_open=True)
+    t_arr = _check("t_arr_s", t_arr_s, 0.0, 3600.0, "s", lo_open=True)
+    if profile_type not in FIT_TYPES:
+        raise ValueError(f"profile_type = {profile_type!r} is not fitted by the NLP; allowed: {FIT_TYPES}")
+    _check("smooth_w", smooth_w, 0.0, 1e4, "W", lo_open=True)
+    plant = plant or load_plant()
+
+    if profile_type == "speed_up":
+        vp_lo, vp_hi = v0, lim.v_limit_mps
+    else:
+        vp_lo, vp_hi = lim.v_min_mps, v0
+    if vp_lo > vp_hi:
+        raise ValueError(f"v0_mps = {v0} m/s: a {profile_type} profile needs v0 >= the minimum cruise speed "
+                         f"{lim.v_min_mps:.3f} m/s")
+    rate_lo = 0.5 * math.pi / t_arr          # t_p <= t_arr
+    rate_hi = 2.0 * math.pi                  # quarter periods of at least 0.25 s
+
+    mdl = pyo.ConcreteModel(name="speed_fit", doc="Stage I: Eq. (4) speed-profile parameter fit")
+    rate0 = min(max(2.0 * math.pi / t_arr, rate_lo), rate_hi)  # start with t_q = t_arr / 2
+    vp0 = min(max(closing_vp_mps(v0, d, t_arr, rate0, rate0), vp_lo), vp_hi)
+    mdl.vp = pyo.Var(bounds=(vp_lo, vp_hi), initialize=vp0, doc="speed level v_p reached at t_p [m/s]")
+    mdl.m = pyo.Var(bounds=(rate_lo, rate_hi), initialize=rate0, doc="angular rate m of piece 1 [rad/s]")
+    mdl.n = pyo.Var(bounds=(rate_lo, rate_hi), initialize=rate0, doc="angular rate n of piece 2 [rad/s]")
+    prof = ProfileParams(v0, mdl.vp, mdl.m, mdl.n, t_arr)
+    mdl.profile = prof
+
+    mdl.t_p = pyo.Expression(expr=prof.t_p_s, doc="end of piece 1, pi/(2m) [s]")
+    mdl.t_q = pyo.Expression(expr=prof.t_q_s, doc="start of cruise, t_p + pi/(2n) [s]")
+    mdl.v_c = pyo.Expression(expr=prof.v_cruise_mps, doc="cruise speed v_p + v_r m/n [m/s]")
+    mdl.distance = pyo.Expression(expr=profile_distance(prof), doc="closed-form distance to t_arr [m]")
+    samples = energy_samples(prof, n_energy_samples)
+    mdl.S = pyo.Set(initialize=[key for key, *_ in samples], ordered=True,
+                    doc="energy samples (piece, k): midpoints of pieces 1, 2 and the cruise piece 3")
+    mdl.p_trac = pyo.Var(mdl.S, initialize=0.0, doc="traction power at the energy samples [W]")
+    rows = {key: (v, a, dt) for key, v, a, dt in samples}
+    mdl.traction = pyo.Constraint(mdl.S, rule=lambda b, *key: b.p_trac[key] == _traction_w(
+        rows[key][0], rows[key][1], plant, smooth_w), doc="traction power of the sampled profile [W]")
+    for key in mdl.S:
+        mdl.p_trac[key].set_value(pyo.value(_traction_w(rows[key][0], rows[key][1], plant, smooth_w)))
+    mdl.fuel_j = pyo.Expression(expr=sum(_fuel_of_traction_w(mdl.p_trac[key], plant, smooth_w) * rows[key][2]
+                                         for key in mdl.S),
+                                doc="marginal traction fuel energy of the segment [J] (segment_fuel_j)")
+    mdl.exit_fuel_j = pyo.Expression(expr=exit_energy_fuel_j(prof, plant, smooth_w),
+                                     doc="fuel-equivalent of the kinetic energy lost at the stop bar [J]")
+
+    mdl.close_distance = pyo.Constraint(expr=mdl.distance == d, doc="distance closes at the stop bar [m]")
+    mdl.cruise_in_time = pyo.Constraint(expr=mdl.t_q <= t_arr, doc="cruise starts before arrival [s]")
+    acc = peak_accel_mps2(prof)
+    mdl.accel_max = pyo.Constraint(expr=acc <= lim.a_max_mps2, doc="peak acceleration v_r m <= a_max [m/s^2]")
+    mdl.decel_max = pyo.Constraint(expr=-acc <= lim.b_max_mps2, doc="peak deceleration -v_r m <= b_max [m/s^2]")
+    j1, j2 = peak_jerks_mps3(prof)
+    mdl.jerk1_max = pyo.Constraint(expr=pyo.inequality(-lim.j_max_mps3, j1, lim.j_max_mps3),
+                                   doc="piece-1 jerk peak |v_r m^2| <= j_max [m/s^3]")
+    mdl.jerk2_max = pyo.Constraint(expr=pyo.inequality(-lim.j_max_mps3, j2, lim.j_max_mps3),
+                                   doc="piece-2 jerk peak |v_r m n| <= j_max [m/s^3]")
+    mdl.cruise_speed = pyo.Constraint(expr=pyo.inequality(lim.v_min_mps, mdl.v_c, lim.v_limit_mps),
+                                      doc="minimum cruise speed <= v_c <= speed limit [m/s]")
+    if fix_vp_to_mean:
+        mdl.paper_vp = pyo.Constraint(expr=mdl.vp == d / t_arr, doc="paper's v_p = d_stop / t_arr [m/s]")
+    mdl.cost = pyo.Objective(expr=1e-3 * (mdl.fuel_j + mdl.exit_fuel_j), sense=pyo.minimize,
+                             doc="marginal traction fuel + exit kinetic-energy fuel [kJ]")
+    mdl.latex = LATEX
+    return mdl
+
+
+# ----------------------------------------------------------------------------------- the plan
+class SpeedFitError(RuntimeError):
+    """IPOPT did not return an optimal fit; ``status`` is its termination condition."""
+
+    def __init__(self, status: str, msg: str):
+        super().__init__(msg)
+        self.status = status
+
+
+@dataclass(frozen=True)
+class SpeedPlan:
+    """A planned approach to the stop bar (times relative to ``t_start_s``).
+
+    Attributes
+    ----------
+    profile_type : one of :data:`PROFILE_TYPES`
+    params : ProfileParams (numbers)
+    t_start_s : absolute time of the plan's ``t = 0`` [s]
+    t_arr_s : end of the plan (arrival at the stop bar, or end of waiting for ``stop``) [s]
+    t_fine_s, v_fine_mps : profile sampled every 0.1 s on ``[0, t_arr]`` (last sample at
+        ``t_arr``) [s], [m/s]
+    t_1s_s, v_1s_mps : the same every 1 s [s], [m/s]
+    distance_m : closed-form distance over ``[0, t_arr]`` [m]
+    distance_error_m : ``distance_m - d_stop`` [m]
+    max_accel_mps2, max_decel_mps2, max_jerk_mps3 : closed-form peaks [m/s^2], [m/s^2], [m/s^3]
+    fuel_j, exit_fuel_j : :func:`segment_fuel_j` and :func:`exit_energy_fuel_j`, exact positive
+        parts [J]
+    limits_ok : all driving limits and the distance closure hold (to 1e-6)
+    solver_status : IPOPT termination condition, or ``"closed_form"``
+    solve_time_s : wall time of the IPOPT call (0 for closed forms) [s]
+    message : why this profile was chosen (and any fallback)
+    """
+
+    profile_type: str
+    params: ProfileParams
+    t_start_s: float
+    t_arr_s: float
+    t_fine_s: np.ndarray = field(repr=False)
+    v_fine_mps: np.ndarray = field(repr=False)
+    t_1s_s: np.ndarray = field(repr=False)
+    v_1s_mps: np.ndarray = field(repr=False)
+    distance_m: float
+    distance_error_m: float
+    max_accel_mps2: float
+    max_decel_mps2: float
+    max_jerk_mps3: float
+    fuel_j: float
+    exit_fuel_j: float
+    limits_ok: bool
+    solver_status: str
+    solve_time_s: float
+    message: str
+
+    @property
+    def cost_j(self) -> float:
+        """Stage I objective, ``fuel_j + exit_fuel_j`` [J]."""
+        return self.fuel_j + self.exit_fuel_j
+
+    @property
+    def v_arrival_mps(self) -> float:
+        """Speed at the stop bar [m/s]."""
+        return float(self.params.v_cruise_mps)
+
+    def speed_mps(self, t_s):
+        """Planned speed [m/s] at times ``t_s`` relative to ``t_start_s`` [s]."""
+        return profile_speed(t_s, self.params)
+
+
+def _time_grid(t_end_s: float, dt_s: float) -> np.ndarray:
+    """``0, dt, 2 dt, ... < t_end`` and ``t_end`` itself [s]."""
+    t = np.arange(0.0, t_end_s - 1e-9, dt_s)
+    return np.append(t, t_end_s)
+
+
+def _make_plan(profile_type: str, params: ProfileParams, d_stop_m: float, lim: DrivingLimits,
+               plant: PlantParams, n_samples: int | None, t_start_s: float, status: str, solve_time_s: float,
+               message: str, check_distance: bool = True) -> SpeedPlan:
+    """Sample, measure and check a numeric profile (closed forms throughout)."""
+    acc = float(peak_accel_mps2(params))
+    j1, j2 = peak_jerks_mps3(params)
+    jerk = max(abs(float(j1)), abs(float(j2)))
+    dist = float(profile_distance(params))
+    tol = 1e-6
+    v_lo, v_hi = sorted((params.v0_mps, float(params.v_cruise_mps)))
+    ok = (acc <= lim.a_max_mps2 + tol and -acc <= lim.b_max_mps2 + tol and jerk <= lim.j_max_mps3 + tol
+          and v_lo >= -tol and v_hi <= lim.v_limit_mps + tol and params.t_q_s <= params.t_arr_s + tol)
+    if check_distance:
+        ok = ok and abs(dist - d_stop_m) <= tol
+    t_fine, t_1s = _time_grid(params.t_arr_s, 0.1), _time_grid(params.t_arr_s, 1.0)
+    return SpeedPlan(profile_type=profile_type, params=params, t_start_s=t_start_s, t_arr_s=params.t_arr_s,
+                     t_fine_s=t_fine, v_fine_mps=profile_speed(t_fine, params),
+                     t_1s_s=t_1s, v_1s_mps=profile_speed(t_1s, params),
+                     distance_m=dist, distance_error_m=dist - d_stop_m,
+                     max_accel_mps2=max(acc, 0.0) + 0.0, max_decel_mps2=max(-acc, 0.0) + 0.0, max_jerk_mps3=jerk,
+                     fuel_j=float(segment_fuel_j(params, plant, n_samples)),
+                     exit_fuel_j=float(exit_energy_fuel_j(params, plant)),
+                     limits_ok=bool(ok), solver_status=status, solve_time_s=solve_time_s, message=message)
+
+
+def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type: str,
+                    v_limit_mps: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
+                    b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
+                    min_cruise_frac: float = MIN_CRUISE_FRAC, plant: PlantParams | None = None,
+                    n_energy_samples: int | None = None, fix_vp_to_mean: bool = False,
+                    solver_options: dict | None = None, t_start_s: float = 0.0,
+                    message: str = "") -> SpeedPlan:
+    """Build and solve :func:`build_speed_fit_model` with ``SolverFactory("hevptm_ipopt")``.
+
+    Parameters are those of :func:`build_speed_fit_model`, plus ``solver_options`` (IPOPT options),
+    ``t_start_s`` (absolute time of the plan start [s]) and ``message`` (recorded in the plan).
+
+    Returns
+    -------
+    SpeedPlan with ``solver_status`` "optimal".
+
+    Raises
+    ------
+    ValueError
+        Invalid input.
+    SpeedFitError
+        IPOPT did not converge to an optimum (e.g. the limits leave no profile), or the polished
+        solution violates a limit; carries the status.
+
+    Notes
+    -----
+    Polish: after the solve, ``v_p`` is recomputed from the optimal ``(m, n)`` with
+    :func:`closing_vp_mps`, so the distance closes to rounding error rather than to IPOPT's
+    constraint tolerance (the change in ``v_p`` is of that tolerance's order).
+    """
+    import hevptm.solvers  # noqa: F401  (registers "hevptm_ipopt")
+
+    plant = plant or load_plant()
+    lim = DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac)
+    mdl = build_speed_fit_model(v0_mps, d_stop_m, t_arr_s, profile_type, v_limit_mps, a_max_mps2, b_max_mps2,
+                                j_max_mps3, min_cruise_frac, plant, n_energy_samples, fix_vp_to_mean)
+    opt = pyo.SolverFactory("hevptm_ipopt")
+    opt.options.update({"tol": 1e-9, "max_iter": 300, "print_level": 0})
+    opt.options.update(solver_options or {})
+    t0 = time.perf_counter()
+    res = opt.solve(mdl, load_solutions=False)
+    solve_s = time.perf_counter() - t0
+    cond = str(res.solver.termination_condition)
+    if cond != "optimal":
+        raise SpeedFitError(cond, f"speed fit ({profile_type}, v0={v0_mps} m/s, d={d_stop_m} m, "
+                                  f"t_arr={t_arr_s} s): IPOPT returned {cond} ({res.solver.message})")
+    res.solution_loader.load()
+    m, n = float(pyo.value(mdl.m)), float(pyo.value(mdl.n))
+    vp = closing_vp_mps(float(v0_mps), float(d_stop_m), float(t_arr_s), m, n)
+    params = ProfileParams(float(v0_mps), vp, m, n, float(t_arr_s))
+    plan = _make_plan(profile_type, params, float(d_stop_m), lim, plant, n_energy_samples, t_start_s,
+                      cond, solve_s, message or f"{profile_type} fit by IPOPT")
+    if not plan.limits_ok:
+        raise SpeedFitError("limits_violated", f"speed fit ({profile_type}): the polished optimum violates a "
+                                               f"limit (accel {plan.max_accel_mps2:.4g}, decel "
+                                               f"{plan.max_decel_mps2:.4g}, jerk {plan.max_jerk_mps3:.4g}, "
+                                               f"distance error {plan.distance_error_m:.3g} m)")
+    return plan
+
+
+def stop_params(v0_mps: float, d_stop_m: float, t_end_s: float | None = None) -> ProfileParams:
+    """Eq. (4) parameters of the stop profile: a cosine from ``v0`` to standstill at the stop bar.
+
+    Parameters
+    ----------
+    v0_mps : float
+        Initial speed [m/s], > 0.
+    d_stop_m : float
+        Distance to the stop bar [m], > 0.
+    t_end_s : float, optional
+        End of the plan (standing at the bar until then) [s]; default: the arrival time.
+
+    Notes
+    -----
+    With ``m = n`` and ``v_c = v_p + v_r = 0`` (``v_p = v0/2``) Eq. (4) is the single cosine
+    ``V = (v0/2)(1 + cos(m t))`` on ``[0, pi/m]``; its distance ``v0 pi / (2 m)`` closes
+    ``d_stop`` for ``m = pi v0 / (2 d_stop)``, so the vehicle stops at the bar at
+    ``t_q = 2 d_stop / v0`` with peak deceleration ``pi v0^2 / (4 d_stop)`` and peak jerk
+    ``(v0/2) m^2``.
+    """
+    rate = math.pi * v0_mps / (2.0 * d_stop_m)
+    t_q = math.pi / rate
+    return ProfileParams(v0_mps, 0.5 * v0_mps, rate, rate, max(t_q, t_end_s or 0.0))
+
+
+def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_end_s: float, now_s: float,
+                  v_limit_mps: float, h_sat_s: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
+                  b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
+                  min_cruise_frac: float = MIN_CRUISE_FRAC, plant: PlantParams | None = None,
+                  n_energy_samples: int | None = None,
+                  solver_options: dict | None = None) -> SpeedPlan:
+    """Choose the profile type for an approach and plan it (paper §IV-A).
+
+    Parameters
+    ----------
+    v0_mps : float
+        Current speed [m/s], in ``[0, v_limit]``.
+    d_stop_m : float
+        Distance to the stop bar [m], in ``(0, 1e5]``.
+    green_start_s, green_end_s : float
+        Green window: ``t3`` (the predicted departure of the queue end, paper §II) and the end of
+        the window, absolute [s]; ``green_end_s >= green_start_s``.
+    now_s : float
+        Current absolute time [s].
+    v_limit_mps : float
+        Speed limit [m/s].
+    h_sat_s : float
+        Saturation headway ``h`` [s], in ``[0, 60]``; earliest arrival ``t3 + h``.
+    a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac : float
+        Limits (see :class:`DrivingLimits`).
+    plant, n_energy_samples, solver_options
+        As in :func:`solve_speed_fit`.
+
+    Returns
+    -------
+    SpeedPlan (``t_start_s = now_s``).  Never raises for valid inputs: whenever no admissible
+    cruise/speed-up/slow-down profile exists, the stop profile is returned, and ``message``
+    says why.
+
+    Raises
+    ------
+    ValueError
+        Invalid input (the message names the field and the allowed range).
+
+    Notes
+    -----
+    With ``t_lo = t3 + h - now`` (earliest arrival), ``t_hi = green_end - now`` (latest) and
+    ``t_c = d_stop / v0`` (arrival at the current speed), ``v_min = 0.7 v_limit``:
+
+    * window closed (``t_hi <= 0``) → **stop**;
+    * ``v0 >= v_min`` and ``t_lo <= t_c <= t_hi`` → **cruise** at ``v0``;
+    * ``t_c > t_hi``, or ``v0 < v_min`` with ``t_c >= t_lo`` → **speed up**, trying the arrival
+      times ``max(t_lo, t_hi - h)`` (one headway before the window closes: the least acceleration
+      that keeps a headway of margin), ``(t_lo + t_hi)/2`` and ``t_lo``, in that order, among
+      those with an average speed in ``(v0, v_limit]``; the first feasible fit is returned;
+    * ``t_c < t_lo`` → **slow down**, arriving at ``t_arr = t_lo = t3 + h`` (the paper's
+      arrival time); a stop if ``v0 < v_min`` or ``d_stop / t_lo < v_min`` (the average, and
+      so the cruise speed, would fall below the minimum cruise speed);
+    * a speed-up/slow-down without a feasible fit →
+      **stop** (:func:`stop_params`; ``limits_ok`` is False if even that exceeds the
+      deceleration or jerk limit).  A vehicle already at rest that must stop holds at rest
+      (distance not closed: the queue's car-following takes over).
+    """
+    lim = DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac)
+    v0 = _check("v0_mps", v0_mps, 0.0, lim.v_limit_mps, "m/s")
+    d = _check("d_stop_m", d_stop_m, 0.0, 1e5, "m", lo_open=True)
+    now = _check("now_s", now_s, -1e9, 1e9, "s")
+    g0 = _check("green_start_s", green_start_s, -1e9, 1e9, "s")
+    g1 = _check("green_end_s", green_end_s, -1e9, 1e9, "s")
+    if g1 < g0:
+        raise ValueError(f"green_end_s = {green_end_s} s is outside the allowed range [green_start_s = {g0}, 1e9] s "
+                         f"(the window must not end before it starts)")
+    h = _check("h_sat_s", h_sat_s, 0.0, 60.0, "s")
+    plant = plant or load_plant()
+    t_lo, t_hi = max(g0 + h - now, 0.0), g1 - now
+    t_c = d / v0 if v0 > 0.0 else math.inf
+    common = dict(v_limit_mps=lim.v_limit_mps, a_max_mps2=lim.a_max_mps2, b_max_mps2=lim.b_max_mps2,
+                  j_max_mps3=lim.j_max_mps3, min_cruise_frac=lim.min_cruise_frac, plant=plant,
+                  n_energy_samples=n_energy_samples, solver_options=solver_options, t_start_s=now)
+
+    def stop(reason: str) -> SpeedPlan:
+        if v0 == 0.0:
+            hold = ProfileParams(0.0, 0.0, math.pi / max(t_lo, 1.0), math.pi / max(t_lo, 1.0), max(t_lo, 1.0))
+            return _make_plan("stop", hold, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
+                              f"stop (hold at rest): {reason}", check_distance=False)
+        params = stop_params(v0, d, t_lo if t_lo > 0.0 else None)
+        plan = _make_plan("stop", params, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
+                          f"stop: {reason}")
+        if not plan.limits_ok:
+            return _make_plan("stop", params, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
+                              f"stop: {reason}; the stop itself exceeds a limit (peak decel "
+                              f"{plan.max_decel_mps2:.2f} m/s^2, jerk {plan.max_jerk_mps3:.2f} m/s^3)")
+        return plan
+
+    if t_hi <= 0.0 or t_hi < t_lo:
+        return stop(f"green window unreachable (earliest arrival {t_lo:.2f} s, window end {t_hi:.2f} s from now)")
+    if v0 >= lim.v_min_mps and t_lo <= t_c <= t_hi:
+        params = ProfileParams(v0, v0, math.pi / t_c, math.pi / t_c, t_c)
+        return _make_plan("cruise", params, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
+                          f"cruise: arrival at the current speed ({t_c:.2f} s) is inside the window "
+                          f"[{t_lo:.2f}, {t_hi:.2f}] s")
+    if t_c > t_hi or (v0 < lim.v_min_mps and t_c >= t_lo):
+        why = (f"arrival at the current speed ({t_c:.2f} s) misses the window [{t_lo:.2f}, {t_hi:.2f}] s"
+               if t_c > t_hi else f"the current speed is below the minimum cruise speed {lim.v_min_mps:.2f} m/s")
+        candidates = sorted({max(t_lo, t_hi - h), 0.5 * (t_lo + t_hi), t_lo}, reverse=True)
+        candidates = [t for t in candidates if 0.0 < t < t_c and d / t <= lim.v_limit_mps]
+        if not candidates:
+            return stop(f"speed_up infeasible: every arrival in the window [{t_lo:.2f}, {t_hi:.2f}] s needs an "
+                        f"average above the speed limit {lim.v_limit_mps:.2f} m/s")
+        failures = []
+        for t_arr in candidates:
+            try:
+                return solve_speed_fit(v0, d, t_arr, "speed_up", message=f"speed_up: {why}; t_arr = {t_arr:.2f} s",
+                                       **common)
+            except SpeedFitError as err:
+                failures.append(f"{t_arr:.2f} s ({err.status})")
+        return stop(f"no feasible speed_up fit for t_arr in {', '.join(failures)}")
+    # t_c < t_lo: the vehicle would arrive before the window opens
+    if v0 < lim.v_min_mps or d / t_lo < lim.v_min_mps:
+        return stop(f"slowing down to arrive at t3 + h = {t_lo:.2f} s needs an average {d / t_lo:.2f} m/s "
+                    f"below the minimum cruise speed {lim.v_min_mps:.2f} m/s")
+    try:
+        return solve_speed_fit(v0, d, t_lo, "slow_down", message=f"slow_down: arrival at the current speed "
+                               f"({t_c:.2f} s) is before the window opens ({t_lo:.2f} s)", **common)
+    except SpeedFitError as err:
+        return stop(f"no feasible slow_down fit for t_arr = {t_lo:.2f} s ({err.status})")

@@ -1,0 +1,232 @@
+"""Stage I speed-profile fit (Eq. 4): profile types, distance closure, limits, optimality, errors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pyomo.environ as pyo
+import pytest
+from scipy.integrate import quad
+
+import hevptm.solvers  # noqa: F401  (registers hevptm_ipopt)
+from hevptm.formulations import speed_profile as sp
+from hevptm.formulations.params import load_plant
+
+V_LIM = 20.0
+LIMITS = dict(a_max_mps2=sp.DEFAULT_A_MAX_MPS2, b_max_mps2=sp.DEFAULT_B_MAX_MPS2, j_max_mps3=sp.DEFAULT_J_MAX_MPS3)
+
+# Hand-designed approaches (absolute times, now = 0), one per profile type.
+CASES = {
+    # 300 m at 15 m/s -> 20 s, inside [10 + 2, 40]
+    "cruise": dict(v0_mps=15.0, d_stop_m=300.0, green_start_s=10.0, green_end_s=40.0, now_s=0.0,
+                   v_limit_mps=V_LIM, h_sat_s=2.0),
+    # 300 m at 12 m/s -> 25 s, after the window closes at 22 s
+    "speed_up": dict(v0_mps=12.0, d_stop_m=300.0, green_start_s=0.0, green_end_s=22.0, now_s=0.0,
+                     v_limit_mps=V_LIM, h_sat_s=2.0),
+    # 300 m at 18 m/s -> 16.7 s, before the window opens at 18 + 2 s; average 15 m/s >= 14 m/s
+    "slow_down": dict(v0_mps=18.0, d_stop_m=300.0, green_start_s=18.0, green_end_s=50.0, now_s=0.0,
+                      v_limit_mps=V_LIM, h_sat_s=2.0),
+    # opens at 42 s: average 7.1 m/s < 0.7 * 20 m/s
+    "stop": dict(v0_mps=15.0, d_stop_m=300.0, green_start_s=40.0, green_end_s=70.0, now_s=0.0,
+                 v_limit_mps=V_LIM, h_sat_s=2.0),
+}
+# Speed-up from rest (needs the fallback to a middle arrival time).
+FROM_REST = dict(v0_mps=0.0, d_stop_m=100.0, green_start_s=0.0, green_end_s=30.0, now_s=0.0,
+                 v_limit_mps=15.0, h_sat_s=2.0)
+
+
+@pytest.fixture(scope="module")
+def plant():
+    return load_plant()
+
+
+@pytest.fixture(scope="module")
+def plans(plant):
+    out = {name: sp.plan_approach(**case, plant=plant) for name, case in CASES.items()}
+    out["from_rest"] = sp.plan_approach(**FROM_REST, plant=plant)
+    return out
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_each_profile_type_is_chosen(plans, name):
+    plan = plans[name]
+    assert plan.profile_type == name, plan.message
+    assert plan.limits_ok, plan.message
+    assert plan.solver_status == ("optimal" if name in sp.FIT_TYPES else "closed_form")
+
+
+def test_speed_up_from_rest_uses_a_later_candidate(plans):
+    plan = plans["from_rest"]
+    assert plan.profile_type == "speed_up" and plan.limits_ok
+    assert plan.v_arrival_mps >= 0.7 * FROM_REST["v_limit_mps"] - 1e-6
+
+
+@pytest.mark.parametrize("name", list(CASES) + ["from_rest"])
+def test_distance_closes(plans, name):
+    plan = plans[name]
+    p = plan.params
+    d = (CASES.get(name) or FROM_REST)["d_stop_m"]
+    # closed form
+    assert abs(sp.profile_distance(p) - d) <= 1e-6
+    assert abs(plan.distance_error_m) <= 1e-6
+    # adaptive quadrature of profile_speed with the piece boundaries as break points
+    pts = [t for t in (p.t_p_s, p.t_q_s) if 0.0 < t < p.t_arr_s]
+    num, _ = quad(lambda t: sp.profile_speed(t, p), 0.0, p.t_arr_s, points=pts or None,
+                  epsabs=1e-11, epsrel=1e-13, limit=200)
+    assert abs(num - d) <= 1e-6
+    # the 0.1 s samples of the plan, trapezoid rule: O(h^3) from the jerk jump at t_q, measured
+    # <= 1.1e-6 m on these cases
+    assert plan.t_fine_s[-1] == pytest.approx(p.t_arr_s) and np.all(np.diff(plan.t_fine_s) <= 0.1 + 1e-12)
+    assert abs(np.trapezoid(plan.v_fine_mps, plan.t_fine_s) - d) <= 1e-5
+    # the piecewise closed form agrees with quadrature part-way
+    for t in np.linspace(0.0, p.t_arr_s, 7)[1:-1]:
+        part, _ = quad(lambda x: sp.profile_speed(x, p), 0.0, t, points=[x for x in pts if x < t] or None,
+                       epsabs=1e-11, epsrel=1e-13, limit=200)
+        assert sp.profile_distance(p, t) == pytest.approx(part, abs=1e-7)
+
+
+@pytest.mark.parametrize("name", list(CASES) + ["from_rest"])
+def test_limits_by_finite_differences(plans, name):
+    plan = plans[name]
+    p = plan.params
+    case = CASES.get(name) or FROM_REST
+    dt = 1e-3
+    t = np.arange(0.0, p.t_arr_s, dt)
+    v = sp.profile_speed(t, p)
+    a = np.diff(v) / dt
+    jerk = np.diff(sp.profile_accel(t, p)) / dt
+    assert a.max() <= LIMITS["a_max_mps2"] + 1e-3
+    assert -a.min() <= LIMITS["b_max_mps2"] + 1e-3
+    assert np.abs(jerk).max() <= LIMITS["j_max_mps3"] + 1e-3
+    assert v.min() >= -1e-9 and v.max() <= case["v_limit_mps"] + 1e-9
+    # the analytic acceleration matches the finite difference (continuity of speed and accel)
+    np.testing.assert_allclose(a, 0.5 * (sp.profile_accel(t[:-1], p) + sp.profile_accel(t[1:], p)), atol=2e-3)
+    if plan.profile_type != "stop":
+        assert plan.v_arrival_mps >= sp.MIN_CRUISE_FRAC * case["v_limit_mps"] - 1e-6
+    # the closed-form peaks are the sampled ones
+    assert plan.max_accel_mps2 == pytest.approx(max(a.max(), 0.0), abs=1e-3)
+    assert plan.max_decel_mps2 == pytest.approx(max(-a.min(), 0.0), abs=1e-3)
+
+
+@pytest.mark.parametrize("name", ["speed_up", "slow_down", "from_rest"])
+def test_continuity_at_piece_boundaries(plans, name):
+    p = plans[name].params
+    for tb in (p.t_p_s, p.t_q_s):
+        eps = 1e-9
+        assert sp.profile_speed(tb - eps, p) == pytest.approx(sp.profile_speed(tb + eps, p), abs=1e-7)
+        assert sp.profile_accel(tb - eps, p) == pytest.approx(sp.profile_accel(tb + eps, p), abs=1e-7)
+    assert sp.profile_speed(0.0, p) == pytest.approx(p.v0_mps, abs=1e-12)
+    assert sp.profile_speed(p.t_p_s, p) == pytest.approx(p.vp_mps, abs=1e-9)
+    assert sp.profile_accel(p.t_q_s, p) == 0.0
+
+
+def test_stop_profile_ends_at_rest_at_the_bar(plans):
+    plan = plans["stop"]
+    p = plan.params
+    assert p.v_cruise_mps == 0.0
+    assert sp.profile_distance(p, p.t_q_s) == pytest.approx(CASES["stop"]["d_stop_m"], abs=1e-9)
+    assert p.t_q_s == pytest.approx(2 * 300.0 / 15.0)
+    assert plan.max_decel_mps2 == pytest.approx(math.pi * 15.0**2 / (4 * 300.0))
+    assert plan.v_1s_mps[-1] == 0.0 and np.all(np.diff(plan.v_1s_mps) <= 1e-12)
+
+
+def _hand_made(v0, d, t_arr, t_p, t_q):
+    """A feasible hand-made profile: given t_p, t_q; v_p from the distance closure."""
+    m, n = math.pi / (2 * t_p), math.pi / (2 * (t_q - t_p))
+    return sp.ProfileParams(v0, sp.closing_vp_mps(v0, d, t_arr, m, n), m, n, t_arr)
+
+
+@pytest.mark.parametrize("kind, v0, t_arr, t_p, t_q", [("speed_up", 12.0, 20.0, 5.0, 12.0),
+                                                       ("slow_down", 18.0, 20.0, 4.0, 10.0)])
+def test_ipopt_not_worse_than_hand_made(plant, kind, v0, t_arr, t_p, t_q):
+    d = 300.0
+    hand = _hand_made(v0, d, t_arr, t_p, t_q)
+    # the hand-made choice satisfies every constraint of the fit
+    acc = sp.peak_accel_mps2(hand)
+    assert -LIMITS["b_max_mps2"] <= acc <= LIMITS["a_max_mps2"]
+    assert max(abs(j) for j in sp.peak_jerks_mps3(hand)) <= LIMITS["j_max_mps3"]
+    assert 0.7 * V_LIM <= hand.v_cruise_mps <= V_LIM and hand.t_q_s <= t_arr
+    assert (hand.vp_mps - v0) * (1 if kind == "speed_up" else -1) > 0
+    assert sp.profile_distance(hand) == pytest.approx(d, abs=1e-9)
+
+    mdl = sp.build_speed_fit_model(v0, d, t_arr, kind, V_LIM, plant=plant)
+    res = pyo.SolverFactory("hevptm_ipopt").solve(mdl)
+    assert str(res.solver.termination_condition) == "optimal"
+    fit = mdl.profile
+    opt = sp.ProfileParams(v0, pyo.value(fit.vp_mps), pyo.value(fit.m_radps), pyo.value(fit.n_radps), t_arr)
+    smooth = sp.DEFAULT_SMOOTH_W
+    # the model's objective is the numeric cost function at the optimum
+    assert 1e3 * pyo.value(mdl.cost) == pytest.approx(sp.approach_cost_j(opt, plant, smooth_w=smooth), rel=1e-6)
+    # not worse than the hand-made profile, on the optimised (smooth) and the exact cost
+    assert sp.approach_cost_j(opt, plant, smooth_w=smooth) <= sp.approach_cost_j(hand, plant, smooth_w=smooth)
+    assert sp.approach_cost_j(opt, plant) <= sp.approach_cost_j(hand, plant) * (1 + 1e-4)
+
+    # the paper's v_p = d / t_arr is a restriction: never better than the free fit
+    paper = sp.solve_speed_fit(v0, d, t_arr, kind, V_LIM, plant=plant, fix_vp_to_mean=True)
+    free = sp.solve_speed_fit(v0, d, t_arr, kind, V_LIM, plant=plant)
+    assert paper.params.vp_mps == pytest.approx(d / t_arr, abs=1e-6)
+    assert free.cost_j <= paper.cost_j * (1 + 1e-6)
+    assert abs(paper.distance_error_m) <= 1e-6 and abs(free.distance_error_m) <= 1e-6
+
+
+def test_energy_quadrature_converges(plant):
+    p = _hand_made(12.0, 300.0, 20.0, 5.0, 12.0)
+    coarse = sp.segment_fuel_j(p, plant)               # default: <= 1 s steps
+    fine = sp.segment_fuel_j(p, plant, n_samples=4000)
+    assert coarse == pytest.approx(fine, rel=2e-3)
+    # fuel is positive and the model components carry units
+    assert fine > 0
+    mdl = sp.build_speed_fit_model(plant=plant, n_energy_samples=5)
+    for comp in mdl.component_objects((pyo.Var, pyo.Constraint, pyo.Expression, pyo.Objective)):
+        assert "[" in (comp.doc or ""), comp.name
+    assert "d_{stop}" in sp.LATEX and mdl.latex == sp.LATEX
+
+
+@pytest.mark.parametrize("kw, field", [
+    (dict(d_stop_m=-5.0), "d_stop_m"),
+    (dict(d_stop_m=0.0), "d_stop_m"),
+    (dict(v0_mps=25.0), "v0_mps"),
+    (dict(v0_mps=-1.0), "v0_mps"),
+    (dict(green_end_s=5.0, green_start_s=10.0), "green_end_s"),
+    (dict(now_s=float("nan")), "now_s"),
+    (dict(green_start_s=float("inf")), "green_start_s"),
+    (dict(h_sat_s=-1.0), "h_sat_s"),
+    (dict(v_limit_mps=0.0), "v_limit_mps"),
+    (dict(a_max_mps2=0.0), "a_max_mps2"),
+    (dict(v0_mps="fast"), "v0_mps"),
+])
+def test_invalid_inputs_name_the_field(kw, field):
+    args = dict(CASES["cruise"], **kw)
+    with pytest.raises(ValueError, match=field) as err:
+        sp.plan_approach(**args)
+    assert "allowed range" in str(err.value)
+
+
+def test_invalid_model_inputs():
+    with pytest.raises(ValueError, match="profile_type"):
+        sp.build_speed_fit_model(profile_type="cruise")
+    with pytest.raises(ValueError, match="n_energy_samples"):
+        sp.build_speed_fit_model(n_energy_samples=0)
+    with pytest.raises(ValueError, match="v0_mps"):
+        sp.build_speed_fit_model(v0_mps=5.0, profile_type="slow_down")  # below 0.7 * 20 m/s
+
+
+@pytest.mark.parametrize("kw", [
+    dict(v0_mps=10.0, green_start_s=0.0, green_end_s=12.0),     # 300 m in 12 s: 25 m/s > limit
+    dict(v0_mps=10.0, green_start_s=-30.0, green_end_s=-1.0),   # window already over
+    dict(v0_mps=10.0, green_start_s=0.0, green_end_s=16.0, a_max_mps2=0.3),  # too weak to make it
+])
+def test_impossible_window_yields_stop(plant, kw):
+    plan = sp.plan_approach(**dict(CASES["cruise"], **kw), plant=plant)
+    assert plan.profile_type == "stop"
+    assert plan.v_1s_mps[-1] == 0.0
+    assert abs(plan.distance_error_m) <= 1e-6
+    assert plan.message.startswith("stop")
+
+
+def test_fit_reports_infeasibility(plant):
+    # average 12 m/s below the 14 m/s minimum cruise speed: no slow-down profile exists
+    with pytest.raises(sp.SpeedFitError) as err:
+        sp.solve_speed_fit(15.0, 300.0, 25.0, "slow_down", V_LIM, plant=plant)
+    assert err.value.status != "optimal"
