@@ -305,7 +305,7 @@ def build_scheduling_model(cabin: CabinParams | None = None, mp: ACMPCParams | N
     """
     cabin = cabin or load_plant().cabin
     mp = mp or load_ac_mpc()
-    m = pyo.ConcreteModel(name="ac_scheduling")
+    m = pyo.ConcreteModel(name="ac_scheduling", doc="A/C MPC scheduling layer, paper Eq. (5)")
     add_scheduling_block(m, cabin, mp, n_steps=n_steps, dt_s=dt_s, x0=x0)
     if eta is not None:
         eta = np.asarray(eta, dtype=float)
@@ -314,6 +314,7 @@ def build_scheduling_model(cabin: CabinParams | None = None, mp: ACMPCParams | N
         for i in m.U:
             set_param(m.eta[i], eta[i])
     m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (5) cost [kJ]")
+    m.latex = LATEX_SCHEDULING  # indexed form for ``hevptm export --format latex``
     return m
 
 
@@ -323,7 +324,7 @@ def build_piloting_model(cabin: CabinParams | None = None, mp: ACMPCParams | Non
     """Stand-alone piloting NLP of Eq. (6): :func:`add_piloting_block` plus ``min cost_j``."""
     cabin = cabin or load_plant().cabin
     mp = mp or load_ac_mpc()
-    m = pyo.ConcreteModel(name="ac_piloting")
+    m = pyo.ConcreteModel(name="ac_piloting", doc="A/C MPC piloting layer, paper Eq. (6)")
     add_piloting_block(m, cabin, mp, n_steps=n_steps, x0=x0)
     if eta is not None:
         for i in m.U:
@@ -332,6 +333,7 @@ def build_piloting_model(cabin: CabinParams | None = None, mp: ACMPCParams | Non
         for i in m.K:
             set_param(m.t_ref[i], np.asarray(t_ref, dtype=float)[i])
     m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (6) cost [kJ]")
+    m.latex = LATEX_PILOTING  # indexed form for ``hevptm export --format latex``
     return m
 
 
@@ -356,34 +358,29 @@ def build_ac_piloting_model(n_steps: int = 10) -> pyo.ConcreteModel:
 
 
 LATEX_SCHEDULING = r"""
-\paragraph{A/C scheduling layer (Eq.~5).} Sets: nodes $i \in \mathcal{K}=\{0,\dots,N\}$, steps
-$i \in \mathcal{U}=\{0,\dots,N-1\}$, $N = H_l/\Delta$.
-\begin{align*}
-\min_{T^{sp}_{evap}, W_{bl}, \epsilon, s, r}\;& \sum_{i\in\mathcal{U}} \Delta\Big[\tfrac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})
-  + \mathscr{B}\tfrac{\eta_{AC,i}-1}{\epsilon_i+\mathscr{D}}\Big]
-  + \sum_{i\in\mathcal{K}}\Delta\big[\rho_\epsilon \epsilon_i + w_v(s_i+r_i)\big]
-  + H_l\,\lambda\Big(T^{sp}_{cab} - \tfrac{1}{N+1}\sum_{i\in\mathcal{K}} T_{cab,i}\Big)^2 \\
-\text{s.t.}\;& (T_{cab},T_{int},T_{shell})_{i+1} = f_{T_{cab}}(T_{cab,i},T_{int,i},T_{shell,i},T_{evap,i},W_{bl,i};T_{amb,i},Q_{sol,i},\Delta) && i\in\mathcal{U}\\
-& T_{evap,i+1} = T_{evap,i} + (1-e^{-\Delta/\tau_e})(T^{sp}_{evap,i}-T_{evap,i}) && i\in\mathcal{U}\\
-& T^{LL}_{cab} - r_i \le T_{cab,i} \le T^{UL}_{cab,i} - \epsilon_i + s_i,\quad s_i, r_i \ge 0 && i\in\mathcal{K}\\
-& 0 \le T_{evap,i} \le 12\,^\circ\mathrm{C} && i\in\mathcal{K}\setminus\{0\}\\
-& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && i\in\mathcal{U}\\
-& 0 \le \epsilon_i \le 3\,^\circ\mathrm{C} && i\in\mathcal{K}\\
-& x_0 = x(k)\ \text{(measured)},\ \eta_{AC,i} = \eta_{AC}(\bar V_{k+i})\ \text{(speed preview)}
-\end{align*}
+\begin{aligned}
+&\min_{T^{sp}_{evap},\,W_{bl},\,\epsilon,\,s,\,r} && \sum_{i\in\mathcal{U}} \Delta\Big[\frac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})
+  + B\,\frac{\eta_{AC,i}-1}{\epsilon_i+D}\Big] + \sum_{i\in\mathcal{K}}\Delta\big[\rho_\epsilon \epsilon_i + w_v(s_i+r_i)\big]
+  + H_l\,\lambda\Big(T^{sp}_{cab} - \frac{1}{N+1}\sum_{i\in\mathcal{K}} T_{cab,i}\Big)^2 \quad \text{(Eq. 5)}\\
+&\text{s.t.} && T_{cab,i+1},\,T_{int,i+1},\,T_{shell,i+1} = f_{T_{cab}}(T_{cab,i},T_{int,i},T_{shell,i},T_{evap,i},W_{bl,i};\,T_{amb,i},Q_{sol,i},\Delta) && \forall i\in\mathcal{U} \quad \text{(Eq. 1)}\\
+&&& T_{evap,i+1} = T_{evap,i} + (1-e^{-\Delta/\tau_e})(T^{sp}_{evap,i}-T_{evap,i}) && \forall i\in\mathcal{U} \quad \text{(Eq. 2)}\\
+&&& T^{LL}_{cab} - r_i \le T_{cab,i} \le T^{UL}_{cab,i} - \epsilon_i + s_i,\quad s_i,\,r_i \ge 0,\quad 0 \le \epsilon_i \le 3\,^\circ\mathrm{C} && \forall i\in\mathcal{K}\\
+&&& 0 \le T_{evap,i} \le 12\,^\circ\mathrm{C} && \forall i\in\mathcal{K}\setminus\{0\}\\
+&&& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && \forall i\in\mathcal{U}\\
+&&& x_0 = x(k)\ \text{(measured)},\quad \eta_{AC,i} = \eta_{AC}(\bar V)\ \text{(speed preview)},\quad
+  \mathcal{K}=\{0,\dots,N\},\ \mathcal{U}=\{0,\dots,N-1\},\ N = H_l/\Delta
+\end{aligned}
 """
 
 LATEX_PILOTING = r"""
-\paragraph{A/C piloting layer (Eq.~6).} Sets: nodes $i \in \mathcal{K}=\{0,\dots,H_s\}$, steps
-$i \in \mathcal{U}=\{0,\dots,H_s-1\}$ of 1 s.
-\begin{align*}
-\min_{T^{sp}_{evap}, W_{bl}}\;& \sum_{i\in\mathcal{U}} \Big[\tfrac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})\Big]
-  + w_c \sum_{i\in\mathcal{K}\setminus\{0\}} \big(T_{cab,i} - (T^{UL}_{cab} - \epsilon(i|k))\big)^2 \\
-\text{s.t.}\;& (T_{cab},T_{int},T_{shell})_{i+1} = f_{T_{cab}}(\cdot_i; T_{amb,i}, Q_{sol,i}, 1\,\mathrm{s}),\quad
-  T_{evap,i+1} = f_{T_{evap}}(T_{evap,i}, T^{sp}_{evap,i}) && i\in\mathcal{U}\\
-& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && i\in\mathcal{U}\\
-& x_0 = x(k)\ \text{(measured)}
-\end{align*}
+\begin{aligned}
+&\min_{T^{sp}_{evap},\,W_{bl}} && \sum_{i\in\mathcal{U}} \Big[\frac{P_{comp}(W_{bl,i},T_{cab,i},T_{amb,i},T_{evap,i})}{\eta_{AC,i}} + P_{bl}(W_{bl,i})\Big]
+  + w_c \sum_{i\in\mathcal{K}\setminus\{0\}} \big(T_{cab,i} - T_{ref,i}\big)^2,\quad T_{ref,i} = T^{UL}_{cab} - \epsilon(i|k) \quad \text{(Eq. 6)}\\
+&\text{s.t.} && T_{cab,i+1},\,T_{int,i+1},\,T_{shell,i+1} = f_{T_{cab}}(T_{cab,i},T_{int,i},T_{shell,i},T_{evap,i},W_{bl,i};\,T_{amb,i},Q_{sol,i},1\,\mathrm{s}) && \forall i\in\mathcal{U} \quad \text{(Eq. 1)}\\
+&&& T_{evap,i+1} = T_{evap,i} + (1-e^{-1/\tau_e})(T^{sp}_{evap,i}-T_{evap,i}) && \forall i\in\mathcal{U} \quad \text{(Eq. 2)}\\
+&&& 0.05 \le W_{bl,i} \le 0.15\ \mathrm{kg/s},\quad 3 \le T^{sp}_{evap,i} \le 10\,^\circ\mathrm{C} && \forall i\in\mathcal{U}\\
+&&& x_0 = x(k)\ \text{(measured)},\quad \mathcal{K}=\{0,\dots,H_s\},\ \mathcal{U}=\{0,\dots,H_s-1\}
+\end{aligned}
 """
 
 #: aliases

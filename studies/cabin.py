@@ -143,7 +143,7 @@ def run_controller(trace: pd.DataFrame, controller: str, mp: am.ACMPCParams, pil
         ts["t_ul_c"] = log["t_ul_c"].to_numpy()
         ts["eps_c"] = log["eps_c"].to_numpy()
         ts["t_cab_ref_c"] = log["t_cab_ref_c"].to_numpy()
-        for col in ("mode", "sched_ok", "pilot_ok", "sched_solve_s", "pilot_solve_s", "sched_iters", "pilot_iters"):
+        for col in ("mode", "sched_ok", "pilot_ok", "sched_status", "pilot_status", "sched_solve_s", "pilot_solve_s", "sched_iters", "pilot_iters"):
             ts[f"mpc_{col}"] = log[col].to_numpy()
         step_s = np.nan_to_num(log["sched_solve_s"].to_numpy()) + log["pilot_solve_s"].to_numpy()
         failed = int((~log["sched_ok"]).sum() + (~log["pilot_ok"]).sum())

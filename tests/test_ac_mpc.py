@@ -124,7 +124,7 @@ def test_export_builders_and_latex():
         assert isinstance(m, pyo.ConcreteModel)
         assert len(list(m.component_data_objects(pyo.Objective, active=True))) == 1
         assert "[°C]" in m.t_cab.doc and "kg/s" in m.w_bl.doc
-        assert r"\begin{align*}" in latex and r"\mathcal{K}" in latex
+        assert r"\begin{aligned}" in latex and r"\mathcal{K}" in latex and m.latex is latex
         assert _solve(m).solver.termination_condition == TerminationCondition.optimal
 
 
