@@ -109,7 +109,7 @@ def to_markdown(model, name: str) -> str:
 
 def to_latex(model, name: str, indexed_form: str | None) -> str:
     """LaTeX document: the compact indexed form, then variable and constraint tables."""
-    body = indexed_form or getattr(model, "latex", None)
+    body = getattr(model, "latex", None) or indexed_form
     if not body:
         raise ExportError(f"model '{name}' has no LaTeX indexed form (module constant LATEX)")
     out = [r"\documentclass{article}", r"\usepackage{amsmath,amssymb,booktabs}", r"\begin{document}",

@@ -23,6 +23,7 @@ class ModelEntry:
         return getattr(mod, self.builder)(**kwargs)
 
     def latex(self) -> str | None:
+        """The module's ``LATEX`` constant (the model's own ``latex`` attribute takes precedence)."""
         return getattr(importlib.import_module(self.module), "LATEX", None)
 
 
@@ -46,3 +47,7 @@ def names() -> list[str]:
 
 register("example", "hevptm.formulations.example", "build_example_model",
          "minimum-energy cabin cool-down (documented example, 4-state A/C model)")
+register("ac_scheduling", "hevptm.formulations.ac_mpc", "build_ac_scheduling_model",
+         "Stage II-a: A/C scheduling NLP, Eq. (5) (long horizon, IOCH slack, eta_AC(V) preview)")
+register("ac_piloting", "hevptm.formulations.ac_mpc", "build_ac_piloting_model",
+         "Stage II-b: A/C piloting NLP, Eq. (6) (short-horizon tracking of T_UL - eps)")

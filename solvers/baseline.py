@@ -50,6 +50,18 @@ class ConstantSetpointAC:
             return c.w_bl_min_kgps, c.t_evap_sp_max_c - (c.t_evap_sp_max_c - c.t_evap_sp_min_c) * u / 0.5
         return c.w_bl_min_kgps + (c.w_bl_max_kgps - c.w_bl_min_kgps) * (u - 0.5) / 0.5, c.t_evap_sp_min_c
 
+    def output_for(self, w_bl_kgps: float, t_evap_sp_c: float) -> float:
+        """Inverse of :meth:`command`: the PI output ``u`` that yields these actuator commands."""
+        c = self.cab
+        if w_bl_kgps <= c.w_bl_min_kgps + 1e-9:
+            return 0.5 * (c.t_evap_sp_max_c - t_evap_sp_c) / (c.t_evap_sp_max_c - c.t_evap_sp_min_c)
+        return 0.5 + 0.5 * (w_bl_kgps - c.w_bl_min_kgps) / (c.w_bl_max_kgps - c.w_bl_min_kgps)
+
+    def take_over(self, w_bl_kgps: float, t_evap_sp_c: float, t_cab_c: float) -> None:
+        """Bumpless transfer: set the integrator so the next output repeats these commands."""
+        u = self.output_for(w_bl_kgps, t_evap_sp_c)
+        self._i = u - self.params.kp_per_k * (t_cab_c - self.params.t_sp_c)
+
     def act(self, k: int, obs: dict) -> tuple[float, float]:
         p = self.params
         e = obs["t_cab_c"] - p.t_sp_c
@@ -120,3 +132,26 @@ class RuleBasedSplit:
         # P_M/G = P_trac - P_eng must lie in [lo, hi]
         p_eng = _clip(p_eng, p_trac - hi, p_trac - lo)
         return float(np.clip(p_eng, eng.p_min_on_w, eng.p_max_w))
+
+
+class ReplayAC:
+    """Open-loop A/C controller that replays logged commands (``w_bl_kgps``, ``t_evap_sp_c``).
+
+    The cabin model does not depend on the powertrain, so replaying a closed-loop A/C run's
+    commands on the same speed trace reproduces its cabin states and A/C power exactly; later
+    stages (the power split) then see identical loads without re-solving the A/C MPC.
+    """
+
+    name = "replay"
+
+    def __init__(self, timeseries):
+        self.w = timeseries["w_bl_kgps"].to_numpy(dtype=float)
+        self.sp = timeseries["t_evap_sp_c"].to_numpy(dtype=float)
+
+    def reset(self, plant: PlantParams, cabin_state=None) -> None:
+        pass
+
+    def act(self, k: int, obs: dict) -> tuple[float, float]:
+        if k >= len(self.w):
+            raise IndexError(f"ReplayAC: step {k} beyond the {len(self.w)} logged commands")
+        return float(self.w[k]), float(self.sp[k])

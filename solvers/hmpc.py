@@ -534,15 +534,8 @@ class HMPCController:
         return u
 
     def _bumpless(self, obs):
-        """Set the PI integrator so that its output reproduces the last MPC command."""
-        c, b = self.cab, self.baseline
-        w, tsp = self.u_last
-        if w <= c.w_bl_min_kgps + 1e-9:
-            u = 0.5 * (c.t_evap_sp_max_c - tsp) / (c.t_evap_sp_max_c - c.t_evap_sp_min_c)
-        else:
-            u = 0.5 + 0.5 * (w - c.w_bl_min_kgps) / (c.w_bl_max_kgps - c.w_bl_min_kgps)
-        e = obs["t_cab_c"] - b.params.t_sp_c
-        b._i = u - b.params.kp_per_k * e
+        """Hand over to the baseline PI so that its output reproduces the last MPC command."""
+        self.baseline.take_over(*self.u_last, obs["t_cab_c"])
 
     def log_frame(self) -> pd.DataFrame:
         """Per-step log: ``k, t_ul_c, eps_c, t_cab_ref_c, mode, fail_streak``, and per layer

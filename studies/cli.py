@@ -26,6 +26,16 @@ def _cmd_simulate(args) -> int:
     return 0
 
 
+def _cmd_cabin(args) -> int:
+    from .cabin import run_cabin
+
+    s = run_cabin(args, args.out)
+    print(f"cabin study ({args.controller}) on {args.cycle} -> {args.out}")
+    _print_summary(s, ("ac_energy_mj", "energy_equiv_mj", "mean_cabin_after_cooldown_c", "comfort_violation_c_s",
+                       "solve_time_p50_s", "failed_solves"))
+    return 0
+
+
 def _cmd_models(args) -> int:
     from hevptm.formulations import registry
 
@@ -58,6 +68,7 @@ def _cmd_demo(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     from hevptm.formulations import export
 
+    from .cabin import add_cabin_arguments
     from .simulate_cycle import add_simulate_arguments
 
     parser = argparse.ArgumentParser(prog="hevptm", description=(
@@ -70,6 +81,14 @@ def build_parser() -> argparse.ArgumentParser:
                                    "power split and the plant at 1 s; write summary.json, timeseries.csv and plots.")
     add_simulate_arguments(p)
     p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("cabin", help="Stage II: eco-cooling with the two-layer A/C MPC vs the constant set-point",
+                       description="Run the A/C controller (constant 26 °C set-point or the hierarchical MPC) in closed "
+                                   "loop on a speed trace with the rule-based power split; write summary.json, "
+                                   "timeseries.csv and a Fig. 9-style plot.")
+    add_cabin_arguments(p)
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.set_defaults(func=_cmd_cabin)
 
     p = sub.add_parser("export", help="export an algebraic model for review",
                        description="Write a model of the workbench for a small default scenario as NL, LP, GAMS, "
