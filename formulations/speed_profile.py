@@ -74,6 +74,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import pandas as pd
 import pyomo.environ as pyo
 
 from . import ops
@@ -91,34 +92,40 @@ DEFAULT_B_MAX_MPS2 = 3.0     # peak deceleration [m/s^2]
 DEFAULT_J_MAX_MPS3 = 2.0     # peak jerk [m/s^3]
 MIN_CRUISE_FRAC = 0.7        # paper §IV-A: minimum cruise speed, fraction of the speed limit
 DEFAULT_SMOOTH_W = 20.0      # width of the smooth positive parts in the NLP [W]
-MIN_ENERGY_SAMPLES = 10       # energy samples per trigonometric piece, at least
+MIN_ENERGY_SAMPLES = 10      # energy samples per trigonometric piece, at least
+N_ARRIVAL_CANDIDATES = 6     # speed-up arrival times tried by plan_approach
+
+
+LATEX = r"""
+\begin{aligned}
+&\min_{v_p,\,m,\,n} && 10^{-3}\Big(\sum_{s\in\mathcal{S}} \Delta t_s\,
+   P_{f}\big([P_{trac,s}]^{+}\big)
+   + a_1\,P_{trac}\!\big(\tfrac12 m_{eff}(v_0^2-v_c^2)\big)\Big) \quad [\mathrm{kJ}]\\
+&\text{where} && v_r=v_p-v_0,\quad t_p=\tfrac{\pi}{2m},\quad t_q=t_p+\tfrac{\pi}{2n},\quad
+   v_c=v_p+v_r\tfrac{m}{n},\quad P_f(P)=a_1P+a_2P^2,\quad [x]^+=\tfrac12\big(x+\sqrt{x^2+\epsilon^2}\big)\\
+&&& \mathcal{S}=\{(1,k),(2,k): k\in\mathcal{K}\}\cup\{(3,0)\},\quad \mathcal{K}=\{0,\dots,N-1\},\quad
+   \phi_k=\tfrac{\pi}{2}\tfrac{k+1/2}{N}\\
+&&& (V,a,\Delta t)_{1k}=\big(v_p-v_r\cos\phi_k,\; v_r m\sin\phi_k,\; t_p/N\big)
+    \quad\text{(Eq. 4, piece 1)}\\
+&&& (V,a,\Delta t)_{2k}=\big(v_p-v_r\tfrac{m}{n}\cos(\phi_k+\tfrac{\pi}{2}),\; v_r m\sin(\phi_k+\tfrac{\pi}{2}),\;
+    (t_q-t_p)/N\big) \quad\text{(Eq. 4, piece 2)}\\
+&&& (V,a,\Delta t)_{30}=\big(v_c,\;0,\;t_{arr}-t_q\big) \quad\text{(Eq. 4, cruise)}\\
+&&& P_{trac,s} = P_{trac}\big(P_{wh}(V_s,a_s)\big) \quad \forall s\in\mathcal{S}\\
+&\text{s.t.} && v_p t_q - \tfrac{v_r}{m} + \tfrac{v_r m}{n^2} + v_c\,(t_{arr}-t_q) = d_{stop}
+    \quad\text{(distance closure)}\\
+&&& t_q \le t_{arr},\qquad -b_{max} \le v_r m \le a_{max},\qquad
+    -j_{max} \le v_r m^2 \le j_{max},\quad -j_{max} \le v_r m n \le j_{max}\\
+&&& 0.7\,v_{lim} \le v_c \le v_{lim},\qquad
+    v_p\in[v_0,v_{lim}]\ (\text{speed up}),\ \ v_p\in[0.7\,v_{lim},v_0]\ (\text{slow down}),\qquad
+    m,n\in[\tfrac{\pi}{2t_{arr}},2\pi]\\
+&&& \big(\text{paper's choice, optional: } v_p = d_{stop}/t_{arr}\big)
+\end{aligned}
+"""
 
 
 def default_energy_samples(t_arr_s: float) -> int:
     """Samples per trigonometric piece giving a step of at most 1 s: ``max(10, ceil(t_arr / 1 s))``."""
     return max(MIN_ENERGY_SAMPLES, int(math.ceil(t_arr_s)))
-
-LATEX = r"""
-\begin{aligned}
-&\min_{v_p,\,m,\,n} && \sum_{j\in\{1,2\}}\sum_{k\in\mathcal{K}} \frac{T_j}{N}\,
-   P_{f}\!\Big(\big[P_{trac}\big(P_{wh}(V_{jk},a_{jk})\big)\big]^{+}\Big)
-   + P_{f}\big([P_{trac}(P_{wh}(v_c,0))]^{+}\big)\,(t_{arr}-t_q)
-   + a_1\,P_{trac}\!\big(\tfrac12 m_{eff}(v_0^2-v_c^2)\big) \\
-&\text{where} && v_r=v_p-v_0,\quad t_p=\tfrac{\pi}{2m},\quad t_q=t_p+\tfrac{\pi}{2n},\quad
-   v_c=v_p+v_r\tfrac{m}{n},\quad T_1=t_p,\; T_2=t_q-t_p,\quad
-   \phi_k=\tfrac{\pi}{2}\tfrac{k+1/2}{N},\;\mathcal{K}=\{0,\dots,N-1\}\\
-&&& V_{1k}=v_p-v_r\cos\phi_k,\;\; a_{1k}=v_r m\sin\phi_k,\qquad
-    V_{2k}=v_p-v_r\tfrac{m}{n}\cos(\phi_k+\tfrac{\pi}{2}),\;\; a_{2k}=v_r m\sin(\phi_k+\tfrac{\pi}{2})
-    \quad\text{(Eq. 4)}\\
-&\text{s.t.} && v_p t_q - \tfrac{v_r}{m} + \tfrac{v_r m}{n^2} + v_c\,(t_{arr}-t_q) = d_{stop}
-    \quad\text{(distance closure)}\\
-&&& t_q \le t_{arr},\qquad -b_{max} \le v_r m \le a_{max},\qquad
-    |v_r|\,m^2 \le j_{max},\quad |v_r|\,m\,n \le j_{max}\\
-&&& v_{min} \le v_c \le v_{lim},\qquad v_{min}=0.7\,v_{lim},\qquad
-    v_p\in[v_0,v_{lim}]\ (\text{speed up}),\ \ v_p\in[v_{min},v_0]\ (\text{slow down})\\
-&&& \big(\text{paper's choice, optional: } v_p = d_{stop}/t_{arr}\big)
-\end{aligned}
-"""
 
 
 # ------------------------------------------------------------------------------------- profile
@@ -208,8 +215,7 @@ def _profile_kinematics(t_s, p: ProfileParams):
 def profile_speed(t_s, p: ProfileParams):
     """Speed of the Eq. (4) profile [m/s] at times ``t_s`` [s] (numeric parameters).
 
-    Times before 0 give ``v0``'s piece-1 value at phase 0 (= ``v0``); times after ``t_arr`` hold the
-    cruise speed.  Pyomo models use :func:`piece_kinematics` at fixed phases instead, because
+    Times before 0 give ``v0``; times after ``t_q`` (also after ``t_arr``) the cruise speed.  Pyomo models use :func:`piece_kinematics` at fixed phases instead, because
     the piece boundaries ``t_p``, ``t_q`` are themselves variables there.
     """
     v, _ = _profile_kinematics(t_s, p)
@@ -222,11 +228,15 @@ def profile_accel(t_s, p: ProfileParams):
     return float(a) if np.ndim(a) == 0 else a
 
 
-def _piece_distances(p: ProfileParams):
-    """Distances covered on pieces 1 and 2 [m] (numbers or Pyomo expressions)."""
-    d1 = p.vp_mps * p.t_p_s - p.vr_mps / p.m_radps
-    d2 = p.vp_mps * (p.t_q_s - p.t_p_s) + p.vr_mps * p.m_radps / (p.n_radps * p.n_radps)
-    return d1, d2
+def _piece_distance_m(piece: int, elapsed_s, phase_rad, p: ProfileParams):
+    """Distance [m] covered ``elapsed_s`` [s] into piece 1 or 2, whose phase is then ``phase_rad``.
+
+    ``D1 = v_p t - (v_r/m) sin(phase)``, ``D2 = v_p t + (v_r m/n^2) (1 - cos(phase))``; the
+    phase is numeric (``pi/2`` at the end of a piece), the rest numbers or Pyomo expressions.
+    """
+    if piece == 1:
+        return p.vp_mps * elapsed_s - p.vr_mps / p.m_radps * np.sin(phase_rad)
+    return p.vp_mps * elapsed_s + p.vr_mps * p.m_radps / (p.n_radps * p.n_radps) * (1.0 - np.cos(phase_rad))
 
 
 def profile_distance(p: ProfileParams, t_s=None):
@@ -247,18 +257,15 @@ def profile_distance(p: ProfileParams, t_s=None):
     ``D3(t) = v_c (t - t_q)`` afterwards.  Total
     ``D = v_p t_q - v_r/m + v_r m/n^2 + v_c (t_arr - t_q)``.
     """
-    d1, d2 = _piece_distances(p)
+    half_pi = 0.5 * math.pi
     if t_s is None:
-        return d1 + d2 + p.v_cruise_mps * (p.t_arr_s - p.t_q_s)
+        return (_piece_distance_m(1, p.t_p_s, half_pi, p) + _piece_distance_m(2, p.t_q_s - p.t_p_s, half_pi, p)
+                + p.v_cruise_mps * (p.t_arr_s - p.t_q_s))
     t = np.asarray(t_s, dtype=float)
-    tp, tq = p.t_p_s, p.t_q_s
-    m, n, vp, vr = p.m_radps, p.n_radps, p.vp_mps, p.vr_mps
-    t1 = np.clip(t, 0.0, tp)
-    t2 = np.clip(t - tp, 0.0, tq - tp)
-    t3 = np.maximum(t - tq, 0.0)
-    out = (vp * t1 - vr / m * np.sin(m * t1)
-           + vp * t2 + vr * m / n**2 * (1.0 - np.cos(n * t2))
-           + p.v_cruise_mps * t3)
+    t1 = np.clip(t, 0.0, p.t_p_s)
+    t2 = np.clip(t - p.t_p_s, 0.0, p.t_q_s - p.t_p_s)
+    out = (_piece_distance_m(1, t1, p.m_radps * t1, p) + _piece_distance_m(2, t2, p.n_radps * t2, p)
+           + p.v_cruise_mps * np.maximum(t - p.t_q_s, 0.0))
     return float(out) if out.ndim == 0 else out
 
 
@@ -357,7 +364,7 @@ def segment_fuel_j(p: ProfileParams, plant: PlantParams, n_samples: int | None =
     with ``T_1 = t_p``, ``T_2 = t_q - t_p``, midpoint phases ``phi_k = (pi/2)(k + 1/2)/N`` and
     ``P_f(P) = a1 P + a2 P^2`` (:func:`~hevptm.formulations.powertrain.engine_fuel_power_w`,
     ``on = 0``).  The midpoint rule in phase is the midpoint rule in time on each piece.
-    The NLP evaluates the same sum with the traction powers as auxiliary variables.
+    The NLP evaluates the same sum with the traction powers as named expressions.
     """
     return sum(_fuel_of_traction_w(_traction_w(v, a, plant, smooth_w), plant, smooth_w) * dt
                for _, v, a, dt in energy_samples(p, n_samples))
@@ -420,6 +427,35 @@ class DrivingLimits:
 
 
 # ------------------------------------------------------------------------------------ the NLP
+def _grid_start(v0: float, d: float, t_arr: float, vp_bounds: tuple[float, float], lim: DrivingLimits,
+                plant: PlantParams, n_grid: int = 25) -> tuple[float, float, float] | None:
+    """Starting point ``(v_p, m, n)`` for IPOPT: the cheapest feasible profile on a grid.
+
+    The grid spans ``t_p`` and ``t_q - t_p`` geometrically over ``[0.25 s, t_arr]`` (the bounds
+    of ``m`` and ``n``); ``v_p`` closes the distance (:func:`closing_vp_mps`), and every
+    constraint of the fit and the cost (:func:`approach_cost_j`, exact positive parts, 10 samples
+    per piece) are evaluated in closed form, vectorised.  None if no grid point is feasible.
+    """
+    durations = np.geomspace(0.25, t_arr, n_grid)
+    t_p, t_2 = np.meshgrid(durations, durations, indexing="ij")
+    in_time = (t_p + t_2 <= t_arr).ravel()
+    m, n = (0.5 * math.pi / t_p).ravel()[in_time], (0.5 * math.pi / t_2).ravel()[in_time]
+    vp = closing_vp_mps(v0, d, t_arr, m, n)
+    prof = ProfileParams(v0, vp, m, n, t_arr)
+    acc = peak_accel_mps2(prof)
+    j1, j2 = peak_jerks_mps3(prof)
+    tol = 1e-9
+    ok = ((vp >= vp_bounds[0] - tol) & (vp <= vp_bounds[1] + tol)
+          & (acc <= lim.a_max_mps2) & (-acc <= lim.b_max_mps2)
+          & (np.maximum(np.abs(j1), np.abs(j2)) <= lim.j_max_mps3)
+          & (prof.v_cruise_mps >= lim.v_min_mps) & (prof.v_cruise_mps <= lim.v_limit_mps))
+    if not ok.any():
+        return None
+    cost = np.where(ok, approach_cost_j(prof, plant, n_samples=MIN_ENERGY_SAMPLES), np.inf)
+    k = int(np.argmin(cost))
+    return float(vp[k]), float(m[k]), float(n[k])
+
+
 def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s: float = 22.0,
                           profile_type: str = "speed_up", v_limit_mps: float = 20.0,
                           a_max_mps2: float = DEFAULT_A_MAX_MPS2, b_max_mps2: float = DEFAULT_B_MAX_MPS2,
@@ -456,7 +492,7 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     Returns
     -------
     ConcreteModel with variables ``vp``, ``m``, ``n``, expressions ``t_p``, ``t_q``, ``v_c``,
-    ``distance``, ``fuel_j``, ``exit_fuel_j``, objective ``cost`` [kJ] and attribute ``profile``
+    ``distance``, ``p_trac[s]`` (over the sample set ``S``), ``fuel_j``, ``exit_fuel_j``, objective ``cost`` [kJ] and attribute ``profile``
     (:class:`ProfileParams` of Pyomo expressions), ``latex``.
 
     Raises
@@ -488,11 +524,14 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     rate_hi = 2.0 * math.pi                  # quarter periods of at least 0.25 s
 
     mdl = pyo.ConcreteModel(name="speed_fit", doc="Stage I: Eq. (4) speed-profile parameter fit")
-    rate0 = min(max(2.0 * math.pi / t_arr, rate_lo), rate_hi)  # start with t_q = t_arr / 2
-    vp0 = min(max(closing_vp_mps(v0, d, t_arr, rate0, rate0), vp_lo), vp_hi)
+    start = _grid_start(v0, d, t_arr, (vp_lo, vp_hi), lim, plant)
+    if start is None:  # no feasible grid point: start at t_q = t_arr / 2 with m = n
+        rate = 2.0 * math.pi / t_arr
+        start = (min(max(closing_vp_mps(v0, d, t_arr, rate, rate), vp_lo), vp_hi), rate, rate)
+    vp0, m0, n0 = start
     mdl.vp = pyo.Var(bounds=(vp_lo, vp_hi), initialize=vp0, doc="speed level v_p reached at t_p [m/s]")
-    mdl.m = pyo.Var(bounds=(rate_lo, rate_hi), initialize=rate0, doc="angular rate m of piece 1 [rad/s]")
-    mdl.n = pyo.Var(bounds=(rate_lo, rate_hi), initialize=rate0, doc="angular rate n of piece 2 [rad/s]")
+    mdl.m = pyo.Var(bounds=(rate_lo, rate_hi), initialize=m0, doc="angular rate m of piece 1 [rad/s]")
+    mdl.n = pyo.Var(bounds=(rate_lo, rate_hi), initialize=n0, doc="angular rate n of piece 2 [rad/s]")
     prof = ProfileParams(v0, mdl.vp, mdl.m, mdl.n, t_arr)
     mdl.profile = prof
 
@@ -503,12 +542,9 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     samples = energy_samples(prof, n_energy_samples)
     mdl.S = pyo.Set(initialize=[key for key, *_ in samples], ordered=True,
                     doc="energy samples (piece, k): midpoints of pieces 1, 2 and the cruise piece 3")
-    mdl.p_trac = pyo.Var(mdl.S, initialize=0.0, doc="traction power at the energy samples [W]")
     rows = {key: (v, a, dt) for key, v, a, dt in samples}
-    mdl.traction = pyo.Constraint(mdl.S, rule=lambda b, *key: b.p_trac[key] == _traction_w(
-        rows[key][0], rows[key][1], plant, smooth_w), doc="traction power of the sampled profile [W]")
-    for key in mdl.S:
-        mdl.p_trac[key].set_value(pyo.value(_traction_w(rows[key][0], rows[key][1], plant, smooth_w)))
+    mdl.p_trac = pyo.Expression(mdl.S, rule=lambda b, *key: _traction_w(rows[key][0], rows[key][1], plant, smooth_w),
+                                doc="traction power at the energy samples [W]")
     mdl.fuel_j = pyo.Expression(expr=sum(_fuel_of_traction_w(mdl.p_trac[key], plant, smooth_w) * rows[key][2]
                                          for key in mdl.S),
                                 doc="marginal traction fuel energy of the segment [J] (segment_fuel_j)")
@@ -522,9 +558,9 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     mdl.decel_max = pyo.Constraint(expr=-acc <= lim.b_max_mps2, doc="peak deceleration -v_r m <= b_max [m/s^2]")
     j1, j2 = peak_jerks_mps3(prof)
     mdl.jerk1_max = pyo.Constraint(expr=pyo.inequality(-lim.j_max_mps3, j1, lim.j_max_mps3),
-                                   doc="piece-1 jerk peak |v_r m^2| <= j_max [m/s^3]")
+                                   doc="piece-1 jerk peak -j_max <= v_r m^2 <= j_max [m/s^3]")
     mdl.jerk2_max = pyo.Constraint(expr=pyo.inequality(-lim.j_max_mps3, j2, lim.j_max_mps3),
-                                   doc="piece-2 jerk peak |v_r m n| <= j_max [m/s^3]")
+                                   doc="piece-2 jerk peak -j_max <= v_r m n <= j_max [m/s^3]")
     mdl.cruise_speed = pyo.Constraint(expr=pyo.inequality(lim.v_min_mps, mdl.v_c, lim.v_limit_mps),
                                       doc="minimum cruise speed <= v_c <= speed limit [m/s]")
     if fix_vp_to_mean:
@@ -601,6 +637,17 @@ class SpeedPlan:
     def speed_mps(self, t_s):
         """Planned speed [m/s] at times ``t_s`` relative to ``t_start_s`` [s]."""
         return profile_speed(t_s, self.params)
+
+    def timeseries(self, dt_s: float = 1.0) -> pd.DataFrame:
+        """The plan on a grid of step ``dt_s`` [s] over ``[0, t_arr]`` (last row at ``t_arr``).
+
+        Columns ``t_s`` (relative), ``t_abs_s``, ``v_mps``, ``a_mps2`` and ``x_m`` (distance
+        travelled, closed form).
+        """
+        _check("dt_s", dt_s, 0.0, 60.0, "s", lo_open=True)
+        t = _time_grid(self.t_arr_s, dt_s)
+        return pd.DataFrame({"t_s": t, "t_abs_s": self.t_start_s + t, "v_mps": profile_speed(t, self.params),
+                             "a_mps2": profile_accel(t, self.params), "x_m": profile_distance(self.params, t)})
 
 
 def _time_grid(t_end_s: float, dt_s: float) -> np.ndarray:
@@ -764,11 +811,16 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
     ``t_c = d_stop / v0`` (arrival at the current speed), ``v_min = 0.7 v_limit``:
 
     * window closed (``t_hi <= 0``) → **stop**;
-    * ``v0 >= v_min`` and ``t_lo <= t_c <= t_hi`` → **cruise** at ``v0``;
-    * ``t_c > t_hi``, or ``v0 < v_min`` with ``t_c >= t_lo`` → **speed up**, trying the arrival
-      times ``max(t_lo, t_hi - h)`` (one headway before the window closes: the least acceleration
-      that keeps a headway of margin), ``(t_lo + t_hi)/2`` and ``t_lo``, in that order, among
-      those with an average speed in ``(v0, v_limit]``; the first feasible fit is returned;
+    * ``v0 >= v_min`` and ``t_lo <= t_c <= t_hi`` → **cruise** at ``v0``;  with ``v0 < v_min`` a
+      speed-up is tried first and cruise is the fallback (deviation from the paper's "stop when
+      the minimum cruise speed cannot be kept": stopping a vehicle that passes on green at its
+      own speed would be more disruptive than the slow cruise the rule is meant to prevent);
+    * ``t_c > t_hi``, or ``v0 < v_min`` with ``t_c >= t_lo`` → **speed up**, trying
+      :data:`N_ARRIVAL_CANDIDATES` arrival times from ``min(max(t_lo, t_hi - h), t_c)`` (one
+      headway before the window closes: the least acceleration that keeps a headway of margin)
+      down to ``t_lo``, among those with an average speed up to ``v_limit``; the first feasible
+      fit is returned (candidates after the first are screened by the closed-form grid of the
+      IPOPT start and skipped when no grid point is feasible);
     * ``t_c < t_lo`` → **slow down**, arriving at ``t_arr = t_lo = t3 + h`` (the paper's
       arrival time); a stop if ``v0 < v_min`` or ``d_stop / t_lo < v_min`` (the average, and
       so the cruise speed, would fall below the minimum cruise speed);
@@ -810,27 +862,39 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
 
     if t_hi <= 0.0 or t_hi < t_lo:
         return stop(f"green window unreachable (earliest arrival {t_lo:.2f} s, window end {t_hi:.2f} s from now)")
-    if v0 >= lim.v_min_mps and t_lo <= t_c <= t_hi:
+    in_window = t_lo <= t_c <= t_hi
+
+    def cruise(note: str = "") -> SpeedPlan:
         params = ProfileParams(v0, v0, math.pi / t_c, math.pi / t_c, t_c)
         return _make_plan("cruise", params, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
                           f"cruise: arrival at the current speed ({t_c:.2f} s) is inside the window "
-                          f"[{t_lo:.2f}, {t_hi:.2f}] s")
+                          f"[{t_lo:.2f}, {t_hi:.2f}] s{note}")
+
+    if v0 >= lim.v_min_mps and in_window:
+        return cruise()
     if t_c > t_hi or (v0 < lim.v_min_mps and t_c >= t_lo):
         why = (f"arrival at the current speed ({t_c:.2f} s) misses the window [{t_lo:.2f}, {t_hi:.2f}] s"
                if t_c > t_hi else f"the current speed is below the minimum cruise speed {lim.v_min_mps:.2f} m/s")
-        candidates = sorted({max(t_lo, t_hi - h), 0.5 * (t_lo + t_hi), t_lo}, reverse=True)
-        candidates = [t for t in candidates if 0.0 < t < t_c and d / t <= lim.v_limit_mps]
-        if not candidates:
-            return stop(f"speed_up infeasible: every arrival in the window [{t_lo:.2f}, {t_hi:.2f}] s needs an "
-                        f"average above the speed limit {lim.v_limit_mps:.2f} m/s")
+        latest = min(max(t_lo, t_hi - h), t_c * (1.0 - 1e-6))
+        candidates = [t for t in np.linspace(latest, t_lo, N_ARRIVAL_CANDIDATES)
+                      if t > 0.0 and d / t <= lim.v_limit_mps]
         failures = []
-        for t_arr in candidates:
+        for i, t_arr in enumerate(candidates):
+            t_arr = float(t_arr)
+            if i > 0 and _grid_start(v0, d, t_arr, (v0, lim.v_limit_mps), lim, plant) is None:
+                failures.append(f"{t_arr:.2f} s (no feasible grid point)")
+                continue
             try:
                 return solve_speed_fit(v0, d, t_arr, "speed_up", message=f"speed_up: {why}; t_arr = {t_arr:.2f} s",
                                        **common)
             except SpeedFitError as err:
                 failures.append(f"{t_arr:.2f} s ({err.status})")
-        return stop(f"no feasible speed_up fit for t_arr in {', '.join(failures)}")
+        reason = (f"no feasible speed_up fit for t_arr in {', '.join(failures)}" if failures else
+                  f"speed_up infeasible: no arrival in the window [{t_lo:.2f}, {t_hi:.2f}] s has an average speed "
+                  f"in ({v0:.2f}, {lim.v_limit_mps:.2f}] m/s")
+        if in_window:
+            return cruise(f", below the minimum cruise speed {lim.v_min_mps:.2f} m/s ({reason})")
+        return stop(reason)
     # t_c < t_lo: the vehicle would arrive before the window opens
     if v0 < lim.v_min_mps or d / t_lo < lim.v_min_mps:
         return stop(f"slowing down to arrive at t3 + h = {t_lo:.2f} s needs an average {d / t_lo:.2f} m/s "

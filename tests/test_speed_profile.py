@@ -230,3 +230,20 @@ def test_fit_reports_infeasibility(plant):
     with pytest.raises(sp.SpeedFitError) as err:
         sp.solve_speed_fit(15.0, 300.0, 25.0, "slow_down", V_LIM, plant=plant)
     assert err.value.status != "optimal"
+
+
+def test_slow_vehicle_passing_on_green_cruises(plant):
+    # 10.87 m/s < 14 m/s minimum cruise, but its own arrival (43.6 s) is inside the window and no
+    # speed-up can reach 14 m/s with so low an average: it cruises rather than stopping
+    plan = sp.plan_approach(10.87, 474.0, 40.8, 45.9, 0.0, V_LIM, 2.0, plant=plant)
+    assert plan.profile_type == "cruise" and "below the minimum cruise speed" in plan.message
+    assert abs(plan.distance_error_m) <= 1e-9 and plan.t_arr_s == pytest.approx(474.0 / 10.87)
+
+
+def test_plan_timeseries_for_cosimulation(plans):
+    plan = plans["speed_up"]
+    ts = plan.timeseries(1.0)
+    assert list(ts.columns) == ["t_s", "t_abs_s", "v_mps", "a_mps2", "x_m"]
+    np.testing.assert_allclose(ts["v_mps"], plan.v_1s_mps)
+    assert ts["x_m"].iloc[-1] == pytest.approx(CASES["speed_up"]["d_stop_m"], abs=1e-6)
+    assert ts["t_abs_s"].iloc[0] == plan.t_start_s == CASES["speed_up"]["now_s"]
