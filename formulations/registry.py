@@ -51,3 +51,5 @@ register("ac_scheduling", "hevptm.formulations.ac_mpc", "build_ac_scheduling_mod
          "Stage II-a: A/C scheduling NLP, Eq. (5) (long horizon, IOCH slack, eta_AC(V) preview)")
 register("ac_piloting", "hevptm.formulations.ac_mpc", "build_ac_piloting_model",
          "Stage II-b: A/C piloting NLP, Eq. (6) (short-horizon tracking of T_UL - eps)")
+register("speed_fit", "hevptm.formulations.speed_profile", "build_speed_fit_model",
+         "Stage I: Eq. (4) trigonometric speed-profile parameter fit (IPOPT)")

@@ -60,3 +60,22 @@ def plot_each_panel(ts: pd.DataFrame, out_dir: Path, prefix: str = "") -> list[P
         plt.close(fig)
         paths.append(p)
     return paths
+
+
+def plot_savings(table: pd.DataFrame, out_png: Path) -> Path:
+    """Bar chart of cumulative fuel and energy savings per case, beside the paper's energy savings."""
+    import numpy as np
+
+    x = np.arange(len(table))
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    ax.bar(x - 0.27, table["fuel_saving_pct"], 0.27, label="fuel (this workbench)")
+    ax.bar(x, table["energy_saving_pct"], 0.27, label="equivalent energy (this workbench)")
+    ax.bar(x + 0.27, table["paper_energy_saving_pct"], 0.27, label="energy (paper)", color="0.7")
+    ax.set_xticks(x, table["case"])
+    ax.set_ylabel("saving vs baseline [%]")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
+    return Path(out_png)

@@ -1,0 +1,126 @@
+"""The main study: sequential optimization of speed, thermal load and power split (paper §V).
+
+One vehicle's pair of speed traces over the corridor — its own speed in traffic (baseline) and its
+eco-driving plan as driven in SUMO (Stage I) — is scored in four cumulative cases, each by forward
+simulation on the same plant:
+
+=================  ===============  ==========================  ======================
+case               speed            A/C                         power split
+=================  ===============  ==========================  ======================
+``baseline``       own, in traffic  constant 26 °C (PI)         rule-based
+``speed``          eco (Stage I)    constant 26 °C (PI)         rule-based
+``speed_cooling``  eco              H-MPC (Stage II)            rule-based
+``sequential``     eco              H-MPC commands replayed     DP (Stage III)
+=================  ===============  ==========================  ======================
+
+The paper reports cumulative savings of 11.9 %, 14.2 % and 18.8 % for the last three cases.  Each
+finished case is saved under ``cases/<name>/`` (``summary.json`` last), and a re-run resumes.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hevptm.formulations.params import PlantParams, load_plant
+from hevptm.formulations.vehicle import trace_traction
+from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
+from hevptm.solvers.simulate import SimResult, simulate
+
+from . import io, plots
+
+CASES = ("baseline", "speed", "speed_cooling", "sequential")
+PAPER_CUMULATIVE_SAVING_PCT = {"baseline": 0.0, "speed": 11.9, "speed_cooling": 14.2, "sequential": 18.8}
+LABELS = {"baseline": "baseline (own speed, 26 °C, rule)", "speed": "I: eco speed",
+          "speed_cooling": "I+II: + eco-cooling (H-MPC)", "sequential": "I+II+III: + DP power split"}
+
+
+def _load_case(d: Path) -> SimResult | None:
+    if (d / "summary.json").exists() and (d / "timeseries.csv").exists():
+        return SimResult(pd.read_csv(d / "timeseries.csv"), json.loads((d / "summary.json").read_text()))
+    return None
+
+
+def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, plant: PlantParams,
+             done: dict[str, SimResult], piloting: str = "nlp", dp_kwargs: dict | None = None) -> SimResult:
+    """Simulate one case (see the module table); earlier cases it builds on must be in ``done``."""
+    from hevptm.solvers.dp import solve_dp
+    from hevptm.solvers.hmpc import HMPCController
+
+    t0 = time.perf_counter()
+    extra: dict = {}
+    if name == "baseline":
+        res = simulate(baseline_trace, ConstantSetpointAC(), RuleBasedSplit(), plant)
+    elif name == "speed":
+        res = simulate(eco_trace, ConstantSetpointAC(), RuleBasedSplit(), plant)
+    elif name == "speed_cooling":
+        ctrl = HMPCController(eco_trace, piloting=piloting)
+        res = simulate(eco_trace, ctrl, RuleBasedSplit(), plant)
+        log = ctrl.log_frame()
+        extra = {"failed_solves": int((~log["sched_ok"].astype(bool) | ~log["pilot_ok"].astype(bool)).sum())}
+    elif name == "sequential":
+        prev = done["speed_cooling"].timeseries
+        loads = trace_traction(eco_trace["v_mps"].to_numpy(), plant.vehicle, plant.motor)
+        sol = solve_dp(loads["p_trac_w"], prev["p_ac_w"].to_numpy(), plant, **(dp_kwargs or {}))
+        res = simulate(eco_trace, ReplayAC(prev), sol.controller(), plant)
+        np.testing.assert_allclose(res.timeseries["p_ac_w"], prev["p_ac_w"], rtol=1e-6, atol=1e-3,
+                                   err_msg="replayed A/C loads differ from the H-MPC run")
+        extra = {"dp_objective_mj": sol.objective_j / 1e6, "dp_solve_time_s": sol.solve_time_s}
+    else:
+        raise ValueError(f"unknown case '{name}'; cases are {CASES}")
+    res.summary.update(case=name, wall_s=time.perf_counter() - t0, **extra)
+    return res
+
+
+def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_dir: Path,
+                   plant: PlantParams | None = None, piloting: str = "nlp", dp_kwargs: dict | None = None,
+                   info: dict | None = None, progress: bool = True) -> dict:
+    """Run the four cases, resuming from saved ones; write the table, plots and ``summary.json``."""
+    plant = plant or load_plant()
+    out = Path(out_dir)
+    done: dict[str, SimResult] = {}
+    for name in CASES:
+        d = out / "cases" / name
+        res = _load_case(d)
+        if res is None:
+            if progress:
+                print(f"  sequential: case {name} ...", flush=True)
+            res = run_case(name, baseline_trace, eco_trace, plant, done, piloting, dp_kwargs)
+            io.write_result(d, res.summary, res.timeseries)
+        elif progress:
+            print(f"  sequential: case {name} loaded from {d}", flush=True)
+        done[name] = res
+    base = done["baseline"].summary
+    rows = []
+    for name in CASES:
+        s = done[name].summary
+        rows.append({
+            "case": name, "description": LABELS[name],
+            "fuel_g": s["fuel_g"], "soc_end_pct": s["soc_end_pct"], "energy_equiv_mj": s["energy_equiv_mj"],
+            "ac_energy_mj": s["ac_energy_mj"], "mean_cabin_c": s["mean_cabin_c"],
+            "duration_s": s["duration_s"], "distance_m": s["distance_m"],
+            "fuel_saving_pct": 100.0 * (1 - s["fuel_g"] / base["fuel_g"]),
+            "energy_saving_pct": 100.0 * (1 - s["energy_equiv_mj"] / base["energy_equiv_mj"]),
+            "paper_energy_saving_pct": PAPER_CUMULATIVE_SAVING_PCT[name],
+        })
+    table = pd.DataFrame(rows)
+    io.write_csv(out / "stages.csv", table)
+    io.atomic_write_text(out / "stages.md", io.markdown_table(table.drop(columns=["description"])))
+    runs = {LABELS[n]: done[n].timeseries for n in CASES}
+    plots.plot_timeseries(runs, out / "sequential_traces.png", title="Sequential optimization, one vehicle",
+                          panels=plots.PANELS + [("eng_speed_rpm", "engine speed [rpm]"), ("p_mg_w", "P_M/G [kW]")])
+    plots.plot_savings(table, out / "sequential_savings.png")
+    summary = {
+        "cases": {r["case"]: {k: r[k] for k in ("energy_equiv_mj", "fuel_g", "energy_saving_pct",
+                                                "fuel_saving_pct", "paper_energy_saving_pct")} for r in rows},
+        "energy_saving_pct": {r["case"]: r["energy_saving_pct"] for r in rows},
+        "eco_cooling_increment_pct": rows[2]["energy_saving_pct"] - rows[1]["energy_saving_pct"],
+        "power_split_increment_pct": rows[3]["energy_saving_pct"] - rows[2]["energy_saving_pct"],
+        "vehicle": info or {},
+    }
+    io.write_json(out / "summary.json", summary)
+    return summary
