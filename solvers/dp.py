@@ -1,0 +1,678 @@
+"""Stage III power split by dynamic programming over SOC (paper §IV-C, Eq. 7).
+
+Problem
+-------
+Given the traction power ``P_trac(k)`` and the A/C power ``P_A/C(k)`` of every 1-s step, choose
+the engine mode (off / on, on the optimal operating line when on) and the electric propulsion
+power ``P_M/G(k)`` that minimize
+
+``J = Σ_k W_f(P_eng(k)) Δt + Φ(SOC(N))``
+
+subject to Eq. (3) (:func:`hevptm.formulations.powertrain.soc_increment_pct`), the engine range
+``P_eng ∈ [p_min_on, p_max]`` when on (0 off), the M/G and battery limits
+(:func:`~hevptm.formulations.powertrain.mg_power_bounds_w`), the SOC window, and a terminal
+condition: ``terminal="equal"`` — ``|SOC(N) - SOC_f| ≤ soc_tol_pct`` (``SOC_f`` defaults to
+``SOC(0)``), or ``terminal="cost"`` — no constraint, only the cost ``Φ``.  ``Φ`` is the
+equivalent-energy charge of the net SOC change (:func:`~hevptm.formulations.powertrain.
+equivalent_energy_j` with zero fuel), so the DP objective is exactly the simulator's
+``energy_equiv_mj`` (in J) — the quantity the replay is judged by — optionally plus a quadratic
+penalty ``phi_quad_j_per_pct2 (SOC(N) - SOC_f)²``.
+
+Controls
+--------
+Per step: engine **off** (``P_eng = 0``; ``P_M/G = P_trac``, or the charging limit with the
+friction brakes taking the rest, as the simulator does) and ``n_pmg`` engine-**on** levels,
+``P_M/G`` uniform in ``[max(lo, P_trac - p_max), min(hi, P_trac - p_min_on)]`` and
+``P_eng = P_trac - P_M/G``.
+
+Speed: the transition is a pure shift
+-------------------------------------
+Eq. (3)'s SOC increment depends on ``P_M/G`` and ``P_A/C`` only, never on SOC.  On a uniform SOC
+grid of spacing ``h`` every control ``j`` therefore moves *every* grid point by the same
+``Δ_j = (o_j + w_j) h`` (``o_j`` integer, ``0 ≤ w_j < 1``): the linear interpolation of the
+cost-to-go at all next states is ``J[i + o_j] + w_j (J[i + o_j + 1] - J[i + o_j])`` — two
+row-gathers from a sliding-window view of the padded cost-to-go plus one fused multiply-add per
+control, with no search and no index arithmetic per state (:func:`_backward_step_fast`).
+:func:`_backward_step_reference` is the straightforward vectorized NumPy DP (``np.interp`` on the
+full state × control matrix) kept for the benchmark and as a cross-check.
+
+Infeasible states and the terminal set: boundary-line method
+------------------------------------------------------------
+Because the dynamics is a shift, the set of SOC values from which the terminal set can be reached
+is an interval ``[b_lo(k), b_hi(k)]`` computed exactly backward:
+``b_lo(k) = max(SOC_min, b_lo(k+1) - max_j Δ_j)``, ``b_hi(k) = min(SOC_max, b_hi(k+1) - min_j Δ_j)``
+(the "boundary lines" of Sundström, Ambühl & Guzzella 2010).  The cost-to-go at the two boundary
+points is computed by the same Bellman minimization and stored with the grid values; the
+cost-to-go is interpolated on the augmented node set ``{b_lo, grid points strictly inside,
+b_hi}``; a candidate next state is feasible iff it lies in ``[b_lo, b_hi]`` (exact test, not an
+interpolated penalty).  So no infinite or penalty value ever enters an interpolation, the
+terminal set is represented exactly even when it is narrower than a grid cell, and no feasible
+state is lost to the grid.  (If the reachable set has a gap inside its hull — possible only for
+a terminal window narrower than the on/off ΔSOC gap — that step is evaluated by the reference
+kernel, which treats any cell touching an infeasible node as infeasible.)
+
+Replay
+------
+:class:`DPController` is a **closed-loop policy lookup**: at each second it re-solves the one-step
+Bellman minimization at the plant's actual SOC with the stored cost-to-go (no interpolated policy
+table), so replay from the true initial SOC reproduces the DP's value up to the interpolation of
+the cost-to-go, and the terminal condition holds by construction.
+
+References
+----------
+Sundström, O., Ambühl, D., Guzzella, L. (2010). On implementation of dynamic programming for
+optimal control problems with final state constraints. Oil & Gas Sci. Tech. 65(1), 91-102.
+Elbert, P., Ebbesen, S., Guzzella, L. (2013). Implementation of dynamic programming for
+n-dimensional optimal control problems with final state constraints. IEEE TCST 21(3).
+Amini et al. (2019), Eq. (7) (paper §IV-C).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
+
+from hevptm.formulations import powertrain as pt
+from hevptm.formulations.params import PlantParams, check_range, load_plant
+from hevptm.solvers.simulate import InfeasibleDemandError
+
+BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
+EPS_CELLS = 1e-9    # feasibility tolerance at the boundary lines, in grid cells
+
+
+class TerminalInfeasibleError(ValueError):
+    """The terminal SOC condition or the SOC window cannot be met from the initial SOC."""
+
+    def __init__(self, k: int, t_s: float, message: str):
+        super().__init__(f"infeasible SOC constraint at t = {t_s:g} s (step {k}): {message}")
+        self.k, self.t_s = k, t_s
+
+
+# ----------------------------------------------------------------------------------- controls
+def _dsoc_coeffs(p_ac_w, bat):
+    """Coefficients of Eq. (3) as a quadratic in ``P_M/G`` for given A/C power: ``(β, α, γ)`` with
+    ``ΔSOC = β + α P + γ P²`` (obtained by evaluating :func:`soc_increment_pct`, not re-typed)."""
+    p0 = 1e4
+    f0 = pt.soc_increment_pct(np.zeros_like(p_ac_w), p_ac_w, bat)
+    fp = pt.soc_increment_pct(np.full_like(p_ac_w, p0), p_ac_w, bat)
+    fm = pt.soc_increment_pct(np.full_like(p_ac_w, -p0), p_ac_w, bat)
+    return f0, (fp - fm) / (2 * p0), (fp + fm - 2 * f0) / (2 * p0 * p0)
+
+
+def _pmg_for_dsoc(d, beta, alpha, gamma):
+    """Inverse of Eq. (3) on its decreasing branch: the ``P_M/G`` [W] giving SOC increment ``d`` [%]."""
+    q = d - beta
+    s = np.sqrt(np.maximum(alpha * alpha + 4.0 * gamma * q, 0.0))
+    return 2.0 * q / (alpha - s)
+
+
+def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, check: bool = True,
+                grid: str = "pmg", h_pct: float | None = None, n_sub: int = 4) -> dict:
+    """Candidate controls of every step (engine off + ``n_pmg`` engine-on levels).
+
+    Parameters
+    ----------
+    p_trac_w, p_ac_w : array (n,)
+        Traction and A/C power [W].
+    plant : PlantParams
+    n_pmg : int
+        Engine-on levels of ``P_M/G`` per step (≥ 2).
+    t_s : array (n,), optional
+        Times [s] for error messages.
+    check : bool
+        Raise :class:`InfeasibleDemandError` at the first step with no admissible control.
+
+    grid : {"pmg", "lattice"}
+        ``"pmg"``: ``n_pmg`` engine-on levels uniform in ``P_M/G``.  ``"lattice"``: the two ends
+        of the engine-on range plus every ``P_M/G`` whose SOC increment is a multiple of
+        ``h_pct / n_sub`` (Eq. 3 inverted), so the transitions land on a fixed sub-grid of the
+        SOC grid and the DP needs no per-control interpolation weights (see :class:`_FastKernel`).
+    h_pct : float
+        SOC grid spacing [%] (``grid="lattice"``).
+    n_sub : int
+        Sub-divisions of a SOC cell (``grid="lattice"``).
+
+    Returns
+    -------
+    dict of arrays (n, n_c), column 0 = engine off: ``p_eng_w``, ``p_mg_w``, ``fuel_j``
+    (inf where the control is inadmissible), ``dsoc_pct`` (0 where inadmissible), ``valid``;
+    with ``grid="lattice"`` also ``t_lo`` (first lattice index, ΔSOC = t h / n_sub), ``n_lat``
+    (lattice levels per step), ``n_gen`` = 3 (columns 0-2: off and the on-range ends;
+    lattice levels follow).
+    """
+    p_trac = np.atleast_1d(np.asarray(p_trac_w, float))
+    p_ac = np.atleast_1d(np.asarray(p_ac_w, float))
+    n = p_trac.size
+    eng, bat, mot = plant.engine, plant.battery, plant.motor
+    lo, hi = pt.mg_power_bounds_w(p_ac, mot, bat)
+    lo, hi = np.atleast_1d(lo), np.atleast_1d(hi)
+    # engine off: P_M/G = P_trac, or the charging limit (friction brakes take the rest)
+    off_ok = p_trac <= hi
+    p_mg_off = np.maximum(p_trac, lo)
+    # engine on: P_M/G in [max(lo, P_trac - p_max), min(hi, P_trac - p_min_on)]
+    on_lo = np.maximum(lo, p_trac - eng.p_max_w)
+    on_hi = np.minimum(hi, p_trac - eng.p_min_on_w)
+    on_ok = on_lo <= on_hi
+    if check and not np.all(off_ok | on_ok):
+        k = int(np.argmin(off_ok | on_ok))
+        t = float(t_s[k]) if t_s is not None else float(k)
+        raise InfeasibleDemandError(
+            k, t, f"traction {p_trac[k] / 1e3:.1f} kW exceeds engine max {eng.p_max_w / 1e3:.1f} kW + electric max "
+            f"{hi[k] / 1e3:.1f} kW (min of motor {mot.p_max_w / 1e3:.1f} kW and battery discharge "
+            f"{bat.p_dis_max_w / 1e3:.1f} kW less A/C {p_ac[k] / 1e3:.2f} kW)")
+    extra = {}
+    if grid == "pmg":
+        s = np.linspace(0.0, 1.0, n_pmg)
+        p_mg_on = on_hi[:, None] + (on_lo - on_hi)[:, None] * s[None, :]   # from least to most charging
+    elif grid == "lattice":
+        if h_pct is None or n_sub < 1:
+            raise ValueError("grid='lattice' needs h_pct > 0 and n_sub >= 1")
+        beta, alpha, gamma = _dsoc_coeffs(p_ac, bat)
+        dl = h_pct / n_sub
+        d_a = beta + alpha * on_hi + gamma * on_hi**2           # least charging end (decreasing in P)
+        d_b = beta + alpha * on_lo + gamma * on_lo**2
+        t_lo = np.ceil(d_a / dl - 1e-9).astype(np.int64)
+        t_hi = np.floor(d_b / dl + 1e-9).astype(np.int64)
+        n_lat = np.where(on_ok, np.maximum(t_hi - t_lo + 1, 0), 0)
+        n_max = int(n_lat.max()) if n_lat.size else 0
+        t = t_lo[:, None] + np.arange(n_max)[None, :]
+        lat_ok = np.arange(n_max)[None, :] < n_lat[:, None]
+        d_lat = t * dl
+        p_lat = _pmg_for_dsoc(d_lat, beta[:, None], alpha[:, None], gamma[:, None])
+        p_lat = np.where(lat_ok, np.clip(p_lat, on_lo[:, None], on_hi[:, None]), on_hi[:, None])
+        p_mg_on = np.concatenate([on_hi[:, None], on_lo[:, None], p_lat], axis=1)
+        n_pmg = p_mg_on.shape[1]
+        extra = {"t_lo": t_lo, "n_lat": n_lat, "n_gen": 3, "lat_ok": lat_ok, "d_lat": d_lat}
+    else:
+        raise ValueError(f"grid must be 'pmg' or 'lattice', got {grid!r}")
+    p_mg = np.concatenate([p_mg_off[:, None], p_mg_on], axis=1)
+    valid = np.concatenate([off_ok[:, None], np.repeat(on_ok[:, None], n_pmg, axis=1)], axis=1)
+    p_mg = np.where(valid, p_mg, 0.0)
+    p_eng = np.concatenate([np.zeros((n, 1)), p_trac[:, None] - p_mg_on], axis=1)
+    p_eng = np.where(valid, p_eng, 0.0)
+    fuel = np.concatenate([np.zeros((n, 1)), pt.engine_fuel_power_w(p_eng[:, 1:], eng) * bat.dt_s], axis=1)
+    fuel = np.where(valid, fuel, np.inf)
+    dsoc = pt.soc_increment_pct(p_mg, np.repeat(p_ac[:, None], n_pmg + 1, axis=1), bat)
+    if grid == "lattice":
+        lat_ok = extra.pop("lat_ok")
+        valid[:, 3:] &= lat_ok
+        dsoc[:, 3:] = extra.pop("d_lat")                       # exactly on the lattice
+        fuel = np.where(valid, fuel, np.inf)
+    dsoc = np.where(valid, dsoc, 0.0)
+    return {"p_eng_w": p_eng, "p_mg_w": p_mg, "fuel_j": fuel, "dsoc_pct": dsoc, "valid": valid, **extra}
+
+
+# --------------------------------------------------------------------------- cost-to-go storage
+@dataclass
+class CostToGo:
+    """Cost-to-go of one step on the uniform grid plus the two boundary-line nodes [J]."""
+
+    J: np.ndarray       # (n_s,), inf outside [b_lo, b_hi]
+    b_lo: float
+    b_hi: float
+    J_lo: float
+    J_hi: float
+
+
+def _inside(x0: float, h: float, n_s: int, b_lo: float, b_hi: float):
+    """First and last grid index strictly inside ``(b_lo, b_hi)`` (may give i_first > i_last)."""
+    tol = EPS_CELLS * h
+    i_first = max(int(np.floor((b_lo + tol - x0) / h)) + 1, 0)
+    i_last = min(int(np.ceil((b_hi - tol - x0) / h)) - 1, n_s - 1)
+    return i_first, i_last
+
+
+def _nodes(x0: float, h: float, c: CostToGo):
+    """Augmented interpolation nodes ``{b_lo, inside grid points, b_hi}`` and their values."""
+    n_s = c.J.size
+    i_first, i_last = _inside(x0, h, n_s, c.b_lo, c.b_hi)
+    xg = x0 + h * np.arange(i_first, i_last + 1)
+    if c.b_hi - c.b_lo <= EPS_CELLS * h:
+        return np.array([c.b_lo]), np.array([c.J_lo])
+    return (np.concatenate([[c.b_lo], xg, [c.b_hi]]),
+            np.concatenate([[c.J_lo], c.J[i_first:i_last + 1], [c.J_hi]]))
+
+
+def evaluate(x_pct, dsoc, cost, nxt: CostToGo, x0: float, h: float):
+    """Bellman values ``cost_j + J_next(x + Δ_j)`` at arbitrary states (reference evaluation).
+
+    Returns
+    -------
+    V : array (len(x), n_c), inf where infeasible.
+    """
+    x = np.atleast_1d(np.asarray(x_pct, float))
+    X = x[:, None] + dsoc[None, :]
+    tol = EPS_CELLS * h
+    feas = (X >= nxt.b_lo - tol) & (X <= nxt.b_hi + tol) & np.isfinite(cost)[None, :]
+    xa, Ja = _nodes(x0, h, nxt)
+    if xa.size == 1:
+        val = np.full(X.shape, Ja[0])
+    else:
+        with np.errstate(invalid="ignore"):
+            val = np.interp(X, xa, Ja)
+    with np.errstate(invalid="ignore"):
+        V = val + cost[None, :]
+    V[~feas | ~np.isfinite(V)] = np.inf
+    return V
+
+
+def _backward_step_reference(xg, dsoc, cost, nxt: CostToGo, x0, h):
+    """Straightforward vectorized DP step: ``np.interp`` on the (states × controls) matrix."""
+    return evaluate(xg, dsoc, cost, nxt, x0, h).min(axis=1)
+
+
+class _FastKernel:
+    """Shift-structured DP step (see module notes); buffers and views are allocated once.
+
+    Per step: the cost-to-go is written into a padded buffer whose nodes outside the reachable
+    interval — and the two nodes of the cells holding the boundary lines — are ``BIG``; one
+    row-gather from its sliding-window view gives ``J[i + o_j]`` and ``J[i + o_j + 1]`` (adjacent
+    columns); the lerp, the stage cost and the minimum over controls follow in cache-sized blocks
+    of controls.  The candidates that land in the two edge cells (exactly one state per control
+    and edge) are then evaluated exactly against the boundary-line nodes with the feasibility
+    test on their weight, and merged with ``np.minimum.at``.  Kernel values in edge cells are
+    over-estimates (a ``BIG`` node replaces a finite one), so the merge is exact.
+    """
+
+    def __init__(self, n_s: int, n_c: int, pad: int, block: int = 101, n_sub: int = 0):
+        self.n_s, self.n_c, self.pad = n_s, n_c, pad
+        self.Jpad = np.empty(n_s + 2 * pad + 2)
+        self.win = sliding_window_view(self.Jpad, n_s + 1)
+        self.n_sub = n_sub
+        L = self.Jpad.size
+        self.D = np.empty(L - 1)
+        m = max(n_sub, 1)
+        self.rr = np.arange(m) / m
+        self.JR = np.empty((m, L - 1))
+        self.winR = sliding_window_view(self.JR.ravel(), n_s)
+        self.VL = np.empty((n_c, n_s))
+        self.block = max(1, min(block, n_c))
+        self.G = np.empty((self.block, n_s + 1))
+        self.T = np.empty((self.block, n_s))
+        self.V = np.empty((self.block, n_s))
+        self.Jmin = np.empty(n_s)
+        self.jj = np.arange(n_c)
+
+    def step(self, dsoc, cost, nxt: CostToGo, x0, h, lat=None):
+        """One backward step; ``lat = (n_gen, t_lo, n_lat)`` for a lattice control set."""
+        n_s, pad = self.n_s, self.pad
+        i_first, i_last = _inside(x0, h, n_s, nxt.b_lo, nxt.b_hi)
+        Jp = self.Jpad
+        Jp.fill(BIG)
+        if nxt.b_hi - nxt.b_lo <= EPS_CELLS * h:             # a point: constant on its cell
+            m = int(np.floor((nxt.b_lo - x0) / h + EPS_CELLS))
+            e_lo = e_hi_lo = e_hi = nxt.J_lo
+            cell_lo = cell_hi = m
+        elif i_first > i_last:                                 # inside one cell: line through both ends
+            m = i_first - 1
+            xm = x0 + h * m
+            s = (nxt.J_hi - nxt.J_lo) / (nxt.b_hi - nxt.b_lo)
+            e_lo = nxt.J_lo + s * (xm - nxt.b_lo)
+            e_hi = nxt.J_lo + s * (xm + h - nxt.b_lo)
+            e_hi_lo = e_lo
+            cell_lo = cell_hi = m
+        else:
+            inner = nxt.J[i_first:i_last + 1]
+            if not np.all(np.isfinite(inner)):
+                return None                                    # gap inside the hull: caller uses reference
+            Jp[pad + i_first: pad + i_last + 1] = inner
+            s = (inner[0] - nxt.J_lo) / (x0 + h * i_first - nxt.b_lo)
+            e_lo = inner[0] - s * h                            # boundary line extended to the outer node
+            s = (nxt.J_hi - inner[-1]) / (nxt.b_hi - x0 - h * i_last)
+            e_hi = inner[-1] + s * h
+            e_hi_lo = inner[-1]
+            cell_lo, cell_hi = i_first - 1, i_last
+        # nodes of the edge cells stay BIG in the kernel (handled exactly below)
+        Jp[pad + cell_lo] = BIG
+        Jp[pad + cell_hi + 1] = BIG
+        w_lo = (nxt.b_lo - (x0 + h * cell_lo)) / h - EPS_CELLS
+        w_hi = (nxt.b_hi - (x0 + h * cell_hi)) / h + EPS_CELLS
+        r = dsoc / h
+        o = np.floor(r)
+        w = r - o
+        o = o.astype(np.int64)
+        if np.any(np.abs(o) > pad - 2):
+            raise RuntimeError("DP padding too small for the SOC increments (internal error)")
+        rows = pad + o
+        Jmin = self.Jmin
+        Jmin.fill(np.inf)
+        bs = self.block
+        n_generic = self.n_c if lat is None else lat[0]
+        if lat is not None and lat[2] > 0:
+            # lattice rows: ΔSOC = t h / m = (o + r/m) h.  The m pre-interpolated vectors
+            # J + (r/m) ΔJ are stacked; each control's candidate row is then one contiguous window
+            # of that stack: a single row-gather, no per-control weights, one add and the minimum
+            n_gen, t_lo, n_lat = lat
+            m = self.n_sub
+            Jv = Jp[:-1]
+            np.subtract(Jp[1:], Jv, out=self.D)
+            np.multiply(self.rr[:, None], self.D[None, :], out=self.JR)
+            self.JR += Jv
+            t = t_lo + np.arange(n_lat)
+            ol = t // m
+            rl = t - ol * m
+            starts = rl * (Jp.size - 1) + pad + ol
+            V = self.winR[starts]                               # fancy indexing (np.take would copy the view)
+            V += cost[n_gen:n_gen + n_lat, None]
+            np.minimum(Jmin, V.min(axis=0), out=Jmin)
+            o[n_gen:n_gen + n_lat] = ol
+            w[n_gen:n_gen + n_lat] = rl / m
+        for j0 in range(0, n_generic, bs):
+            j1 = min(j0 + bs, n_generic)
+            nb = j1 - j0
+            T, V = self.T[:nb], self.V[:nb]
+            G = self.win[rows[j0:j1]]
+            wb = w[j0:j1, None]
+            np.subtract(G[:, 1:], G[:, :-1], out=T)
+            T *= wb
+            np.add(G[:, :-1], T, out=V)
+            V += cost[j0:j1, None]
+            np.minimum(Jmin, V.min(axis=0), out=Jmin)
+        # exact evaluation of the candidates in the two edge cells
+        jj = self.jj
+        if cell_lo == cell_hi:
+            i = cell_lo - o
+            ok = (i >= 0) & (i < n_s) & (w >= w_lo) & (w <= w_hi)
+            val = cost + e_lo + w * (e_hi - e_lo)
+            np.minimum.at(Jmin, i[ok], val[ok])
+        else:
+            i = cell_lo - o
+            ok = (i >= 0) & (i < n_s) & (w >= w_lo)
+            nxt_in = Jp[pad + cell_lo + 1] if cell_lo + 1 <= i_last else e_hi_lo
+            val = cost + e_lo + w * (nxt_in - e_lo)
+            np.minimum.at(Jmin, i[ok], val[ok])
+            i = cell_hi - o
+            ok = (i >= 0) & (i < n_s) & (w <= w_hi)
+            val = cost + e_hi_lo + w * (e_hi - e_hi_lo)
+            np.minimum.at(Jmin, i[ok], val[ok])
+        J = Jmin.copy()
+        J[J >= 1e20] = np.inf
+        return J
+
+
+# ------------------------------------------------------------------------------------ solution
+@dataclass
+class DPSolution:
+    """Result of :func:`solve_dp`: stored cost-to-go, grids, and the value at the initial SOC."""
+
+    p_trac_w: np.ndarray
+    p_ac_w: np.ndarray
+    t_s: np.ndarray
+    plant: PlantParams
+    soc0_pct: float
+    soc_grid_pct: np.ndarray
+    n_pmg: int
+    ctg: list                      # CostToGo for steps 0..N
+    objective_j: float             # J_0(SOC0) [J]
+    solve_time_s: float
+    terminal: str
+    soc_target_pct: float
+    soc_tol_pct: float
+    kernel: str
+    evaluations: int               # state × control evaluations in the backward pass
+    control_grid: str
+    n_sub: int
+    info: dict = field(default_factory=dict)
+
+    @property
+    def h(self) -> float:
+        return float(self.soc_grid_pct[1] - self.soc_grid_pct[0])
+
+    def step_controls(self, k: int, p_trac_w: float | None = None, p_ac_w: float | None = None) -> dict:
+        pt_ = self.p_trac_w[k] if p_trac_w is None else p_trac_w
+        pa_ = self.p_ac_w[k] if p_ac_w is None else p_ac_w
+        c = control_set([pt_], [pa_], self.plant, self.n_pmg, check=False, grid=self.control_grid, h_pct=self.h,
+                        n_sub=self.n_sub)
+        return {key: (v[0] if isinstance(v, np.ndarray) else v) for key, v in c.items()}
+
+    def best_control(self, k: int, soc_pct: float, p_trac_w=None, p_ac_w=None):
+        """One-step Bellman minimization at a continuous SOC: ``(p_eng_w, p_mg_w, value_j)``.
+
+        When no control is feasible (the state has left the reachable set), the control that moves
+        SOC towards it is returned and ``value_j`` is inf.
+        """
+        c = self.step_controls(k, p_trac_w, p_ac_w)
+        V = evaluate([soc_pct], c["dsoc_pct"], c["fuel_j"], self.ctg[k + 1], self.soc_grid_pct[0], self.h)[0]
+        j = int(np.argmin(V))
+        if not np.isfinite(V[j]):
+            nxt = self.ctg[k + 1]
+            d = np.where(c["valid"], c["dsoc_pct"], np.nan)
+            j = int(np.nanargmax(d)) if soc_pct < nxt.b_lo else int(np.nanargmin(d))
+        return float(c["p_eng_w"][j]), float(c["p_mg_w"][j]), float(V[j])
+
+    def controller(self) -> "DPController":
+        return DPController(self)
+
+    def rollout(self, soc0_pct: float | None = None) -> dict:
+        """Open-loop forward pass with Eq. (3) from ``soc0_pct``: arrays of the chosen controls."""
+        soc = self.soc0_pct if soc0_pct is None else soc0_pct
+        n = self.p_trac_w.size
+        out = {k: np.zeros(n) for k in ("p_eng_w", "p_mg_w")}
+        out["soc_pct"] = np.zeros(n + 1)
+        out["soc_pct"][0] = soc
+        for k in range(n):
+            pe, pm, _ = self.best_control(k, soc)
+            out["p_eng_w"][k], out["p_mg_w"][k] = pe, pm
+            soc = soc + pt.soc_increment_pct(pm, self.p_ac_w[k], self.plant.battery)
+            out["soc_pct"][k + 1] = soc
+        return out
+
+
+class DPController:
+    """Power-split controller for :func:`hevptm.solvers.simulate.simulate`: closed-loop lookup.
+
+    At step ``k`` it minimizes ``W_f(u) + J_{k+1}(SOC + ΔSOC(u))`` over the DP's control set at the
+    plant's SOC, with the plant's ``p_trac_w``/``p_ac_w`` from ``obs`` (identical to the loads
+    the DP was solved for when the same A/C controller is used; a mismatch is counted in
+    ``load_mismatch_w``).
+    """
+
+    name = "dp"
+
+    def __init__(self, sol: DPSolution):
+        self.sol = sol
+        self.load_mismatch_w = 0.0
+        self.infeasible_steps: list[int] = []
+
+    def reset(self, plant, soc_pct):
+        self.load_mismatch_w = 0.0
+        self.infeasible_steps = []
+
+    def act(self, k, obs):
+        s = self.sol
+        self.load_mismatch_w = max(self.load_mismatch_w, abs(obs["p_trac_w"] - s.p_trac_w[k]),
+                                   abs(obs["p_ac_w"] - s.p_ac_w[k]))
+        pe, _, v = s.best_control(k, obs["soc_pct"], obs["p_trac_w"], obs["p_ac_w"])
+        if not np.isfinite(v):
+            self.infeasible_steps.append(k)
+        return pe
+
+
+# -------------------------------------------------------------------------------------- solver
+def _terminal_phi(x, soc_ref, plant, phi_quad):
+    """Φ(x) [J]: equivalent-energy charge of the SOC change from ``soc_ref`` (+ quadratic term)."""
+    eng, bat, acc = plant.engine, plant.battery, plant.accounting
+    return pt.equivalent_energy_j(0.0, soc_ref, x, eng, bat, acc) + phi_quad * (np.asarray(x) - soc_ref) ** 2
+
+
+def solve_dp(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
+             n_soc: int | None = None, soc_step_pct: float = 0.05, soc_range_pct: tuple | None = None,
+             n_pmg: int = 201, control_grid: str = "lattice", n_sub: int = 4, terminal: str = "equal", soc_tol_pct: float = 0.1,
+             soc_final_pct: float | None = None, phi_quad_j_per_pct2: float = 0.0,
+             kernel: str = "fast", t_s=None, progress: bool = False) -> DPSolution:
+    """Solve the power-split DP backward over the horizon.
+
+    Parameters
+    ----------
+    p_trac_w, p_ac_w : array (n,)
+        Traction and A/C power per 1-s step [W] (from the baseline simulation).
+    plant : PlantParams, optional
+    soc0_pct : float, optional
+        Initial SOC [%]; default ``battery.soc_init_pct``.  Used for Φ's reference and the value.
+    n_soc : int, optional
+        SOC grid points; default from ``soc_step_pct``.
+    soc_step_pct : float
+        SOC grid spacing [%] when ``n_soc`` is not given (default 0.05 % ≈ 1.1 kJ).
+    soc_range_pct : (lo, hi), optional
+        SOC grid range [%]; default the battery SOC window.  A narrower range acts as a tighter
+        SOC window.
+    n_pmg : int
+        Engine-on ``P_M/G`` levels per step for ``control_grid="pmg"`` (≥ 2; default 201).
+    control_grid : {"lattice", "pmg"}
+        ``"lattice"`` (default): engine-on levels whose SOC increments are the multiples of
+        ``h / n_sub`` in the admissible range plus the two range ends (≈ ``n_sub ×`` range / h
+        levels, e.g. ≈ 190 at h = 0.05 %, n_sub = 4); ``"pmg"``: ``n_pmg`` levels uniform in
+        ``P_M/G``.  See :func:`control_set`.
+    n_sub : int
+        Lattice sub-divisions of one SOC cell.
+    terminal : {"equal", "cost"}
+        Terminal SOC within ``soc_tol_pct`` of ``soc_final_pct`` (with Φ inside), or Φ only.
+    soc_tol_pct : float
+        Terminal tolerance [%] (``terminal="equal"``).
+    soc_final_pct : float, optional
+        Terminal target [%]; default ``soc0_pct``.
+    phi_quad_j_per_pct2 : float
+        Optional quadratic terminal penalty [J/%²].
+    kernel : {"fast", "reference"}
+        Shift-structured kernel or the straightforward ``np.interp`` one (same result).
+    t_s : array (n,), optional
+        Step times [s] for messages; default ``0..n-1``.
+
+    Raises
+    ------
+    InfeasibleDemandError
+        At the first second no admissible split meets the demand (names the binding limit).
+    TerminalInfeasibleError
+        When the SOC window or the terminal condition cannot be met from ``soc0_pct``.
+    """
+    t0 = time.perf_counter()
+    plant = plant or load_plant()
+    bat = plant.battery
+    p_trac = np.asarray(p_trac_w, float)
+    p_ac = np.asarray(p_ac_w, float)
+    if p_trac.ndim != 1 or p_trac.shape != p_ac.shape or p_trac.size < 1:
+        raise ValueError(f"p_trac_w and p_ac_w must be 1-D arrays of equal length, got {p_trac.shape}, {p_ac.shape}")
+    for name, arr in (("p_trac_w", p_trac), ("p_ac_w", p_ac)):
+        if not np.all(np.isfinite(arr)):
+            k = int(np.argmin(np.isfinite(arr)))
+            raise ValueError(f"{name} must be finite; step {k} is {arr[k]}")
+    if np.any(p_ac < 0.0) or np.any(p_ac > 2e4):
+        k = int(np.argmax((p_ac < 0.0) | (p_ac > 2e4)))
+        raise ValueError(f"p_ac_w = {p_ac[k]} W at step {k} is outside the allowed range [0, 20000] W")
+    n = p_trac.size
+    t_s = np.arange(n, dtype=float) if t_s is None else np.asarray(t_s, float)
+    soc0 = bat.soc_init_pct if soc0_pct is None else float(soc0_pct)
+    check_range("soc0_pct", float(soc0), bat.soc_min_pct, bat.soc_max_pct, "%")
+    if terminal not in ("equal", "cost"):
+        raise ValueError(f"terminal must be 'equal' or 'cost', got {terminal!r}")
+    if kernel not in ("fast", "reference"):
+        raise ValueError(f"kernel must be 'fast' or 'reference', got {kernel!r}")
+    if int(n_pmg) < 2:
+        raise ValueError(f"n_pmg must be >= 2, got {n_pmg}")
+    n_pmg = int(n_pmg)
+    lo_r, hi_r = soc_range_pct if soc_range_pct is not None else (bat.soc_min_pct, bat.soc_max_pct)
+    check_range("soc_range_pct[0]", lo_r, bat.soc_min_pct, bat.soc_max_pct, "%")
+    check_range("soc_range_pct[1]", hi_r, lo_r + 1e-6, bat.soc_max_pct, "%")
+    if n_soc is None:
+        check_range("soc_step_pct", soc_step_pct, 1e-4, 5.0, "%")
+        n_soc = int(round((hi_r - lo_r) / soc_step_pct)) + 1
+    check_range("n_soc", float(n_soc), 3, 200001, "-")
+    xg = np.linspace(lo_r, hi_r, int(n_soc))
+    x0, h = float(xg[0]), float(xg[1] - xg[0])
+    if not (lo_r - 1e-9 <= soc0 <= hi_r + 1e-9):
+        raise ValueError(f"soc0_pct = {soc0} % lies outside the DP grid range [{lo_r}, {hi_r}] %")
+    soc_f = soc0 if soc_final_pct is None else float(soc_final_pct)
+    check_range("soc_tol_pct", soc_tol_pct, 0.0, 100.0, "%")
+
+    if control_grid not in ("lattice", "pmg"):
+        raise ValueError(f"control_grid must be 'lattice' or 'pmg', got {control_grid!r}")
+    ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid=control_grid, h_pct=h, n_sub=int(n_sub))
+    n_cols = ctl["dsoc_pct"].shape[1]
+    if terminal == "equal":
+        # the union of the terminal window shifted by the discrete controls must have no gaps
+        # (otherwise the boundary lines would enclose unreachable states): window >= control spacing
+        on = np.where(valid_cols := ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
+        srt = np.sort(on, axis=1)
+        spacing = float(np.nanmax(np.diff(srt, axis=1))) if srt.shape[1] > 1 and np.isfinite(srt).sum() > 1 else 0.0
+        if 2.0 * soc_tol_pct < spacing - 1e-12:
+            raise ValueError(
+                f"soc_tol_pct = {soc_tol_pct} % is below half the engine-on SOC-increment spacing of the control grid "
+                f"({spacing:.4f} %): the terminal window would fall between controls. Use soc_tol_pct >= "
+                f"{spacing / 2:.4f} % or a finer control grid (n_sub / n_pmg)")
+    if control_grid == "lattice":
+        ncol_k = ctl["n_gen"] + ctl["n_lat"]
+    else:
+        ncol_k = np.full(n, n_cols)
+    dsoc, cost, valid = ctl["dsoc_pct"], ctl["fuel_j"], ctl["valid"]
+    dmax = np.where(valid, dsoc, -np.inf).max(axis=1)
+    dmin = np.where(valid, dsoc, np.inf).min(axis=1)
+
+    # forward reachable hull from SOC0 (for error messages on the SOC window / terminal set)
+    f_lo, f_hi = np.empty(n + 1), np.empty(n + 1)
+    f_lo[0] = f_hi[0] = soc0
+    for k in range(n):
+        f_lo[k + 1] = max(f_lo[k] + dmin[k], x0)
+        f_hi[k + 1] = min(f_hi[k] + dmax[k], hi_r)
+        if f_lo[k + 1] > hi_r + 1e-9 or f_hi[k + 1] < x0 - 1e-9:
+            side = "lower" if f_hi[k + 1] < x0 else "upper"
+            lim = x0 if side == "lower" else hi_r
+            raise TerminalInfeasibleError(
+                k, float(t_s[k]), f"the SOC {side} limit {lim:g} % cannot be respected: from SOC0 = {soc0:g} % the "
+                f"SOC reachable after this second is [{f_lo[k + 1]:.3f}, {f_hi[k + 1]:.3f}] % "
+                + ("(charging bound by the engine maximum and the battery/M-G limits)" if side == "lower"
+                   else "(regeneration cannot be avoided: engine-off discharge too small)"))
+    if terminal == "equal":
+        t_lo, t_hi = max(soc_f - soc_tol_pct, x0), min(soc_f + soc_tol_pct, hi_r)
+        if t_lo > t_hi or f_hi[n] < t_lo - 1e-9 or f_lo[n] > t_hi + 1e-9:
+            side = "above the highest" if f_hi[n] < t_lo else "below the lowest"
+            raise TerminalInfeasibleError(
+                n - 1, float(t_s[-1]), f"terminal SOC window [{soc_f - soc_tol_pct:.3f}, {soc_f + soc_tol_pct:.3f}] % is "
+                f"{side} SOC reachable from SOC0 = {soc0:g} %, [{f_lo[n]:.3f}, {f_hi[n]:.3f}] %, within the grid range "
+                f"[{x0:g}, {hi_r:g}] % (the charging side is bound by the engine maximum "
+                f"{plant.engine.p_max_w / 1e3:.0f} kW and the battery charge limit {bat.p_chg_max_w / 1e3:.0f} kW)")
+    else:
+        t_lo, t_hi = x0, hi_r
+
+    JN = np.where((xg >= t_lo - EPS_CELLS * h) & (xg <= t_hi + EPS_CELLS * h),
+                  _terminal_phi(xg, soc_f if terminal == "equal" else soc0, plant, phi_quad_j_per_pct2), np.inf)
+    ref = soc_f if terminal == "equal" else soc0
+    ctg: list = [None] * (n + 1)
+    ctg[n] = CostToGo(JN, t_lo, t_hi, float(_terminal_phi(t_lo, ref, plant, phi_quad_j_per_pct2)),
+                      float(_terminal_phi(t_hi, ref, plant, phi_quad_j_per_pct2)))
+    pad = int(np.ceil(max(np.abs(dmax).max(), np.abs(dmin).max()) / h)) + 4
+    fast = _FastKernel(xg.size, n_cols, pad, n_sub=int(n_sub) if control_grid == "lattice" else 0) \
+        if kernel == "fast" else None
+    n_ref_steps = 0
+    last = time.perf_counter()
+    for k in range(n - 1, -1, -1):
+        nxt = ctg[k + 1]
+        b_lo = max(x0, nxt.b_lo - dmax[k])
+        b_hi = min(hi_r, nxt.b_hi - dmin[k])
+        if b_lo > b_hi + EPS_CELLS * h:
+            raise TerminalInfeasibleError(k, float(t_s[k]), "no SOC in the grid range can reach the terminal set "
+                                          f"[{t_lo:.3f}, {t_hi:.3f}] % from this second")
+        J = None
+        if fast is not None:
+            lat = (ctl["n_gen"], int(ctl["t_lo"][k]), int(ctl["n_lat"][k])) if control_grid == "lattice" else None
+            J = fast.step(dsoc[k], cost[k], nxt, x0, h, lat)
+        if J is None:
+            n_ref_steps += 1
+            nc = int(ncol_k[k])
+            J = _backward_step_reference(xg, dsoc[k, :nc], cost[k, :nc], nxt, x0, h)
+        Vb = evaluate([b_lo, b_hi], dsoc[k], cost[k], nxt, x0, h).min(axis=1)
+        ctg[k] = CostToGo(J, b_lo, b_hi, float(Vb[0]), float(Vb[1]))
+        if progress and time.perf_counter() - last > 2.0:
+            last = time.perf_counter()
+            print(f"  dp: step {n - k}/{n}", flush=True)
+    c0 = ctg[0]
+    if not (c0.b_lo - EPS_CELLS * h <= soc0 <= c0.b_hi + EPS_CELLS * h):
+        raise TerminalInfeasibleError(0, float(t_s[0]), f"SOC0 = {soc0:g} % is outside the set [{c0.b_lo:.3f}, "
+                                      f"{c0.b_hi:.3f}] % from which the terminal set can be reached")
+    xa, Ja = _nodes(x0, h, c0)
+    obj = float(np.interp(soc0, xa, Ja)) if xa.size > 1 else float(Ja[0])
+    return DPSolution(p_trac, p_ac, t_s, plant, soc0, xg, n_pmg, ctg, obj, time.perf_counter() - t0, terminal,
+                      soc_f, soc_tol_pct, kernel, int(xg.size * ncol_k.sum()), control_grid, int(n_sub),
+                      info={"reference_steps": n_ref_steps, "reach_lo_pct": f_lo, "reach_hi_pct": f_hi})
