@@ -1,0 +1,186 @@
+"""Stage III study: power split by rule, DP, MILP and LP relaxation on the same loads.
+
+Data flow: baseline simulation (constant set-point A/C, rule-based split) → its traction and A/C
+power → optimize the split → **replay** on the plant simulator with the same A/C controller (so
+the loads are identical) and the optimized split: DP as a closed-loop policy lookup on the
+plant's SOC (:class:`hevptm.solvers.dp.DPController`), MILP/relaxation as an open-loop
+engine-power schedule (:class:`hevptm.solvers.mip.ScheduleController`; the relaxation's
+fractional modes are rounded at 0.5).  Every figure reported comes from the replay, except
+``objective_mj``/``bound_mj``/``gap`` which are the optimizer's own.
+
+CLI (wired by the lead): ``hevptm powersplit --cycle {udds,hwfet,stopgo,PATH.csv} --method
+{rule,dp,mip,relaxed} --out DIR`` and ``hevptm powersplit --compare --cycle ... --out DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hevptm.formulations.cycles import load_trace, stop_and_go_trace
+from hevptm.formulations.params import load_plant
+from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.solvers.dp import solve_dp
+from hevptm.solvers.mip import baseline_loads, solve_mip
+from hevptm.solvers.simulate import simulate
+
+METHODS = ("rule", "dp", "mip", "relaxed")
+
+
+def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Options of ``hevptm powersplit``."""
+    parser.add_argument("--cycle", default="udds", help="udds, hwfet, stopgo (synthetic urban) or a CSV with t_s, v_mps")
+    parser.add_argument("--method", choices=METHODS, default="dp", help="power-split method (default dp)")
+    parser.add_argument("--compare", action="store_true", help="run all methods and write a comparison table and plot")
+    parser.add_argument("--out", default="results/powersplit", help="output directory")
+    parser.add_argument("--soc0", type=float, default=None, help="initial SOC [%%] (default battery.soc_init_pct)")
+    parser.add_argument("--terminal", choices=("equal", "cost"), default="equal",
+                        help="terminal SOC within --soc-tol of the initial (equal) or cost Φ only")
+    parser.add_argument("--soc-tol", type=float, default=0.1, help="terminal SOC tolerance [%%] (default 0.1)")
+    parser.add_argument("--soc-step", type=float, default=0.05, help="DP SOC grid spacing [%%] (default 0.05)")
+    parser.add_argument("--control-grid", choices=("lattice", "pmg"), default="lattice", help="DP control grid")
+    parser.add_argument("--n-sub", type=int, default=4, help="DP lattice sub-divisions per SOC cell (default 4)")
+    parser.add_argument("--n-pmg", type=int, default=201, help="DP engine-on P_M/G levels for --control-grid pmg")
+    parser.add_argument("--mip-gap", type=float, default=0.005, help="MILP relative gap (default 0.005)")
+    parser.add_argument("--mip-time-limit", type=float, default=60.0, help="MILP time limit [s] (default 60)")
+    parser.add_argument("--mip-fuel", choices=("perspective", "bigm"), default="perspective", help="MILP fuel-map formulation")
+    return parser
+
+
+def _opts(args) -> dict:
+    if isinstance(args, dict):
+        d = dict(args)
+    else:
+        d = vars(args).copy()
+    defaults = vars(add_powersplit_arguments(argparse.ArgumentParser()).parse_args([]))
+    for k, v in defaults.items():
+        d.setdefault(k, v)
+    return d
+
+
+def load_cycle(spec: str) -> pd.DataFrame:
+    """A trace by name (``udds``, ``hwfet``, ``stopgo``) or CSV path."""
+    if str(spec).lower() in ("stopgo", "stop-and-go", "urban"):
+        return stop_and_go_trace()
+    return load_trace(spec)
+
+
+def run_method(method: str, trace: pd.DataFrame, loads: dict, plant, o: dict) -> dict:
+    """Optimize (if needed) and replay one method; returns ``{"summary", "timeseries", ...}``."""
+    soc0 = o["soc0"]
+    if method == "rule":
+        res = loads["result"]
+        extra = {"solve_time_s": 0.0, "objective_mj": res.summary["energy_equiv_mj"]}
+    elif method == "dp":
+        t0 = time.perf_counter()
+        sol = solve_dp(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, soc_step_pct=o["soc_step"],
+                       control_grid=o["control_grid"], n_sub=o["n_sub"], n_pmg=o["n_pmg"], terminal=o["terminal"],
+                       soc_tol_pct=o["soc_tol"], t_s=loads["t_s"])
+        dt = time.perf_counter() - t0
+        ctl = sol.controller()
+        res = simulate(trace, ConstantSetpointAC(), ctl, plant=plant, soc0_pct=soc0)
+        extra = {"solve_time_s": dt, "objective_mj": sol.objective_j / 1e6, "dp_soc_points": int(sol.soc_grid_pct.size),
+                 "dp_control_grid": sol.control_grid, "dp_mean_controls": sol.evaluations / sol.soc_grid_pct.size / len(trace),
+                 "dp_load_mismatch_w": ctl.load_mismatch_w, "dp_replay_infeasible_steps": len(ctl.infeasible_steps)}
+    elif method in ("mip", "relaxed"):
+        r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, relax=method == "relaxed", rel_gap=o["mip_gap"],
+                      time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"])
+        res = simulate(trace, ConstantSetpointAC(), r.controller(), plant=plant, soc0_pct=soc0)
+        extra = {"solve_time_s": r.solve_time_s, "objective_mj": r.incumbent_j / 1e6, "bound_mj": r.bound_j / 1e6,
+                 "gap": r.gap, "termination": r.termination, "model_soc_end_pct": float(r.soc_model_pct[-1])}
+    else:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    summary = dict(res.summary, method=method, objective=extra["objective_mj"] * 1e6, **extra)
+    return {"summary": summary, "timeseries": res.timeseries}
+
+
+def _write(out: Path, name: str, r: dict) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{name}summary.json").write_text(json.dumps(r["summary"], indent=2, default=float))
+    r["timeseries"].to_csv(out / f"{name}timeseries.csv", index=False)
+
+
+def run_powersplit(args, out_dir) -> dict:
+    """Entry of ``hevptm powersplit``; returns the summary (or the comparison table as records)."""
+    o = _opts(args)
+    out = Path(out_dir)
+    plant = load_plant()
+    o["soc0"] = plant.battery.soc_init_pct if o["soc0"] is None else float(o["soc0"])
+    trace = load_cycle(o["cycle"])
+    print(f"powersplit: cycle {o['cycle']} ({len(trace)} s), baseline loads ...", flush=True)
+    loads = baseline_loads(trace, plant, soc0_pct=o["soc0"])
+    if not o["compare"]:
+        print(f"powersplit: method {o['method']} ...", flush=True)
+        r = run_method(o["method"], trace, loads, plant, o)
+        base = loads["result"].summary["energy_equiv_mj"]
+        r["summary"]["saving_vs_rule_pct"] = 100.0 * (1.0 - r["summary"]["energy_equiv_mj"] / base)
+        _write(out, "", r)
+        return r["summary"]
+    results = {}
+    for m in METHODS:
+        print(f"powersplit: method {m} ...", flush=True)
+        results[m] = run_method(m, trace, loads, plant, o)
+        _write(out / m, "", results[m])
+    table = comparison_table(results, o["soc_tol"])
+    out.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out / "comparison.csv", index=False)
+    (out / "comparison.md").write_text(table.to_markdown(index=False, floatfmt=".4g") if _has_tabulate()
+                                       else _markdown(table))
+    plot_comparison(results, out / "comparison.png", title=str(o["cycle"]))
+    summary = {"cycle": str(o["cycle"]), "table": table.to_dict(orient="records")}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
+    return summary
+
+
+def comparison_table(results: dict, soc_tol_pct: float = 0.1) -> pd.DataFrame:
+    """One row per method (replayed figures; ``terminal_ok``: |SOC_end - SOC_0| within the tolerance)."""
+    base = results["rule"]["summary"]["energy_equiv_mj"]
+    rows = []
+    for m, r in results.items():
+        s = r["summary"]
+        rows.append({"method": m, "energy_equiv_mj": s["energy_equiv_mj"], "saving_vs_rule_pct": 100 * (1 - s["energy_equiv_mj"] / base),
+                     "fuel_g": s["fuel_g"], "soc_end_pct": s["soc_end_pct"],
+                     "terminal_ok": bool(abs(s["soc_end_pct"] - s["soc_start_pct"]) <= soc_tol_pct + 1e-6), "engine_starts": s["engine_starts"],
+                     "objective_mj": s["objective_mj"], "bound_mj": s.get("bound_mj", float("nan")),
+                     "gap": s.get("gap", float("nan")), "solve_time_s": s["solve_time_s"]})
+    return pd.DataFrame(rows)
+
+
+def _has_tabulate() -> bool:
+    try:
+        import tabulate  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+
+def _markdown(df: pd.DataFrame) -> str:
+    def fmt(v):
+        return f"{v:.4g}" if isinstance(v, (float, np.floating)) else str(v)
+    lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
+    lines += ["| " + " | ".join(fmt(v) for v in row) + " |" for row in df.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
+
+
+def plot_comparison(results: dict, path: Path, title: str = "") -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    for m, r in results.items():
+        ts = r["timeseries"]
+        ax[0].plot(ts["t_s"], ts["soc_pct"], label=m, lw=1)
+        ax[1].plot(ts["t_s"], ts["p_eng_w"] / 1e3, label=m, lw=0.8)
+    ax[0].set_ylabel("SOC [%]")
+    ax[1].set_ylabel("engine power [kW]")
+    ax[1].set_xlabel("t [s]")
+    ax[0].legend(ncol=4)
+    ax[0].set_title(f"power split comparison {title}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
