@@ -163,7 +163,7 @@ class CorridorConfig:
     warmup_s : float
         Background traffic before the first release of a batch [s], in [0, 3600].
     comm_range_m : float
-        V2I communication range: planning starts this far from the stop bar [m], in [50, 500].
+        V2I communication range: planning starts this far from the stop bar [m], in [50, 1000].
     demand_scale : float
         Background demand multiplier [-], in [0.1, 2].
     direction : str
@@ -192,7 +192,7 @@ class CorridorConfig:
             check_range(name, int(val), lo, hi, unit)
             object.__setattr__(self, name, int(val))
         for name, lo, hi, unit in (("spacing_s", 30.0, 600.0, "s"), ("jitter_s", 0.0, 600.0, "s"),
-                                   ("warmup_s", 0.0, 3600.0, "s"), ("comm_range_m", 50.0, 500.0, "m"),
+                                   ("warmup_s", 0.0, 3600.0, "s"), ("comm_range_m", 50.0, 1000.0, "m"),
                                    ("demand_scale", 0.1, 2.0, "-"), ("trip_budget_s", 300.0, 7200.0, "s")):
             val = getattr(self, name)
             check_range(name, val, lo, hi, unit)
