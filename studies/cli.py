@@ -8,6 +8,12 @@ from pathlib import Path
 
 from hevptm.formulations.params import ParameterError
 
+from . import io
+from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
+
+DEMO_SEED = 1          # SUMO seed of the demo vehicle's corridor run
+DEMO_RELEASE_S = 600.0  # its release time [s], after the background traffic has built up
+
 
 def _print_summary(summary: dict, keys=("distance_m", "duration_s", "fuel_g", "energy_equiv_mj", "soc_start_pct",
                                         "soc_end_pct", "fuel_economy_mpg", "ac_energy_mj", "mean_cabin_c")) -> None:
@@ -33,6 +39,43 @@ def _cmd_cabin(args) -> int:
     print(f"cabin study ({args.controller}) on {args.cycle} -> {args.out}")
     _print_summary(s, ("ac_energy_mj", "energy_equiv_mj", "mean_cabin_after_cooldown_c", "comfort_violation_c_s",
                        "solve_time_p50_s", "failed_solves"))
+    return 0
+
+
+def _cmd_powersplit(args) -> int:
+    from .powersplit import run_powersplit
+
+    s = run_powersplit(args, args.out)
+    print(f"power split ({'compare' if args.compare else args.method}) on {args.cycle} -> {args.out}")
+    _print_summary(s if not args.compare else {})
+    return 0
+
+
+def _cmd_corridor(args) -> int:
+    from .corridor import run_corridor
+
+    s = run_corridor(args, args.out)
+    print(f"corridor study -> {args.out}")
+    _print_summary(s, ("vehicles", "mean_saving_pct", "max_saving_pct", "min_saving_pct", "n_negative",
+                       "mean_travel_time_change_pct"))
+    return 0
+
+
+def _cmd_sequential(args) -> int:
+    from .corridor import one_vehicle_traces
+    from .sequential import run_sequential
+
+    print(f"corridor: one eco vehicle and its baseline twin (seed {args.seed}, release {args.release:g} s, lane {args.lane})",
+          flush=True)
+    base, eco, info = one_vehicle_traces(args.seed, args.release, args.lane)
+    out = Path(args.out)
+    io.write_csv(out / "trace_baseline.csv", base)
+    io.write_csv(out / "trace_eco.csv", eco)
+    s = run_sequential(base, eco, out, piloting=args.piloting,
+                       info={k: v for k, v in info.items() if not isinstance(v, list)})
+    print(f"sequential study -> {out}")
+    for case, pct in s["energy_saving_pct"].items():
+        print(f"  {case:16s} energy saving {pct:6.2f} %  (paper {PAPER[case]:.1f} %)")
     return 0
 
 
@@ -62,13 +105,16 @@ def _cmd_demo(args) -> int:
     s = run_simulate(ns)
     print(f"baseline on UDDS -> {ns.out}")
     _print_summary(s)
-    return 0
+    return _cmd_sequential(argparse.Namespace(out=out / "sequential", seed=DEMO_SEED, release=DEMO_RELEASE_S,
+                                              lane=0, piloting="nlp"))
 
 
 def build_parser() -> argparse.ArgumentParser:
     from hevptm.formulations import export
 
     from .cabin import add_cabin_arguments
+    from .corridor import add_corridor_arguments
+    from .powersplit import add_powersplit_arguments
     from .simulate_cycle import add_simulate_arguments
 
     parser = argparse.ArgumentParser(prog="hevptm", description=(
@@ -89,6 +135,31 @@ def build_parser() -> argparse.ArgumentParser:
     add_cabin_arguments(p)
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.set_defaults(func=_cmd_cabin)
+
+    p = sub.add_parser("powersplit", help="Stage III: power split by rule, DP, MILP or its relaxation",
+                       description="Optimize the engine/battery split for the loads of a speed trace (baseline A/C) "
+                                   "by the rule-based baseline, dynamic programming, the mixed-integer program or its "
+                                   "continuous relaxation; replay on the plant; --compare runs all.")
+    add_powersplit_arguments(p)
+    p.set_defaults(func=_cmd_powersplit)
+
+    p = sub.add_parser("corridor", help="Stage I: eco-driving vehicles and baseline twins on the SUMO corridor",
+                       description="Release eco vehicles into SUMO background traffic on the six-signal corridor, each "
+                                   "with a baseline twin; score both on the plant; write vehicles.csv, crossings.csv, "
+                                   "summary.json, traces and plots. Resumes a stopped run.")
+    add_corridor_arguments(p)
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.set_defaults(func=_cmd_corridor)
+
+    p = sub.add_parser("sequential", help="the main study: stages I, II, III in sequence for one corridor vehicle",
+                       description="Drive one eco vehicle and its twin through the corridor, then score baseline, "
+                                   "+eco speed, +eco-cooling (H-MPC) and +DP power split on the plant.")
+    p.add_argument("--seed", type=int, default=DEMO_SEED, help="SUMO seed (default %(default)s)")
+    p.add_argument("--release", type=float, default=DEMO_RELEASE_S, help="release time [s] (default %(default)s)")
+    p.add_argument("--lane", type=int, choices=(0, 1), default=0, help="entry lane (default 0)")
+    p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.set_defaults(func=_cmd_sequential)
 
     p = sub.add_parser("export", help="export an algebraic model for review",
                        description="Write a model of the workbench for a small default scenario as NL, LP, GAMS, "
