@@ -916,8 +916,9 @@ def run_corridor(args, out_dir) -> dict:
             vid = meta["vehicle_id"]
             rec = _vehicle_record(meta, eco[vid], base[vid], out)
             rec.pop("traces")
-            write_json(out / "vehicles" / f"{vid}.json", rec)
-            recs[vid] = json.loads(json.dumps(rec, default=float))
+            path = out / "vehicles" / f"{vid}.json"
+            write_json(path, rec)
+            recs[vid] = json.loads(path.read_text())  # the same as a resumed run reads
         veh = _write_tables(out, recs)
         done = veh[veh["vehicle_id"].isin(rows["vehicle_id"])]
         print(f"  batch {b + 1}/{n_batches} (SUMO seed {seed_b}): {len(done)} vehicle(s), saving "

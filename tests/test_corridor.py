@@ -142,3 +142,17 @@ def test_argparse_wiring(tmp_path):
     assert cs.release_schedule(cs.CorridorConfig(n_vehicles=5, seed=7, batch_size=2)).iloc[:3].equals(sched)
     with pytest.raises(ParameterError, match="n_vehicles"):
         cs._config(p.parse_args(["--vehicles", "-3"]))
+
+
+def test_one_vehicle_traces_pair():
+    base, eco, info = cs.one_vehicle_traces(seed=11, release_s=310.0, lane=1)
+    for tr in (base, eco):
+        assert list(tr.columns[:2]) == ["t_s", "v_mps"]
+        assert tr["t_s"].iloc[0] == 0.0 and np.allclose(np.diff(tr["t_s"]), 1.0)
+        assert 3300.0 < tr["pos_m"].iloc[-1] < 3600.0
+    assert info["eco_energy_mj"] == pytest.approx(cs.score_trace(eco)["energy_equiv_mj"])
+    assert {c["tls_id"] for c in info["crossings"] if c["run"] == "eco"} == {f"I{k}" for k in range(1, 7)}
+    assert all(c["signal_state"] != "r" for c in info["crossings"])
+    assert eco["v_cmd_mps"].notna().any() and base["v_cmd_mps"].isna().all()
+    with pytest.raises(ParameterError, match="lane"):
+        cs.one_vehicle_traces(seed=11, release_s=310.0, lane=2)
