@@ -53,3 +53,7 @@ register("ac_piloting", "hevptm.formulations.ac_mpc", "build_ac_piloting_model",
          "Stage II-b: A/C piloting NLP, Eq. (6) (short-horizon tracking of T_UL - eps)")
 register("speed_fit", "hevptm.formulations.speed_profile", "build_speed_fit_model",
          "Stage I: Eq. (4) trigonometric speed-profile parameter fit (IPOPT)")
+register("powersplit_mip", "hevptm.formulations.powersplit_mip", "build_powersplit_mip_model",
+         "Stage III: power-split MILP (binary engine mode, perspective fuel hull, relaxed Eq. (3) SOC dynamics)")
+register("powersplit_relaxed", "hevptm.formulations.powersplit_mip", "build_powersplit_relaxed_model",
+         "Stage III: continuous relaxation of the power-split MILP (engine mode in [0, 1]), a lower bound")

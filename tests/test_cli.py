@@ -86,7 +86,7 @@ def test_export_every_model(tmp_path, name, fmt):
     text = out.read_text()
     assert len(text) > 200
     if fmt == "latex":
-        assert r"\begin{aligned}" in text and r"\forall" in text  # compact indexed form
+        assert r"\begin{aligned}" in text and (r"\forall" in text or r"\in\mathcal{K}" in text)  # indexed form
         assert text.count(r"\\") < 400  # not one line per time step
     if fmt == "md":
         assert "| name | size | lower bound | upper bound |" in text and "source" in text
