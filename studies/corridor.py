@@ -37,8 +37,9 @@ The paper does not state its range.  Links here are 520-560 m long, so the defau
 plan cover nearly the whole link from the previous stop bar, as "planning from entry into range
 to the stop bar, at each intersection in turn" intends.  With 300 m the vehicle drives about
 240 m of every link with SUMO's driver (launching at its maximum acceleration up to the limit and
-then braking into the planned approach), which ate most of the benefit in a 10-vehicle check
-(mean saving 2.6 % at 300 m vs 12.9 % at 500 m, seed 3); ``--comm-range`` sets it.
+then braking into the planned approach), which eats much of the benefit: 50 vehicles, seed 0,
+mean saving 9.5 % (18 worse, stops 2.76 -> 2.52 per vehicle) at 300 m vs 18.2 % (1 worse, stops
+2.76 -> 0.74) at 500 m; ``--comm-range`` sets it.
 
 Batching (design choice)
 ------------------------
