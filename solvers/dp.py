@@ -77,7 +77,7 @@ from numpy.lib.stride_tricks import sliding_window_view
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.params import PlantParams, check_range, load_plant
-from hevptm.solvers.simulate import InfeasibleDemandError
+from hevptm.solvers.simulate import InfeasibleDemandError, demand_exceeds_message
 
 BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
 EPS_CELLS = 1e-9    # feasibility tolerance at the boundary lines, in grid cells
@@ -159,10 +159,7 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     if check and not np.all(off_ok | on_ok):
         k = int(np.argmin(off_ok | on_ok))
         t = float(t_s[k]) if t_s is not None else float(k)
-        raise InfeasibleDemandError(
-            k, t, f"traction {p_trac[k] / 1e3:.1f} kW exceeds engine max {eng.p_max_w / 1e3:.1f} kW + electric max "
-            f"{hi[k] / 1e3:.1f} kW (min of motor {mot.p_max_w / 1e3:.1f} kW and battery discharge "
-            f"{bat.p_dis_max_w / 1e3:.1f} kW less A/C {p_ac[k] / 1e3:.2f} kW)")
+        raise InfeasibleDemandError(k, t, demand_exceeds_message(p_trac[k], hi[k], p_ac[k], plant))
     extra = {}
     if grid == "pmg":
         s = np.linspace(0.0, 1.0, n_pmg)

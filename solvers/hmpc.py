@@ -97,6 +97,14 @@ class _PersistentLayer:
         for name, key in zip(("t_cab", "t_int", "t_shell", "t_evap"), STATE_KEYS):
             am.set_param(getattr(m, name)[0], x0[key])
 
+    def _set_preview(self, x0, eta, t_amb_c: float, q_solar_w: float) -> None:
+        """Initial state and the η_AC, ambient and solar previews (equal-bound Vars)."""
+        m = self.m
+        self._set_x0(x0)
+        self._set_vec("eta", m.eta, eta)
+        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
+        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+
     def _run(self) -> tuple[bool, str, int]:
         try:
             res = self.opt.solve()
@@ -125,10 +133,7 @@ class SchedulingNLP(_PersistentLayer):
     def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ul) -> LayerResult:
         t0 = time.perf_counter()
         m = self.m
-        self._set_x0(x0)
-        self._set_vec("eta", m.eta, eta)
-        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
-        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+        self._set_preview(x0, eta, t_amb_c, q_solar_w)
         self._set_vec("t_ul", m.t_ul, t_ul)
         ok, status, it = self._run()
         plan = None
@@ -156,10 +161,7 @@ class PilotingNLP(_PersistentLayer):
     def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ref) -> LayerResult:
         t0 = time.perf_counter()
         m = self.m
-        self._set_x0(x0)
-        self._set_vec("eta", m.eta, eta)
-        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
-        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+        self._set_preview(x0, eta, t_amb_c, q_solar_w)
         self._set_vec("t_ref", m.t_ref, t_ref)
         ok, status, it = self._run()
         plan = None

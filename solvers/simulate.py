@@ -66,6 +66,13 @@ def resolve_plant(plant: PlantParams | None) -> PlantParams:
     return plant if plant is not None else load_plant()
 
 
+def demand_exceeds_message(p_trac_w: float, p_mg_hi_w: float, p_ac_w: float, plant: PlantParams) -> str:
+    """Why a traction demand cannot be met: the binding engine, motor and battery limits."""
+    return (f"traction {p_trac_w / 1e3:.1f} kW exceeds engine max {plant.engine.p_max_w / 1e3:.1f} kW + "
+            f"electric max {p_mg_hi_w / 1e3:.1f} kW (min of motor {plant.motor.p_max_w / 1e3:.1f} kW and battery "
+            f"discharge {plant.battery.p_dis_max_w / 1e3:.1f} kW less A/C {p_ac_w / 1e3:.2f} kW)")
+
+
 def split_step(k: int, t_s: float, p_trac_w: float, p_ac_w: float, p_eng_cmd_w: float, plant: PlantParams):
     """Apply the plant's limits to one power-split command.
 
@@ -82,10 +89,7 @@ def split_step(k: int, t_s: float, p_trac_w: float, p_ac_w: float, p_eng_cmd_w: 
     if p_mg > hi:
         need = p_trac_w - hi
         if need > eng.p_max_w:
-            raise InfeasibleDemandError(
-                k, t_s, f"traction {p_trac_w / 1e3:.1f} kW exceeds engine max {eng.p_max_w / 1e3:.1f} kW + "
-                f"electric max {hi / 1e3:.1f} kW (min of motor {plant.motor.p_max_w / 1e3:.1f} kW and battery "
-                f"{plant.battery.p_dis_max_w / 1e3:.1f} kW less A/C {p_ac_w / 1e3:.2f} kW)")
+            raise InfeasibleDemandError(k, t_s, demand_exceeds_message(p_trac_w, hi, p_ac_w, plant))
         p_eng = max(need, eng.p_min_on_w)
         p_mg = p_trac_w - p_eng
     if p_mg < lo:
