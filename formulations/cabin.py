@@ -92,8 +92,12 @@ def blower_power_w(w_bl_kgps, p: CabinParams):
 
 def ac_power_w(w_bl_kgps, t_cab_c, t_amb_c, t_evap_c, v_mps, p: CabinParams):
     """Electrical A/C load ``P_A/C = P_comp / η_AC(V) + P_bl`` [W]."""
-    return compressor_power_w(w_bl_kgps, t_cab_c, t_amb_c, t_evap_c, p) / eta_ac(v_mps, p) \
-        + blower_power_w(w_bl_kgps, p)
+    return ac_power_at_eta_w(w_bl_kgps, t_cab_c, t_amb_c, t_evap_c, eta_ac(v_mps, p), p)
+
+
+def ac_power_at_eta_w(w_bl_kgps, t_cab_c, t_amb_c, t_evap_c, eta, p: CabinParams):
+    """Electrical A/C load for a given A/C efficiency factor ``η`` [-]: ``P_comp / η + P_bl`` [W]."""
+    return compressor_power_w(w_bl_kgps, t_cab_c, t_amb_c, t_evap_c, p) / eta + blower_power_w(w_bl_kgps, p)
 
 
 def evap_step_c(t_evap_c, t_evap_sp_c, p: CabinParams, dt_s: float = 1.0):

@@ -212,7 +212,7 @@ class PilotingQP:
 
     def _p(self, X, U, eta, t_amb):
         c = self.c
-        return cab.compressor_power_w(U[..., 0], X[..., 0], t_amb, X[..., 3], c) / eta + cab.blower_power_w(U[..., 0], c)
+        return cab.ac_power_at_eta_w(U[..., 0], X[..., 0], t_amb, X[..., 3], eta, c)
 
     # --- QP structure ----------------------------------------------------------------------
     def _build_pattern(self):
