@@ -15,16 +15,17 @@ import argparse
 import time
 
 from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads, solve_mip
 
 
-def bench(L, repeat, **kw):
+def bench(L, sc, repeat, **kw):
     best = {}
     for kernel in ("fast", "reference"):
         t = []
         for _ in range(repeat):
-            s = solve_dp(L["p_trac_w"], L["p_ac_w"], kernel=kernel, **kw)
+            s = solve_dp(L["p_trac_w"], L["p_ac_w"], sc.plant, sc.initial.soc_pct, kernel=kernel, **kw)
             t.append(s.solve_time_s)
         best[kernel] = (min(t), s)
     (tf, sf), (tr, sr) = best["fast"], best["reference"]
@@ -48,16 +49,17 @@ def main(argv=None):
     ap.add_argument("--mip-horizon", type=int, default=600)
     ap.add_argument("--mip-time-limit", type=float, default=60.0)
     a = ap.parse_args(argv)
-    L = baseline_loads(load_trace("udds"))
+    sc = load_scenario()
+    L = baseline_loads(load_trace("udds", sc.plant.vehicle.speed_limit_mps), sc)
     common = dict(n_soc=a.n_soc, soc_range_pct=tuple(a.soc_range))
     print(f"DP on UDDS, SOC grid {a.n_soc} points on [{a.soc_range[0]}, {a.soc_range[1]}] %")
     print(f"control grid 'pmg': {a.n_pmg} engine-on P_M/G levels + engine off")
-    bench(L, a.repeat, control_grid="pmg", n_pmg=a.n_pmg, **common)
+    bench(L, sc, a.repeat, control_grid="pmg", n_pmg=a.n_pmg, **common)
     print(f"control grid 'lattice': n_sub = {a.n_sub} (SOC increments on a 1/{a.n_sub}-cell lattice) + ends + off")
-    bench(L, a.repeat, control_grid="lattice", n_sub=a.n_sub, **common)
+    bench(L, sc, a.repeat, control_grid="lattice", n_sub=a.n_sub, **common)
     h = a.mip_horizon
     t0 = time.perf_counter()
-    r = solve_mip(L["p_trac_w"][:h], L["p_ac_w"][:h], time_limit_s=a.mip_time_limit)
+    r = solve_mip(L["p_trac_w"][:h], L["p_ac_w"][:h], sc.plant, sc.initial.soc_pct, time_limit_s=a.mip_time_limit)
     print(f"MILP (perspective, HiGHS) on the first {h} s of UDDS: solve {r.solve_time_s:.2f} s (build {r.build_time_s:.2f} s), "
           f"{r.outcome()}, incumbent {r.incumbent_j / 1e6:.4f} MJ, bound {r.bound_j / 1e6:.4f} MJ; {r.n_vars} vars, "
           f"{r.n_cons} constraints; wall {time.perf_counter() - t0:.1f} s (benchmarks/mip.py times the full cycles)")

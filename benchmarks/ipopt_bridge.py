@@ -31,7 +31,7 @@ import numpy as np
 import pyomo.environ as pyo
 
 from hevptm.formulations import cabin
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.ipopt_bridge import BACKENDS, PersistentIpopt
 
 HORIZON = 180  # steps of 1 s (paper: H_l = 180 s)
@@ -48,9 +48,9 @@ def speed_preview_mps(n: int) -> np.ndarray:
     return np.clip(12.0 * (1 + np.cos(2 * np.pi * t / 120.0)) / 2 + 2.0 * np.sin(t / 7.0), 0.0, None)
 
 
-def build_mpc(p: cabin.CabinParams, x0_c=None) -> pyo.ConcreteModel:
-    """A/C scheduling MPC over :data:`HORIZON` steps built from the cabin model's equations."""
-    x0_c = x0_c or (p.t_cab_init_c, p.t_int_init_c, p.t_shell_init_c, p.t_evap_init_c)
+def build_mpc(p: cabin.CabinParams, amb, x0_c) -> pyo.ConcreteModel:
+    """A/C scheduling MPC over :data:`HORIZON` steps built from the cabin model's equations
+    (``amb``: the scenario's ambient, ``x0_c``: the initial cabin states [°C])."""
     m = pyo.ConcreteModel(name="ac_scheduling_mpc")
     m.k = pyo.RangeSet(0, HORIZON)
     m.ku = pyo.RangeSet(0, HORIZON - 1)
@@ -69,7 +69,7 @@ def build_mpc(p: cabin.CabinParams, x0_c=None) -> pyo.ConcreteModel:
 
     def dynamics(m, k):
         t_cab, t_int, t_sh = cabin.cabin_step(m.t_cab[k], m.t_int[k], m.t_sh[k], m.t_ev[k], m.w_bl[k],
-                                              p.t_amb_c, p.q_solar_w, p)
+                                              amb.t_amb_c, amb.q_solar_w, p)
         return [m.t_cab[k + 1] == t_cab, m.t_int[k + 1] == t_int, m.t_sh[k + 1] == t_sh,
                 m.t_ev[k + 1] == cabin.evap_step_c(m.t_ev[k], m.t_sp[k], p)]
 
@@ -78,7 +78,7 @@ def build_mpc(p: cabin.CabinParams, x0_c=None) -> pyo.ConcreteModel:
         for con in dynamics(m, k):
             m.dyn.add(con)
     m.obj = pyo.Objective(expr=sum(
-        cabin.ac_power_w(m.w_bl[k], m.t_cab[k], p.t_amb_c, m.t_ev[k], m.v[k], p)
+        cabin.ac_power_w(m.w_bl[k], m.t_cab[k], amb.t_amb_c, m.t_ev[k], m.v[k], p)
         + W_SETPOINT * (m.t_cab[k + 1] - T_SET_C - m.eps[k]) ** 2 + W_SLACK * m.eps[k] ** 2
         for k in m.ku) / HORIZON)
     return m
@@ -97,7 +97,7 @@ def _direct_nlpsol(nlp):
                      {"print_time": False, "ipopt": {"sb": "yes", "print_level": 0, **IPOPT_OPTIONS}})
 
 
-def run_backend(p, backend: str, repeats: int) -> dict[str, list[float]]:
+def run_backend(sc, backend: str, repeats: int) -> dict[str, list[float]]:
     """Timings [s], iterations and ratios of ``repeats`` build/compile/solve/re-solve cycles.
 
     Each cycle also times CasADi's own ``nlpsol`` on the same NLP, bounds, starting point (the
@@ -110,10 +110,11 @@ def run_backend(p, backend: str, repeats: int) -> dict[str, list[float]]:
         for key, value in values.items():
             rows.setdefault(key, []).append(value)
 
-    x0 = (p.t_cab_init_c, p.t_int_init_c, p.t_shell_init_c, p.t_evap_init_c)
+    p, amb = sc.plant.cabin, sc.ambient
+    x0 = tuple(sc.initial.cabin.values())
     for rep in range(repeats):
         t0 = time.perf_counter()
-        model = build_mpc(p, x0)
+        model = build_mpc(p, amb, x0)
         t_build = time.perf_counter() - t0
         opt = PersistentIpopt(model, backend=backend, options=IPOPT_OPTIONS)
         nlp = opt.compiled
@@ -135,7 +136,7 @@ def run_backend(p, backend: str, repeats: int) -> dict[str, list[float]]:
         set_initial_state(model, (x0[0] - 0.3, x0[1] - 0.05, x0[2] - 0.1, x0[3] - 0.5))
         warm = opt.solve()
         assert warm.solver.termination_condition == pyo.TerminationCondition.optimal
-        fresh = build_mpc(p, x0)
+        fresh = build_mpc(p, amb, x0)
         t1 = time.perf_counter()
         one_off = pyo.SolverFactory("hevptm_ipopt", backend=backend).solve(fresh, options=IPOPT_OPTIONS)
         one_off_s = time.perf_counter() - t1
@@ -158,9 +159,9 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7, help="repetitions per figure (median)")
     args = parser.parse_args(argv)
-    p = load_plant().cabin
+    sc = load_scenario()
     med = statistics.median
-    results = {backend: run_backend(p, backend, args.repeats) for backend in BACKENDS}
+    results = {backend: run_backend(sc, backend, args.repeats) for backend in BACKENDS}
     first = results[BACKENDS[0]]
     print(f"A/C scheduling MPC: horizon {HORIZON} steps, {first['n'][0]} variables, "
           f"{first['m'][0]} constraints; medians of {args.repeats} runs, times in ms")

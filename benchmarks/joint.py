@@ -23,12 +23,10 @@ import time
 
 import numpy as np
 
-from hevptm.formulations.ac_mpc import load_ac_mpc
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
-from hevptm.solvers.simulate import Ambient
 from hevptm.studies.joint import corridor_case, cycle_case, drive, scenario_for, stage2_ac
-from hevptm.studies.plant_options import batteries_of, plant_for
+from hevptm.studies.options import batteries_of
 
 
 class Clock:
@@ -43,34 +41,32 @@ class Clock:
 
 
 def bench_case(case, battery_choice: str):
-    base = load_plant()
-    mp, amb = load_ac_mpc(), Ambient()
-    soc0 = base.battery.soc_init_pct
+    base = load_scenario()
     clk = Clock()
-    s1 = solve_stage1(case.task, base)
+    s1 = solve_stage1(case.task, base.plant)
     tr, _ = drive(s1.policy["v_mps"], case)
     st1 = clk.lap()
-    ac_ts, _ = stage2_ac(tr, base, mp, amb, soc0)
+    ac_ts, _ = stage2_ac(tr, base)
     st2 = clk.lap()
     cmds = (ac_ts["w_bl_kgps"].to_numpy(), ac_ts["t_evap_sp_c"].to_numpy())
     print(f"{case.name}: {case.task.duration_s} s, {case.task.distance_m:.0f} m, {len(case.task.arrivals)} windows; "
           f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"  shared: Stage I {st1[0]:6.1f} s (cpu {st1[1]:5.1f}), Stage II H-MPC {st2[0]:6.1f} s (cpu {st2[1]:5.1f})")
     for b in batteries_of(battery_choice):
-        plant = plant_for(b, base)
+        scn = base.updated(battery=b)
+        plant = scn.plant
         clk.lap()
-        seq, _ = repair_and_replay(tr["v_mps"].to_numpy(), *cmds, plant, amb, soc0)
+        seq, _ = repair_and_replay(tr["v_mps"].to_numpy(), *cmds, scn)
         st3 = clk.lap()
         seq_wall, seq_cpu = st1[0] + st2[0] + st3[0], st1[1] + st2[1] + st3[1]
         ts = seq.timeseries
-        _, _, k_cool = scenario_for(case, plant, mp, amb, 0.1, None)
-        sc, _, _ = scenario_for(case, plant, mp, amb, 0.1, float(ts["t_cab_c"].to_numpy()[k_cool:].mean()),
-                                ts["p_ac_w"].to_numpy())
+        _, _, k_cool = scenario_for(case, scn, 0.1, None)
+        sc, _, _ = scenario_for(case, scn, 0.1, float(ts["t_cab_c"].to_numpy()[k_cool:].mean()), ts["p_ac_w"].to_numpy())
         warm = {"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1],
                 "p_eng_w": ts["p_eng_w"].to_numpy(), "soc_pct": np.append(ts["soc_pct"].to_numpy(), seq.summary["soc_end_pct"])}
         jo = solve_joint(sc, plant, warm=warm)
         jsolve = clk.lap()
-        jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], plant, amb, soc0)
+        jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], scn)
         jrep = clk.lap()
         j_wall, j_cpu = jsolve[0] + jrep[0], jsolve[1] + jrep[1]
         print(f"  [{b}] sequential chain {seq_wall:6.1f} s (cpu {seq_cpu:5.1f}; DP + replay {st3[0]:.1f} s) -> "
@@ -90,7 +86,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if not a.skip_corridor:
         bench_case(corridor_case(1, 600.0, 0), a.battery)
-    bench_case(cycle_case("udds", 0, a.duration), a.battery)
+    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery)
 
 
 if __name__ == "__main__":

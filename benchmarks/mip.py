@@ -28,7 +28,7 @@ import os
 import time
 
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads, solve_mip
@@ -45,13 +45,13 @@ def _timed(fn, *a, **k):
     return out, time.perf_counter() - w0, time.process_time() - c0
 
 
-def bench_cycle(name: str, plant, reference_time_limit_s: float, previous: bool) -> dict:
-    trace = load_trace(name)
-    L = baseline_loads(trace, plant)
-    soc0 = plant.battery.soc_init_pct
+def bench_cycle(name: str, sc, reference_time_limit_s: float, previous: bool) -> dict:
+    plant, soc0 = sc.plant, sc.initial.soc_pct
+    trace = load_trace(name, plant.vehicle.speed_limit_mps)
+    L = baseline_loads(trace, sc)
     print(f"\n{name.upper()} ({len(trace)} s), load average {os.getloadavg()[0]:.2f}")
-    dp, t_dp, c_dp = _timed(solve_dp, L["p_trac_w"], L["p_ac_w"], plant, soc_step_pct=0.05)
-    dp_rep = simulate(trace, ConstantSetpointAC(), dp.controller(), plant=plant)
+    dp, t_dp, c_dp = _timed(solve_dp, L["p_trac_w"], L["p_ac_w"], plant, soc0, soc_step_pct=0.05)
+    dp_rep = simulate(trace, ConstantSetpointAC.from_scenario(sc), dp.controller(), sc)
     e_dp = dp_rep.summary["energy_equiv_mj"]
     print(f"  DP 0.05 %          {t_dp:6.2f} s wall ({c_dp:6.2f} s CPU)   replay {e_dp:.4f} MJ, "
           f"SOC end {dp_rep.summary['soc_end_pct']:.3f} %")
@@ -67,7 +67,7 @@ def bench_cycle(name: str, plant, reference_time_limit_s: float, previous: bool)
             out.update({f"{key}_s": t_gap0, f"{key}_outcome": r0.outcome(), f"{key}_gap_reached": r0.gap_reached})
     r, t_all, c_all = _timed(solve_mip, L["p_trac_w"], L["p_ac_w"], plant, soc0, rel_gap=GAP, time_limit_s=60.0)
     t_gap = r.build_time_s + r.solve_time_s
-    rep = simulate(trace, ConstantSetpointAC(), r.controller(), plant=plant)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(sc), r.controller(), sc)
     soc_end = rep.summary["soc_end_pct"]
     inside = abs(soc_end - soc0) <= SOC_TOL_PCT
     c = r.info["correction"]
@@ -98,9 +98,9 @@ def main(argv=None):
                     help="time limit of the previous formulation's run [s] (default 60)")
     ap.add_argument("--no-previous", action="store_true", help="skip the previous formulation")
     a = ap.parse_args(argv)
-    plant = load_plant()
+    sc = load_scenario()
     print(f"power-split MILP, gap target {GAP:.1%}, time target {TARGET_S:g} s (Eq. (3) battery, baseline loads)")
-    res = [bench_cycle(c, plant, a.reference_time_limit, not a.no_previous) for c in a.cycles]
+    res = [bench_cycle(c, sc, a.reference_time_limit, not a.no_previous) for c in a.cycles]
     print("\nsummary")
     for r in res:
         print(f"  {r['cycle']:6s} MILP {r['milp_s']:6.2f} s to the gap ({'meets' if r['meets_target'] else 'MISSES'} "

@@ -19,22 +19,20 @@ import time
 import numpy as np
 
 import hevptm.solvers  # noqa: F401
-from hevptm.formulations import ac_mpc as am
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import RuleBasedSplit
 from hevptm.solvers.hmpc import HMPCController
 from hevptm.solvers.simulate import simulate
 
 
-def bench(trace, mp, piloting, sched_period):
-    plant = load_plant()
+def bench(trace, sc, piloting, sched_period):
     t0 = time.perf_counter()
-    ctrl = HMPCController(trace, params=mp, piloting=piloting, sched_period_s=sched_period)
-    ctrl.reset(plant, None)  # build + compile once (timed separately)
+    ctrl = HMPCController.from_scenario(trace, sc, piloting=piloting, sched_period_s=sched_period)
+    # the layers are built and compiled at their first solve, outside the solve times below
     setup_s = time.perf_counter() - t0
     t0 = time.perf_counter()
-    res = simulate(trace, ctrl, RuleBasedSplit(), plant=plant)
+    res = simulate(trace, ctrl, RuleBasedSplit.from_scenario(sc), sc)
     wall = time.perf_counter() - t0
     log = ctrl.log_frame()
     sched = log["sched_solve_s"].dropna().to_numpy()
@@ -61,14 +59,13 @@ def main(argv=None):
     p.add_argument("--h-long", type=float, default=None)
     p.add_argument("--h-short", type=float, default=None)
     a = p.parse_args(argv)
-    mp = am.load_ac_mpc()
-    ch = {k: v for k, v in (("dt_sched_s", a.dt_sched), ("h_long_s", a.h_long), ("h_short_s", a.h_short)) if v is not None}
-    mp = mp.replace(**ch) if ch else mp
-    trace = load_trace(a.cycle)
+    sc = load_scenario().updated(dt_sched_s=a.dt_sched, h_long_s=a.h_long, h_short_s=a.h_short)
+    mp = sc.controllers.ac_mpc
+    trace = load_trace(a.cycle, sc.plant.vehicle.speed_limit_mps)
     print(f"A/C H-MPC benchmark: {a.cycle} ({len(trace)} s), H_l = {mp.h_long_s:g} s in {mp.n_sched} steps of "
           f"{mp.dt_sched_s:g} s, H_s = {mp.h_short_s:g} s, scheduling every {a.sched_period} s; "
           f"{platform.processor() or platform.machine()}, Python {platform.python_version()}")
-    rows = [bench(trace, mp, kind, a.sched_period) for kind in a.piloting]
+    rows = [bench(trace, sc, kind, a.sched_period) for kind in a.piloting]
     hdr = ("piloting", "sched p50/max [ms]", "sched it", "pilot p50/max [ms]", "pilot it", "step p50/max [ms]",
            "failed", "wall [s]", "RTF", "A/C [MJ]")
     print(" | ".join(hdr))

@@ -29,10 +29,6 @@
 # mean cabin temperature and hence most of the saving; 400 W/K^2 puts it at the paper's 26.4 °C.
 # B and w_c move the A/C energy by at most 1.1 % over a factor of 4.
 ac_mpc:
-  t_sp_c:             {value: 26.0,   unit: °C,       source: "Paper §V: requested cabin set-point T_cab^sp = 26 °C"}
-  t_ll_c:             {value: 22.0,   unit: °C,       source: "Paper §IV-B: T_cab^LL = 22 °C"}
-  t_ul_offset_c:      {value: 1.0,    unit: K,        source: "chosen (issue default): T_cab^UL = T_cab^sp + 1 °C; the paper raises the set-point by up to 1 °C at stops"}
-  cooldown_rate_c_per_s: {value: 0.04, unit: K/s, source: "chosen: during cool-down the comfort upper limit descends from the initial cabin temperature at this rate to T_UL (30 -> 27 °C in 75 s, cf. the paper's ~80 s cool-down, Fig. 9); 0 keeps T_UL constant"}
   eps_max_c:          {value: 3.0,    unit: K,        source: "Paper Eq. (5): 0 <= eps <= 3 °C"}
   h_long_s:           {value: 180.0,  unit: s,        source: "Paper §IV-B: H_l = 180 s"}
   h_short_s:          {value: 30.0,   unit: s,        source: "Paper §IV-B: H_s = 30 s"}
@@ -47,3 +43,4 @@ ac_mpc:
   qp_r_tsp_w_per_k2:  {value: 20.0,   unit: W/K^2,    source: "chosen (QP piloting only): trust-region weight on evaporator set-point moves away from the linearization point; a 7 K (full-range) move costs ~1 kW, as for the blower weight"}
   ipopt_max_iter:     {value: 100,    unit: "-",      source: "chosen: IPOPT iteration cap per receding-horizon solve (non-convergence counts as a failed solve)"}
   ipopt_tol:          {value: 1.0e-6, unit: "-",      source: "chosen: IPOPT tol"}
+  fallback_after_failed_steps: {value: 3, unit: "-", source: "chosen: after this many consecutive steps with a failed layer solve the constant set-point PI takes over (bumpless) until both layers solve again; each failed step applies the previous plan shifted by one step"}

@@ -2,7 +2,8 @@
 # The paper's parameters (Hwang et al. 2018) are not public; these values are built from public
 # sources and calibrated (checked by tests/test_physics.py) so that at 35 °C ambient a 30 °C cabin cools to
 # 26 °C in 60-120 s at full blower and the steady A/C power is 1-2.5 kW.  "chosen" marks values we
-# picked; "calibrated" marks values tuned to those two targets.
+# picked; "calibrated" marks values tuned to those two targets.  The calibration condition (ambient,
+# solar load, initial cabin states) is the default scenario of data/scenario.yaml.
 cabin:
   c_cab_jpk:        {value: 3.0e+4, unit: J/K, source: "calibrated: cabin air (~3 m^3, 3.6 kJ/K) plus fast trim and dash surfaces; FASTSim's lumped cabin uses ~1.3e+5 J/K for all masses together"}
   c_int_jpk:        {value: 1.1e+5, unit: J/K, source: "calibrated: seats and panels (~50-60 kg at ~2 kJ/(kg K)); with c_cab and c_shell the total matches FASTSim's lumped ~1.3e+5 J/K order"}
@@ -29,9 +30,3 @@ cabin:
   t_evap_sp_max_c:  {value: 10.0, unit: °C, source: "Paper Eqs. (5)-(6)"}
   t_evap_min_c:     {value: 0.0, unit: °C, source: "Paper §IV-B (T_evap^LL)"}
   t_evap_max_c:     {value: 12.0, unit: °C, source: "Paper §IV-B (T_evap^UL)"}
-  t_amb_c:          {value: 35.0, unit: °C, source: "chosen: hot summer afternoon (calibration condition)"}
-  q_solar_w:        {value: 800.0, unit: W, source: "chosen: solar gain through glazing on a clear summer afternoon (~0.5-1 kW for a sedan)"}
-  t_cab_init_c:     {value: 30.0, unit: °C, source: "chosen: calibration condition (issue): cabin at 30 °C when the A/C starts"}
-  t_int_init_c:     {value: 32.0, unit: °C, source: "chosen: interior slightly warmer than the air after a short soak"}
-  t_shell_init_c:   {value: 36.0, unit: °C, source: "chosen: shell near ambient plus solar"}
-  t_evap_init_c:    {value: 12.0, unit: °C, source: "chosen: evaporator at its upper bound at start"}

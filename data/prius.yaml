@@ -57,7 +57,6 @@ battery:
   dt_s:           {value: 1.0, unit: s, source: "Paper Eq. (3) sampling time"}
   soc_min_pct:    {value: 25.0, unit: "%", source: "FASTSim res.min_soc"}
   soc_max_pct:    {value: 95.0, unit: "%", source: "FASTSim res.max_soc"}
-  soc_init_pct:   {value: 60.0, unit: "%", source: "chosen: mid-window start used by all studies"}
   p_dis_max_w:    {value: 27000.0, unit: W, source: "chosen: representative peak power of the 4th-gen Prius NiMH pack (~25-30 kW); FASTSim's 1 MW is a placeholder"}
   p_chg_max_w:    {value: 27000.0, unit: W, source: "chosen, as p_dis_max_w"}
   capacity_j:     {value: 2.7e+6, unit: J, source: "FASTSim res.energy_capacity_joules (reported; the accounting uses the Eq. (3) equivalent below)"}

@@ -17,7 +17,10 @@ bounds are equal ("parameter variables"), so that the persistent IPOPT bridge
 * ambient temperature ``t_amb[i]`` and solar load ``q_sol[i]``,
 * the comfort upper limit ``t_ul[i]`` (scheduling) or the reference ``t_ref[i]`` (piloting).
 
-Use :func:`set_param` to set one of them.
+Use :func:`set_param` to set one of them.  The values they start from (initial state, ambient,
+comfort upper limit or reference) are passed in by the caller; the comfort band (``T_sp``,
+``T_LL``, ``T_UL``) is the scenario's :class:`~hevptm.formulations.params.ComfortParams`
+(``data/scenario.yaml``), the weights and horizons :class:`ACMPCParams` (``data/ac_mpc.yaml``).
 
 Scheduling layer (Eq. 5), horizon ``H_l`` with model step ``Δ`` (default 180 s, 5 s)::
 
@@ -48,82 +51,22 @@ in connected HEVs", ACC 2019, §IV-B, Eqs. (5)-(6).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from pathlib import Path
-
 import numpy as np
 import pyomo.environ as pyo
 
 from . import cabin as cab
 from .blocks import Horizon, add_horizon, param_var, set_param
 from .blocks.cabin import CABIN_LATEX, add_cabin_block
-from .params import CabinParams, ParameterError, _build, _data_path, _p, _Validated, load_plant, read_param_file
+from .params import ACMPCParams, CabinParams, ComfortParams, ParameterError, load_ac_mpc
+from .scenario import load_scenario
 from .vehicle import step_kinematics
 
 __all__ = [
-    "ACMPCParams", "load_ac_mpc", "add_cabin_dynamics", "add_scheduling_block", "add_piloting_block",
+    "ACMPCParams", "load_ac_mpc", "add_scheduling_block", "add_piloting_block",
     "build_scheduling_model", "build_piloting_model", "build_ac_scheduling_model",
     "build_ac_piloting_model", "set_param", "eta_preview", "block_means", "LATEX_SCHEDULING",
     "LATEX_PILOTING", "SCHEDULING_LATEX", "PILOTING_LATEX", "CABIN_LATEX",
 ]
-
-
-@dataclass(frozen=True)
-class ACMPCParams(_Validated):
-    """Weights, horizons and comfort limits of the two-layer A/C MPC (``data/ac_mpc.yaml``)."""
-
-    SECTION = "ac_mpc"
-    t_sp_c: float = _p(16.0, 32.0, "°C", "requested cabin set-point T_sp")
-    t_ll_c: float = _p(10.0, 32.0, "°C", "comfort lower limit T_LL")
-    t_ul_offset_c: float = _p(0.0, 5.0, "K", "T_UL - T_sp")
-    cooldown_rate_c_per_s: float = _p(0.0, 1.0, "K/s", "cool-down ramp of the comfort upper limit (0: constant)")
-    eps_max_c: float = _p(0.0, 10.0, "K", "upper bound of the slack eps")
-    h_long_s: float = _p(5.0, 1800.0, "s", "scheduling horizon H_l")
-    h_short_s: float = _p(2.0, 600.0, "s", "piloting horizon H_s")
-    dt_sched_s: float = _p(1.0, 30.0, "s", "scheduling model step")
-    b_ioch_wk: float = _p(0.0, 1e6, "W K", "IOCH weight B")
-    d_ioch_k: float = _p(1e-3, 100.0, "K", "IOCH constant D")
-    lambda_sp_w_per_k2: float = _p(0.0, 1e7, "W/K^2", "set-point weight lambda")
-    rho_eps_w_per_k: float = _p(0.0, 1e4, "W/K", "regularization of eps")
-    w_viol_w_per_k: float = _p(0.0, 1e8, "W/K", "comfort violation penalty")
-    w_c_w_per_k2: float = _p(0.0, 1e9, "W/K^2", "piloting tracking weight w_c")
-    qp_r_wbl_w_per_kgps2: float = _p(0.0, 1e10, "W/(kg/s)^2")
-    qp_r_tsp_w_per_k2: float = _p(0.0, 1e6, "W/K^2")
-    ipopt_max_iter: int = _p(1, 10000, "-")
-    ipopt_tol: float = _p(1e-12, 1e-2, "-")
-
-    @property
-    def t_ul_c(self) -> float:
-        """Comfort upper limit ``T_UL = T_sp + offset`` [°C]."""
-        return self.t_sp_c + self.t_ul_offset_c
-
-    def _check(self) -> None:
-        if self.t_ll_c >= self.t_sp_c:
-            raise ParameterError(f"ac_mpc.t_ll_c = {self.t_ll_c} must be below ac_mpc.t_sp_c = {self.t_sp_c}")
-        if self.h_short_s > self.h_long_s:
-            raise ParameterError("ac_mpc.h_short_s must not exceed ac_mpc.h_long_s")
-        n = self.h_long_s / self.dt_sched_s
-        if abs(n - round(n)) > 1e-9:
-            raise ParameterError(f"ac_mpc.h_long_s = {self.h_long_s} s must be a multiple of "
-                                 f"ac_mpc.dt_sched_s = {self.dt_sched_s} s")
-        if abs(self.h_short_s - round(self.h_short_s)) > 1e-9:
-            raise ParameterError(f"ac_mpc.h_short_s = {self.h_short_s} s must be a whole number of seconds")
-
-    @property
-    def n_sched(self) -> int:
-        """Number of scheduling model steps ``H_l / Δ``."""
-        return int(round(self.h_long_s / self.dt_sched_s))
-
-    @property
-    def n_pilot(self) -> int:
-        """Number of piloting steps (1 s each)."""
-        return int(round(self.h_short_s))
-
-
-def load_ac_mpc(path: str | Path | None = None) -> ACMPCParams:
-    """Load and validate the A/C MPC parameters (default ``data/ac_mpc.yaml``)."""
-    f = Path(path) if path else _data_path("ac_mpc.yaml")
-    return _build(ACMPCParams, read_param_file(f).get("ac_mpc"), str(f))
 
 
 # --------------------------------------------------------------------------------------------
@@ -147,60 +90,40 @@ def block_means(values: np.ndarray, start: int, n_blocks: int, block: int) -> np
 # blocks (over the caller's time sets, :class:`hevptm.formulations.blocks.Horizon`)
 
 
-def add_cabin_dynamics(b, horizon: Horizon, cabin: CabinParams, eta=None, x0: dict | None = None):
-    """Add the 4-state cabin model (Eqs. 1-2) over ``horizon`` to block ``b``
-    (:func:`hevptm.formulations.blocks.cabin.add_cabin_block`).
-
-    Components added: state Vars ``t_cab, t_int, t_shell, t_evap`` [°C] on ``horizon.time``;
-    inputs ``w_bl`` [kg/s] and ``t_evap_sp`` [°C] on ``horizon.steps`` with the actuator bounds;
-    parameter variables ``t_amb``, ``q_sol`` and (unless ``eta`` is a component) ``eta``; constraints
-    ``dyn_cab, dyn_int, dyn_shell, dyn_evap``; expressions ``p_comp_w, p_bl_w, p_ac_w`` [W].
-
-    Parameters
-    ----------
-    b : Block
-    horizon : Horizon
-        The caller's state nodes and input steps (step ``dt_s``).
-    cabin : CabinParams
-    eta : indexed component, mapping or numbers, optional
-        ``η_AC`` per input step supplied by a larger model (e.g. an expression of its speed
-        variable), or numbers.  Default: parameter variables ``b.eta`` at 1 (standstill).
-    x0 : dict, optional
-        Initial ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C]; the state at the first node is fixed
-        by equal bounds.  Default from ``data/cabin.yaml``.
-    """
-    return add_cabin_block(b, horizon, cabin, eta=eta, x0=x0)
-
-
-def add_scheduling_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParams, eta=None, x0: dict | None = None):
+def add_scheduling_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParams, comfort: ComfortParams, *,
+                         x0: dict, t_amb_c, q_solar_w, t_ul_c=None, eta=None):
     """Add the scheduling layer of Eq. (5) (without objective) to block ``b`` over ``horizon``
     (model step ``horizon.dt_s``; the stand-alone model uses ``H_l / Δ`` steps of ``Δ``).
 
-    Adds :func:`add_cabin_dynamics` plus: slack ``eps`` [K] on the nodes in ``[0, eps_max]``,
-    comfort-violation slacks ``viol_hi, viol_lo`` [K] >= 0, parameter variables ``t_ul`` [°C]
-    (comfort upper limit per node), the soft comfort constraints ``comfort_hi, comfort_lo``, the
-    evaporator bounds ``0 <= t_evap <= 12 °C`` (as Var bounds on the nodes after the first), and the
-    cost expressions (in J, i.e. summed over the seconds of the horizon) ``cost_power_j``,
-    ``cost_ioch_j``, ``cost_sp_j``, ``cost_reg_j`` and their sum ``cost_j``.
+    Adds the cabin block (:func:`hevptm.formulations.blocks.cabin.add_cabin_block`, with ``x0``,
+    ``t_amb_c``, ``q_solar_w`` and ``eta`` as there) plus: slack ``eps`` [K] on the nodes in
+    ``[0, eps_max]``, comfort-violation slacks ``viol_hi, viol_lo`` [K] >= 0, parameter variables
+    ``t_ul`` [°C] (comfort upper limit per node: ``t_ul_c``, a number or one value per node;
+    default the comfort band's constant ``T_UL``), the soft comfort constraints ``comfort_hi,
+    comfort_lo`` (``T_LL`` of ``comfort``), the evaporator bounds ``0 <= t_evap <= 12 °C`` (as Var
+    bounds on the nodes after the first), and the cost expressions (in J, i.e. summed over the
+    seconds of the horizon) ``cost_power_j``, ``cost_ioch_j``, ``cost_sp_j`` (``T_sp`` of
+    ``comfort``), ``cost_reg_j`` and their sum ``cost_j``.
     """
-    add_cabin_block(b, horizon, cabin, eta=eta, x0=x0, evap_limits=True)
+    add_cabin_block(b, horizon, cabin, eta=eta, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w, evap_limits=True)
     eta = b.eta_ac
     K, U, dt = horizon.time, horizon.steps, horizon.dt_s
     n = len(U)
     b.eps = pyo.Var(K, bounds=(0.0, mp.eps_max_c), initialize=0.5, doc="IOCH slack eps: upper bound T_UL - eps [K]")
     b.viol_hi = pyo.Var(K, bounds=(0.0, None), initialize=0.0, doc="violation of T_cab <= T_UL - eps [K]")
     b.viol_lo = pyo.Var(K, bounds=(0.0, None), initialize=0.0, doc="violation of T_cab >= T_LL [K]")
-    param_var(b, "t_ul", K, mp.t_ul_c, "comfort upper limit T_UL [°C] (parameter: lb == ub)")
+    param_var(b, "t_ul", K, comfort.t_ul_c if t_ul_c is None else t_ul_c,
+              "comfort upper limit T_UL [°C] (parameter: lb == ub)")
     b.comfort_hi = pyo.Constraint(K, rule=lambda b, i: b.t_cab[i] - b.t_ul[i] + b.eps[i] - b.viol_hi[i] <= 0,
                                   doc="T_cab <= T_UL - eps (soft) [°C]")
-    b.comfort_lo = pyo.Constraint(K, rule=lambda b, i: b.t_cab[i] + b.viol_lo[i] >= mp.t_ll_c,
+    b.comfort_lo = pyo.Constraint(K, rule=lambda b, i: b.t_cab[i] + b.viol_lo[i] >= comfort.t_ll_c,
                                   doc="T_cab >= T_LL (soft) [°C]")
     H = n * dt
     b.cost_power_j = pyo.Expression(expr=dt * sum(b.p_ac_w[i] for i in U), doc="A/C energy [J]")
     b.cost_ioch_j = pyo.Expression(expr=dt * sum(mp.b_ioch_wk * (eta[i] - 1.0) / (b.eps[i] + mp.d_ioch_k) for i in U),
                                    doc="IOCH term B (eta-1)/(eps+D) [J]")
     b.mean_t_cab = pyo.Expression(expr=sum(b.t_cab[i] for i in K) / (n + 1), doc="mean cabin temperature [°C]")
-    b.cost_sp_j = pyo.Expression(expr=H * mp.lambda_sp_w_per_k2 * (mp.t_sp_c - b.mean_t_cab) ** 2,
+    b.cost_sp_j = pyo.Expression(expr=H * mp.lambda_sp_w_per_k2 * (comfort.t_sp_c - b.mean_t_cab) ** 2,
                                  doc="set-point term lambda (T_sp - mean T_cab)^2 summed over the horizon [J]")
     b.cost_reg_j = pyo.Expression(expr=dt * sum(mp.rho_eps_w_per_k * b.eps[i]
                                                  + mp.w_viol_w_per_k * (b.viol_hi[i] + b.viol_lo[i]) for i in K),
@@ -210,17 +133,18 @@ def add_scheduling_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParam
     return b
 
 
-def add_piloting_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParams, eta=None, x0: dict | None = None):
+def add_piloting_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParams, *, x0: dict, t_amb_c, q_solar_w,
+                       t_ref_c, eta=None):
     """Add the piloting layer of Eq. (6) (without objective) to block ``b`` over ``horizon`` (1-s steps).
 
-    Adds :func:`add_cabin_dynamics` plus the reference parameter variables ``t_ref`` [°C] on the
-    nodes (``T_UL - ε(i|k)`` from the scheduling layer), and ``cost_power_j``, ``cost_track_j``
-    and ``cost_j`` [J].
+    Adds the cabin block (as :func:`add_scheduling_block`) plus the reference parameter variables
+    ``t_ref`` [°C] on the nodes (``t_ref_c``, a number or one value per node: ``T_UL - ε(i|k)``
+    from the scheduling layer), and ``cost_power_j``, ``cost_track_j`` and ``cost_j`` [J].
     """
-    add_cabin_block(b, horizon, cabin, eta=eta, x0=x0)
+    add_cabin_block(b, horizon, cabin, eta=eta, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w)
     K, U = horizon.time, horizon.steps
     first = K.first()
-    param_var(b, "t_ref", K, mp.t_ul_c, "reference T_UL - eps(i|k) from the scheduling layer [°C] (parameter)")
+    param_var(b, "t_ref", K, t_ref_c, "reference T_UL - eps(i|k) from the scheduling layer [°C] (parameter)")
     b.cost_power_j = pyo.Expression(expr=horizon.dt_s * sum(b.p_ac_w[i] for i in U), doc="A/C energy [J]")
     b.cost_track_j = pyo.Expression(expr=mp.w_c_w_per_k2 * sum((b.t_cab[i] - b.t_ref[i]) ** 2 for i in K if i != first),
                                     doc="tracking term w_c (T_cab - T_ref)^2 [J]")
@@ -234,48 +158,55 @@ def add_piloting_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParams,
 OBJECTIVE_SCALE_J = 1e3  # objectives in kJ
 
 
-def build_scheduling_model(cabin: CabinParams | None = None, mp: ACMPCParams | None = None,
-                           n_steps: int | None = None, dt_s: float | None = None,
-                           eta: np.ndarray | None = None, x0: dict | None = None) -> pyo.ConcreteModel:
+def _set_eta(m, eta) -> None:
+    if eta is None:
+        return
+    eta = np.asarray(eta, dtype=float)
+    if eta.shape != (len(m.U),):
+        raise ParameterError(f"eta: expected {len(m.U)} values (one per model step), got shape {eta.shape}")
+    for i in m.U:
+        set_param(m.eta[i], eta[i])
+
+
+def build_scheduling_model(cabin: CabinParams, mp: ACMPCParams, comfort: ComfortParams, *, x0: dict, t_amb_c: float,
+                           q_solar_w: float, t_ul_c=None, eta: np.ndarray | None = None, n_steps: int | None = None,
+                           dt_s: float | None = None) -> pyo.ConcreteModel:
     """Stand-alone scheduling NLP of Eq. (5): :func:`add_scheduling_block` plus ``min cost_j``.
 
     Parameters
     ----------
+    cabin, mp, comfort
+        Cabin model, MPC settings and comfort band (a :class:`~hevptm.formulations.scenario.Scenario`
+        holds all three: ``sc.plant.cabin``, ``sc.controllers.ac_mpc``, ``sc.comfort``).
+    x0 : dict
+        Initial cabin state ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C].
+    t_amb_c, q_solar_w : float or array
+        Ambient temperature [°C] and solar load [W] over the horizon.
+    t_ul_c : float or array, optional
+        Comfort upper limit per node [°C]; default the comfort band's ``T_UL``.
     eta : array, optional
         ``η_AC`` per model step (length ``n_steps``); default 1 (standstill).
+    n_steps, dt_s : optional
+        Model steps and step [s]; default ``H_l / Δ`` steps of ``Δ`` (``mp``).
     """
-    cabin = cabin or load_plant().cabin
-    mp = mp or load_ac_mpc()
     m = pyo.ConcreteModel(name="ac_scheduling", doc="A/C MPC scheduling layer, paper Eq. (5)")
     horizon = add_horizon(m, mp.n_sched if n_steps is None else int(n_steps),
                           mp.dt_sched_s if dt_s is None else float(dt_s), time_name="K", steps_name="U")
-    add_scheduling_block(m, horizon, cabin, mp, x0=x0)
-    if eta is not None:
-        eta = np.asarray(eta, dtype=float)
-        if eta.shape != (len(m.U),):
-            raise ParameterError(f"eta: expected {len(m.U)} values (one per model step), got shape {eta.shape}")
-        for i in m.U:
-            set_param(m.eta[i], eta[i])
+    add_scheduling_block(m, horizon, cabin, mp, comfort, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w, t_ul_c=t_ul_c)
+    _set_eta(m, eta)
     m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (5) cost [kJ]")
     m.latex = LATEX_SCHEDULING  # indexed form for ``hevptm export --format latex``
     return m
 
 
-def build_piloting_model(cabin: CabinParams | None = None, mp: ACMPCParams | None = None,
-                         n_steps: int | None = None, eta: np.ndarray | None = None,
-                         t_ref: np.ndarray | None = None, x0: dict | None = None) -> pyo.ConcreteModel:
-    """Stand-alone piloting NLP of Eq. (6): :func:`add_piloting_block` plus ``min cost_j``."""
-    cabin = cabin or load_plant().cabin
-    mp = mp or load_ac_mpc()
+def build_piloting_model(cabin: CabinParams, mp: ACMPCParams, *, x0: dict, t_amb_c: float, q_solar_w: float,
+                         t_ref_c, eta: np.ndarray | None = None, n_steps: int | None = None) -> pyo.ConcreteModel:
+    """Stand-alone piloting NLP of Eq. (6): :func:`add_piloting_block` plus ``min cost_j``
+    (arguments as :func:`build_scheduling_model`; ``t_ref_c`` the reference per node [°C])."""
     m = pyo.ConcreteModel(name="ac_piloting", doc="A/C MPC piloting layer, paper Eq. (6)")
     horizon = add_horizon(m, mp.n_pilot if n_steps is None else int(n_steps), 1.0, time_name="K", steps_name="U")
-    add_piloting_block(m, horizon, cabin, mp, x0=x0)
-    if eta is not None:
-        for i in m.U:
-            set_param(m.eta[i], np.asarray(eta, dtype=float)[i])
-    if t_ref is not None:
-        for i in m.K:
-            set_param(m.t_ref[i], np.asarray(t_ref, dtype=float)[i])
+    add_piloting_block(m, horizon, cabin, mp, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w, t_ref_c=t_ref_c)
+    _set_eta(m, eta)
     m.obj = pyo.Objective(expr=m.cost_j / OBJECTIVE_SCALE_J, sense=pyo.minimize, doc="Eq. (6) cost [kJ]")
     m.latex = LATEX_PILOTING  # indexed form for ``hevptm export --format latex``
     return m
@@ -288,17 +219,26 @@ def _default_speed(n_s: int) -> np.ndarray:
     return v
 
 
+def _export_inputs(sc) -> dict:
+    return {"x0": sc.initial.cabin, "t_amb_c": sc.ambient.t_amb_c, "q_solar_w": sc.ambient.q_solar_w}
+
+
 def build_ac_scheduling_model(n_steps: int = 12, dt_s: float = 5.0) -> pyo.ConcreteModel:
-    """Export scenario: 60 s scheduling horizon (12 × 5 s), cabin at 30 °C, stop then 20 m/s."""
-    cabin, mp = load_plant().cabin, load_ac_mpc()
+    """Export scenario: 60 s scheduling horizon (12 × 5 s) from the default scenario's initial cabin
+    state (30 °C), ambient and comfort band; stop then 20 m/s."""
+    sc = load_scenario()
+    cabin = sc.plant.cabin
     eta_s = cab.eta_ac(eta_preview(_default_speed(int(n_steps * dt_s))), cabin)
-    return build_scheduling_model(cabin, mp, n_steps=n_steps, dt_s=dt_s,
-                                  eta=block_means(eta_s, 0, n_steps, int(round(dt_s))))
+    return build_scheduling_model(cabin, sc.controllers.ac_mpc, sc.comfort, **_export_inputs(sc), n_steps=n_steps,
+                                  dt_s=dt_s, eta=block_means(eta_s, 0, n_steps, int(round(dt_s))))
 
 
 def build_ac_piloting_model(n_steps: int = 10) -> pyo.ConcreteModel:
-    """Export scenario: 10 s piloting horizon, cabin at 30 °C, reference T_UL = 27 °C, standstill."""
-    return build_piloting_model(n_steps=n_steps)
+    """Export scenario: 10 s piloting horizon at standstill from the default scenario's initial cabin
+    state (30 °C) and ambient, tracking the reference ``T_UL`` (27 °C)."""
+    sc = load_scenario()
+    return build_piloting_model(sc.plant.cabin, sc.controllers.ac_mpc, **_export_inputs(sc), t_ref_c=sc.comfort.t_ul_c,
+                                n_steps=n_steps)
 
 
 _CABIN_CONSTRAINTS_LATEX = r"""
@@ -352,8 +292,9 @@ with
 \]
 Weights and limits (\texttt{data/ac\_mpc.yaml}, section \texttt{ac\_mpc}): $B$ = \texttt{b\_ioch\_wk}, $D$ = \texttt{d\_ioch\_k},
 $\lambda$ = \texttt{lambda\_sp\_w\_per\_k2}, $\rho_\epsilon$ = \texttt{rho\_eps\_w\_per\_k}, $w_v$ = \texttt{w\_viol\_w\_per\_k},
-$\epsilon^{max}$ = \texttt{eps\_max\_c}, $T^{sp}_{cab}$ = \texttt{t\_sp\_c}, $T^{LL}_{cab}$ = \texttt{t\_ll\_c},
-$H_l = N\Delta$ (\texttt{h\_long\_s}, \texttt{dt\_sched\_s}).
+$\epsilon^{max}$ = \texttt{eps\_max\_c}, $H_l = N\Delta$ (\texttt{h\_long\_s}, \texttt{dt\_sched\_s}); comfort band
+(\texttt{data/scenario.yaml}, section \texttt{comfort}): $T^{sp}_{cab}$ = \texttt{t\_sp\_c}, $T^{LL}_{cab}$ = \texttt{t\_ll\_c},
+$T^{UL}_{cab,i}$ from \texttt{t\_ul\_c} and \texttt{cooldown\_rate\_c\_per\_s}.
 """ + CABIN_LATEX
 
 LATEX_PILOTING = r"""

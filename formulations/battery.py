@@ -162,13 +162,12 @@ class EquivalentCircuitBattery(_Battery):
                 return 2.0 * p_bat_w / (v + np.sqrt(v * v - 4.0 * r * p_bat_w))
         return 2.0 * p_bat_w / (v + ops.sqrt(v * v - 4.0 * r * p_bat_w))
 
-    def soc_increment_pct(self, p_mg_w, p_ac_w, soc_pct=None, ac_on=None):
-        """SOC change over one 1-s step [%] at ``soc_pct`` (default: the battery's initial SOC).
+    def soc_increment_pct(self, p_mg_w, p_ac_w, soc_pct, ac_on=None):
+        """SOC change over one 1-s step [%] at ``soc_pct`` [%].
 
         ``ac_on`` is accepted for the common interface and ignored (the A/C power says it all).
         """
-        soc = self.params.soc_init_pct if soc_pct is None else soc_pct
-        return self.soc_increment_from_terminal_pct(self.terminal_power_w(p_mg_w, p_ac_w), soc)
+        return self.soc_increment_from_terminal_pct(self.terminal_power_w(p_mg_w, p_ac_w), soc_pct)
 
     def soc_increment_from_terminal_pct(self, p_bat_w, soc_pct):
         """SOC change over one step [%] for pack terminal power ``p_bat_w`` [W] at ``soc_pct`` [%]."""

@@ -18,8 +18,9 @@ import pyomo.environ as pyo
 from . import cabin as cab
 from .ac_mpc import CABIN_LATEX
 from .blocks import add_horizon
-from .blocks.cabin import add_cabin_block, default_x0
-from .params import CabinParams, load_plant
+from .blocks.cabin import add_cabin_block
+from .params import CabinParams
+from .scenario import load_scenario
 
 LATEX = r"""
 Sets $\mathcal{T}=\{0,\dots,N\}$ (\texttt{T}, time samples of 1 s), $\mathcal{K}=\{0,\dots,N-1\}$ (\texttt{K}, control steps),
@@ -56,13 +57,14 @@ def build_example_model(n: int = 120, t_target_c: float = 26.0, v_mps: float = 1
     entering as fixed data, ``η_AC(v)`` per step — a joint model would pass an expression of its
     speed variable instead.
     """
-    p = params or load_plant().cabin
+    sc = load_scenario()
+    p = params or sc.plant.cabin
     m = pyo.ConcreteModel(name="example_cooldown", doc="Minimum-energy cabin cool-down (example model)")
     horizon = add_horizon(m, n, 1.0, time_name="T", steps_name="K")
     m.cabin = pyo.Block()
     eta = cab.eta_ac(np.full(n, float(v_mps)), p)
-    add_cabin_block(m.cabin, horizon, p, eta=eta, x0=default_x0(p), t_amb_c=p.t_amb_c, q_solar_w=p.q_solar_w,
-                    evap_limits=True)
+    add_cabin_block(m.cabin, horizon, p, eta=eta, x0=sc.initial.cabin, t_amb_c=sc.ambient.t_amb_c,
+                    q_solar_w=sc.ambient.q_solar_w, evap_limits=True)
     m.target = pyo.Constraint(expr=m.cabin.t_cab[n] <= t_target_c, doc="cabin at target at the end [°C]")
     m.energy = pyo.Objective(expr=sum(m.cabin.p_ac_w[k] for k in m.K) * 1e-3, doc="A/C energy [kJ]")
     m.latex = LATEX

@@ -7,9 +7,17 @@ the field and the allowed range.
 
 Parameter sets
 --------------
-:class:`VehicleParams`, :class:`EngineParams`, :class:`MotorParams`, :class:`BatteryParams`,
-:class:`AccountingParams` (``data/prius.yaml``) and :class:`CabinParams` (``data/cabin.yaml``),
-grouped in :class:`PlantParams`; :func:`load_plant` reads them all.
+* the plant: :class:`VehicleParams`, :class:`EngineParams`, :class:`MotorParams`,
+  :class:`BatteryParams`, :class:`AccountingParams` (``data/prius.yaml``) and :class:`CabinParams`
+  (``data/cabin.yaml``), grouped in :class:`PlantParams`; :func:`load_plant` reads them all, and
+  :class:`EquivalentCircuitParams` (``data/battery_ecm.yaml``) for the physical battery;
+* the conditions of a run: :class:`Ambient`, :class:`InitialState` and the comfort band
+  :class:`ComfortParams` (``data/scenario.yaml``);
+* the controllers: :class:`RuleSplitParams`, :class:`ACBaselineParams` (``data/controllers.yaml``)
+  and :class:`ACMPCParams` (``data/ac_mpc.yaml``).
+
+:func:`hevptm.formulations.scenario.load_scenario` builds all of them, once, into the typed
+scenario that studies pass to controllers, optimizers and the simulator.
 """
 
 from __future__ import annotations
@@ -22,6 +30,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
+import pandas as pd
 import yaml
 
 
@@ -148,7 +158,6 @@ class BatteryParams(_Validated):
     dt_s: float = _p(1.0, 1.0, "s", "Eq. (3) is identified at 1 s")
     soc_min_pct: float = _p(0.0, 100.0, "%")
     soc_max_pct: float = _p(0.0, 100.0, "%")
-    soc_init_pct: float = _p(0.0, 100.0, "%")
     p_dis_max_w: float = _p(1e3, 5e5, "W")
     p_chg_max_w: float = _p(1e3, 5e5, "W")
     capacity_j: float = _p(1e5, 1e9, "J")
@@ -157,7 +166,6 @@ class BatteryParams(_Validated):
         if not self.soc_min_pct < self.soc_max_pct:
             raise ParameterError(
                 f"battery.soc_min_pct = {self.soc_min_pct} % must be below battery.soc_max_pct = {self.soc_max_pct} %")
-        check_range("battery.soc_init_pct", self.soc_init_pct, self.soc_min_pct, self.soc_max_pct, "%")
 
     @property
     def energy_per_pct_j(self) -> float:
@@ -205,12 +213,6 @@ class CabinParams(_Validated):
     t_evap_sp_max_c: float = _p(-10.0, 30.0, "°C")
     t_evap_min_c: float = _p(-10.0, 30.0, "°C")
     t_evap_max_c: float = _p(-10.0, 30.0, "°C")
-    t_amb_c: float = _p(-30.0, 55.0, "°C", "default ambient")
-    q_solar_w: float = _p(0.0, 3000.0, "W", "default solar load")
-    t_cab_init_c: float = _p(-30.0, 80.0, "°C", "default initial cabin air")
-    t_int_init_c: float = _p(-30.0, 80.0, "°C")
-    t_shell_init_c: float = _p(-30.0, 80.0, "°C")
-    t_evap_init_c: float = _p(-30.0, 80.0, "°C")
 
     def _check(self) -> None:
         for lo, hi in (("w_bl_min_kgps", "w_bl_max_kgps"), ("t_evap_sp_min_c", "t_evap_sp_max_c"),
@@ -336,10 +338,100 @@ def load_plant(vehicle_file: str | Path | None = None, cabin_file: str | Path | 
     )
 
 
+# --------------------------------------------------------------------------------------------
+# the conditions of a run (data/scenario.yaml)
+
+SCENARIO_FILE = "scenario.yaml"
+
+
+@dataclass(frozen=True)
+class Ambient(_Validated):
+    """Ambient conditions of a run (``data/scenario.yaml``, section ``ambient``)."""
+
+    SECTION = "ambient"
+    t_amb_c: float = _p(-30.0, 55.0, "°C", "ambient air temperature")
+    q_solar_w: float = _p(0.0, 3000.0, "W", "solar load on the cabin")
+
+
+#: The cabin states of :class:`InitialState`, in the order of the cabin model.
+CABIN_STATES = ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")
+
+
+@dataclass(frozen=True)
+class InitialState(_Validated):
+    """State of the plant when a run starts (``data/scenario.yaml``, section ``initial_state``).
+
+    The SOC is checked against the plant's SOC window by the scenario
+    (:class:`hevptm.formulations.scenario.Scenario`).
+    """
+
+    SECTION = "initial_state"
+    soc_pct: float = _p(0.0, 100.0, "%", "state of charge")
+    t_cab_c: float = _p(-30.0, 80.0, "°C", "cabin air")
+    t_int_c: float = _p(-30.0, 80.0, "°C", "interior mass")
+    t_shell_c: float = _p(-30.0, 80.0, "°C", "body shell")
+    t_evap_c: float = _p(-30.0, 80.0, "°C", "evaporator wall")
+
+    @property
+    def cabin(self) -> dict:
+        """The cabin states ``{t_cab_c, t_int_c, t_shell_c, t_evap_c}`` [°C]."""
+        return {k: getattr(self, k) for k in CABIN_STATES}
+
+
+@dataclass(frozen=True)
+class ComfortParams(_Validated):
+    """The comfort band of the cabin (``data/scenario.yaml``, section ``comfort``): the one source of
+    the set-point ``T_sp``, the limits ``T_LL`` and ``T_UL`` and the cool-down ramp of ``T_UL``.
+
+    The comfort upper limit over time is :meth:`upper_limit_c`, its ramp's end :meth:`ramp_end_s`.
+    """
+
+    SECTION = "comfort"
+    t_sp_c: float = _p(16.0, 32.0, "°C", "requested cabin set-point T_sp")
+    t_ll_c: float = _p(10.0, 32.0, "°C", "comfort lower limit T_LL")
+    t_ul_c: float = _p(16.0, 37.0, "°C", "comfort upper limit T_UL (steady)")
+    cooldown_rate_c_per_s: float = _p(0.0, 1.0, "K/s", "cool-down ramp of the comfort upper limit (0: constant)")
+
+    def _check(self) -> None:
+        for name in ("t_sp_c", "t_ul_c"):
+            if self.t_ll_c >= getattr(self, name):
+                raise ParameterError(f"comfort.t_ll_c = {self.t_ll_c} °C must be below comfort.{name} = "
+                                     f"{getattr(self, name)} °C")
+
+    def upper_limit_c(self, t_s, t_cab0_c: float) -> np.ndarray:
+        """Comfort upper limit ``T_UL(t) = max(T_UL, max(T_cab(0), T_UL) − r t)`` [°C]; with ``r = 0``
+        the constant ``T_UL``.
+
+        Parameters
+        ----------
+        t_s : array
+            Time since the A/C start [s].
+        t_cab0_c : float
+            Cabin air temperature at the start [°C].
+        """
+        t_s = np.asarray(t_s, dtype=float)
+        r, t_ul = self.cooldown_rate_c_per_s, self.t_ul_c
+        if r <= 0.0:
+            return np.full(t_s.shape, float(t_ul))
+        return np.maximum(t_ul, max(t_cab0_c, t_ul) - r * t_s)
+
+    def ramp_end_s(self, t_cab0_c: float) -> float | None:
+        """When the ramp of :meth:`upper_limit_c` reaches ``T_UL`` [s] from the start; ``None``
+        without a ramp (``r = 0``)."""
+        r = self.cooldown_rate_c_per_s
+        return max(t_cab0_c - self.t_ul_c, 0.0) / r if r > 0 else None
+
+
+def load_run_conditions(path: str | Path | None = None) -> tuple[Ambient, InitialState, ComfortParams]:
+    """Ambient, initial state and comfort band (default ``data/scenario.yaml``)."""
+    f = Path(path) if path else _data_path(SCENARIO_FILE)
+    doc = read_param_file(f)
+    return (_build(Ambient, doc.get("ambient"), str(f)), _build(InitialState, doc.get("initial_state"), str(f)),
+            _build(ComfortParams, doc.get("comfort"), str(f)))
+
+
 def param_table(files: tuple[str, ...] = ("prius.yaml", "cabin.yaml")):
     """All parameters as a pandas frame with columns ``section, name, value, unit, source``."""
-    import pandas as pd
-
     rows = []
     for fname in files:
         for sec, entries in read_param_file(_data_path(fname)).items():
@@ -361,6 +453,7 @@ class RuleSplitParams(_Validated):
     soc_on_band_pct: float = _p(0.0, 50.0, "%")
     soc_off_band_pct: float = _p(0.0, 50.0, "%")
     soc_idle_on_band_pct: float = _p(0.0, 50.0, "%", "engine forced on at standstill this far below the SOC reference")
+    v_standstill_mps: float = _p(0.0, 5.0, "m/s", "at most this speed the car counts as standing (idle band)")
     k_charge_w_per_pct: float = _p(0.0, 1e5, "W/%")
     p_charge_max_w: float = _p(0.0, 1e5, "W")
     min_on_s: float = _p(0.0, 600.0, "s")
@@ -373,10 +466,10 @@ class RuleSplitParams(_Validated):
 
 @dataclass(frozen=True)
 class ACBaselineParams(_Validated):
-    """Constant set-point A/C controller (``data/controllers.yaml``)."""
+    """Gains of the constant set-point A/C controller (``data/controllers.yaml``); its set-point is
+    the comfort band's :attr:`ComfortParams.t_sp_c`."""
 
     SECTION = "ac_baseline"
-    t_sp_c: float = _p(16.0, 32.0, "°C")
     kp_per_k: float = _p(0.0, 10.0, "1/K")
     ki_per_ks: float = _p(0.0, 1.0, "1/(K s)")
 
@@ -386,6 +479,56 @@ def load_controllers(path: str | Path | None = None) -> tuple[RuleSplitParams, A
     f = Path(path) if path else _data_path("controllers.yaml")
     doc = read_param_file(f)
     return _build(RuleSplitParams, doc.get("rule_split"), str(f)), _build(ACBaselineParams, doc.get("ac_baseline"), str(f))
+
+
+@dataclass(frozen=True)
+class ACMPCParams(_Validated):
+    """Weights, horizons and solver settings of the two-layer A/C MPC (``data/ac_mpc.yaml``;
+    models in :mod:`hevptm.formulations.ac_mpc`).  The comfort band it works in is
+    :class:`ComfortParams`."""
+
+    SECTION = "ac_mpc"
+    eps_max_c: float = _p(0.0, 10.0, "K", "upper bound of the slack eps")
+    h_long_s: float = _p(5.0, 1800.0, "s", "scheduling horizon H_l")
+    h_short_s: float = _p(2.0, 600.0, "s", "piloting horizon H_s")
+    dt_sched_s: float = _p(1.0, 30.0, "s", "scheduling model step")
+    b_ioch_wk: float = _p(0.0, 1e6, "W K", "IOCH weight B")
+    d_ioch_k: float = _p(1e-3, 100.0, "K", "IOCH constant D")
+    lambda_sp_w_per_k2: float = _p(0.0, 1e7, "W/K^2", "set-point weight lambda")
+    rho_eps_w_per_k: float = _p(0.0, 1e4, "W/K", "regularization of eps")
+    w_viol_w_per_k: float = _p(0.0, 1e8, "W/K", "comfort violation penalty")
+    w_c_w_per_k2: float = _p(0.0, 1e9, "W/K^2", "piloting tracking weight w_c")
+    qp_r_wbl_w_per_kgps2: float = _p(0.0, 1e10, "W/(kg/s)^2")
+    qp_r_tsp_w_per_k2: float = _p(0.0, 1e6, "W/K^2")
+    ipopt_max_iter: int = _p(1, 10000, "-")
+    ipopt_tol: float = _p(1e-12, 1e-2, "-")
+    fallback_after_failed_steps: int = _p(1, 1000, "-", "consecutive failed steps before the constant set-point PI takes over")
+
+    def _check(self) -> None:
+        if self.h_short_s > self.h_long_s:
+            raise ParameterError("ac_mpc.h_short_s must not exceed ac_mpc.h_long_s")
+        n = self.h_long_s / self.dt_sched_s
+        if abs(n - round(n)) > 1e-9:
+            raise ParameterError(f"ac_mpc.h_long_s = {self.h_long_s} s must be a multiple of "
+                                 f"ac_mpc.dt_sched_s = {self.dt_sched_s} s")
+        if abs(self.h_short_s - round(self.h_short_s)) > 1e-9:
+            raise ParameterError(f"ac_mpc.h_short_s = {self.h_short_s} s must be a whole number of seconds")
+
+    @property
+    def n_sched(self) -> int:
+        """Number of scheduling model steps ``H_l / Δ``."""
+        return int(round(self.h_long_s / self.dt_sched_s))
+
+    @property
+    def n_pilot(self) -> int:
+        """Number of piloting steps (1 s each)."""
+        return int(round(self.h_short_s))
+
+
+def load_ac_mpc(path: str | Path | None = None) -> ACMPCParams:
+    """Load and validate the A/C MPC parameters (default ``data/ac_mpc.yaml``)."""
+    f = Path(path) if path else _data_path("ac_mpc.yaml")
+    return _build(ACMPCParams, read_param_file(f).get("ac_mpc"), str(f))
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ identified in the data, so motor efficiency enters only the reported electrical 
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import nnls
 
 from . import ops
 from .params import AccountingParams, BatteryParams, EngineParams, MotorParams
@@ -124,7 +125,6 @@ def fit_motor_loss(p: MotorParams, n: int = 400, frac_min: float = 0.005) -> tup
     generating loss ``P (1 - η)``; the residual is weighted by ``1/P`` (relative loss), with
     non-negative coefficients, on ``[frac_min, 1]`` of the rating (``knee`` and ``w`` as given).
     """
-    from scipy.optimize import nnls
 
     pw = np.linspace(frac_min, 1.0, n) * p.p_max_w
     eta = np.interp(pw / p.p_max_w, p.eff_curve_frac, p.eff_curve_eff)

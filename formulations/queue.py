@@ -9,8 +9,9 @@ the predictor can be tested with hand-made data and fed by any traffic simulator
   ahead of an eco vehicle and the SPaT of its movement, the front vehicle's stop ``t1``, launch
   ``t2`` and stop-bar crossing ``t3``, and the green window ``[t3 + h, green end]``;
   lane-change aware (see its Notes).
-* :func:`arrival_windows` — that window followed by the later greens (for a planner that cannot
-  make the first one).
+* :func:`arrival_windows` — the arrival windows of a planner: that window (starting no earlier
+  than the green's start plus ``h``) followed by the later greens (for a planner that cannot make
+  the first one); the one place where the saturation headway ``h`` enters a plan.
 * :func:`prediction_errors` — **the** definition of a prediction's error: the front vehicle's
   predicted crossing against the crossing of the vehicle that actually crossed the same
   stop-bar lane immediately before the eco vehicle; :func:`queue_error_summary` its MAE and 95th
@@ -35,6 +36,7 @@ import pandas as pd
 from .params import ParameterError, _build, _data_path, _p, _Validated, read_param_file
 
 __all__ = [
+    "SpatHorizonError",
     "BSM",
     "SPaT",
     "spat_from_plan",
@@ -53,6 +55,11 @@ __all__ = [
 ]
 
 _GREEN = "Gg"
+
+
+class SpatHorizonError(ValueError):
+    """A SPaT message does not reach far enough ahead for the question asked of it (no green
+    ending after the time, or a queue that spills beyond its last green)."""
 #: Default file of the queue-model constants (inside the ``hevptm.data`` package).
 QUEUE_MODEL_FILE = "corridor/queue_model.yaml"
 
@@ -155,13 +162,13 @@ class SPaT:
 
         Raises
         ------
-        ValueError
+        SpatHorizonError
             If ``t_s`` is beyond the intervals this message covers.
         """
         for start, end in self.green_intervals:
             if end > t_s:
                 return start, end
-        raise ValueError(
+        raise SpatHorizonError(
             f"t_s={t_s:.1f} s is beyond the SPaT horizon of {self.tls_id} "
             f"(last green ends {self.green_intervals[-1][1]:.1f} s)"
         )
@@ -580,13 +587,13 @@ def predict_queue(
     vehicles, n_changes = _assign_lanes(ahead, adjacent, eco_dist_m, p)
     greens = [g for g in spat.green_intervals if g[1] > t0_s]
     if not greens:
-        raise ValueError(f"spat for {spat.tls_id} has no green ending after t0_s={t0_s:.1f} s")
+        raise SpatHorizonError(f"spat for {spat.tls_id} has no green ending after t0_s={t0_s:.1f} s")
 
     def green_index_at_or_after(t: float, lo: int) -> int:
         for i in range(lo, len(greens)):
             if greens[i][1] > t:
                 return i
-        raise ValueError(
+        raise SpatHorizonError(
             f"the queue reaches beyond the SPaT horizon of {spat.tls_id} (last green ends {greens[-1][1]:.1f} s)"
         )
 
@@ -684,12 +691,18 @@ def predict_queue(
 
 
 def arrival_windows(pred: QueuePrediction, spat: SPaT, sat_headway_s: float, n_later: int = 2) -> list[tuple[float, float]]:
-    """The predicted green window followed by up to ``n_later`` later greens [s].
+    """Arrival windows ``(earliest, latest)`` [s] of a planner: the predicted green window followed
+    by up to ``n_later`` later greens.
 
-    A later green ``[g_s, g_e]`` gives the window ``[g_s + h, g_e]``: every vehicle ahead is
-    predicted to be served earlier (the eco vehicle would lead its lane's queue).
+    The eco vehicle arrives no earlier than ``h`` after a green's start: the first window is the
+    predicted ``[t3 + h, green end]`` (:func:`predict_queue`), starting at the green's start plus
+    ``h`` at the earliest (without a queue the prediction's window opens with the green; arriving
+    as the light switches would meet a traffic simulator's red-light check still braking); a
+    later green ``[g_s, g_e]`` gives ``[g_s + h, g_e]`` (every vehicle ahead is predicted to be
+    served earlier: the eco vehicle would lead its lane's queue).
     """
-    out = [(pred.window_start_s, pred.window_end_s)]
+    start = max(pred.window_start_s, pred.green_start_s + sat_headway_s)
+    out = [(start, max(pred.window_end_s, start))]
     for g_s, g_e in spat.green_intervals:
         if len(out) > n_later:
             break

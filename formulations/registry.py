@@ -77,20 +77,20 @@ def names() -> list[str]:
 
 register("example", "hevptm.formulations.example", "build_example_model",
          "minimum-energy cabin cool-down (documented example, 4-state A/C model)",
-         data_files=("cabin.yaml",),
-         scenario="hot soak (data/cabin.yaml initial state, ambient and solar load); cool the cabin to the "
+         data_files=("cabin.yaml", "scenario.yaml"),
+         scenario="hot soak (data/scenario.yaml initial state, ambient and solar load); cool the cabin to the "
                   "target within n seconds at a constant speed")
 register("ac_scheduling", "hevptm.formulations.ac_mpc", "build_ac_scheduling_model",
          "Stage II-a: A/C scheduling NLP, Eq. (5) (long horizon, IOCH slack, eta_AC(V) preview)",
-         data_files=("cabin.yaml", "ac_mpc.yaml"),
-         scenario="60 s horizon (12 steps of 5 s) from the data/cabin.yaml initial cabin state (30 °C); speed "
+         data_files=("cabin.yaml", "ac_mpc.yaml", "scenario.yaml"),
+         scenario="60 s horizon (12 steps of 5 s) from the data/scenario.yaml initial cabin state (30 °C); speed "
                   "preview 40 s standstill then 20 m/s, entered as eta_AC per step; ambient, solar load and comfort "
-                  "upper limit as parameter variables")
+                  "upper limit (data/scenario.yaml) as parameter variables")
 register("ac_piloting", "hevptm.formulations.ac_mpc", "build_ac_piloting_model",
          "Stage II-b: A/C piloting NLP, Eq. (6) (short-horizon tracking of T_UL - eps)",
-         data_files=("cabin.yaml", "ac_mpc.yaml"),
-         scenario="10 s horizon at standstill (eta_AC = 1) from the data/cabin.yaml initial cabin state, tracking "
-                  "the reference T_UL = T_sp + 1 °C")
+         data_files=("cabin.yaml", "ac_mpc.yaml", "scenario.yaml"),
+         scenario="10 s horizon at standstill (eta_AC = 1) from the data/scenario.yaml initial cabin state, tracking "
+                  "the reference T_UL (data/scenario.yaml, 27 °C)")
 register("speed_fit", "hevptm.formulations.speed_profile", "build_speed_fit_model",
          "Stage I: Eq. (4) trigonometric speed-profile parameter fit (IPOPT)",
          data_files=("prius.yaml",),
@@ -98,13 +98,13 @@ register("speed_fit", "hevptm.formulations.speed_profile", "build_speed_fit_mode
                   "as the builder's arguments below")
 register("powersplit_mip", "hevptm.formulations.powersplit_mip", "build_powersplit_mip_model",
          "Stage III: power-split MILP (binary engine mode, perspective fuel hull, relaxed Eq. (3) SOC dynamics)",
-         data_files=("prius.yaml", "cabin.yaml", "controllers.yaml"),
-         scenario="loads of the first 120 s of the synthetic stop-and-go trace from the baseline simulation "
-                  "(constant set-point A/C, rule-based split); the loads enter as constants of the power balance "
-                  "and of the cut coefficients")
+         data_files=("prius.yaml", "cabin.yaml", "scenario.yaml"),
+         scenario="loads of the first 120 s of the synthetic stop-and-go trace: traction from the road-load physics, "
+                  "A/C load of the data/scenario.yaml initial cabin state and ambient at mid blower flow and evaporator "
+                  "set-point; the loads enter as constants of the power balance and of the cut coefficients")
 register("powersplit_relaxed", "hevptm.formulations.powersplit_mip", "build_powersplit_relaxed_model",
          "Stage III: continuous relaxation of the power-split MILP (engine mode in [0, 1]), a lower bound",
-         data_files=("prius.yaml", "cabin.yaml", "controllers.yaml"),
+         data_files=("prius.yaml", "cabin.yaml", "scenario.yaml"),
          scenario="as powersplit_mip")
 register("stage1_block", "hevptm.formulations.blocks.longitudinal", "build_stage1_model",
          "Stage I on the longitudinal block: time-indexed speed between green windows, Stage I's traction-fuel proxy",
@@ -113,15 +113,15 @@ register("stage1_block", "hevptm.formulations.blocks.longitudinal", "build_stage
                   "green window at the first stop bar (crossing within 5 s of the trace's)")
 register("cabin_block", "hevptm.formulations.blocks.cabin", "build_cabin_model",
          "cabin/A/C block over a shared time set: least A/C energy within a hard comfort band",
-         data_files=("cabin.yaml",),
+         data_files=("cabin.yaml", "scenario.yaml"),
          scenario="60 s at a constant 12 m/s (eta_AC per step), the cabin already cooled (T_cab 26.5 °C, T_evap "
-                  "8 °C, the other states from data/cabin.yaml), comfort band 22-27 °C")
+                  "8 °C, the other states from data/scenario.yaml), comfort band 22-27 °C (data/scenario.yaml)")
 register("powersplit_nlp", "hevptm.formulations.blocks.powersplit", "build_powersplit_nlp_model",
          "power-split block, nonlinear form: relaxed engine mode (perspective fuel), exact SOC dynamics",
-         data_files=("prius.yaml", "cabin.yaml", "controllers.yaml"),
-         scenario="as powersplit_mip (loads of the first 120 s of the stop-and-go trace from the baseline simulation)")
+         data_files=("prius.yaml", "cabin.yaml", "scenario.yaml"),
+         scenario="as powersplit_mip (loads of the first 120 s of the stop-and-go trace)")
 register("joint", "hevptm.formulations.blocks.joint", "build_joint_export_model",
          "joint speed + A/C + power split in one model on the blocks (relaxed engine mode, Eq. (3) in its domain)",
-         data_files=("prius.yaml", "cabin.yaml"),
+         data_files=("prius.yaml", "cabin.yaml", "scenario.yaml"),
          scenario="the first 60 s of UDDS as the driving task (distance, duration, end speeds), a cooled cabin "
-                  "(26.5 °C, band 22-27 °C), Eq. (3) battery from data/prius.yaml")
+                  "(26.5 °C, band 22-27 °C, data/scenario.yaml), Eq. (3) battery from data/prius.yaml")

@@ -100,15 +100,20 @@ from .powertrain import engine_fuel_power_w
 from .vehicle import traction_power_w, wheel_power_w
 
 # ---------------------------------------------------------------------------------- validation
+class ProfileInputError(ParameterError):
+    """An input of a speed profile, its fit or a plan is outside its allowed range (the message
+    names the field and the range)."""
+
+
 def check_value(name: str, value, lo: float, hi: float, unit: str, lo_open: bool = False) -> float:
-    """Return ``value`` as float or raise ValueError naming ``name`` and the allowed range."""
+    """Return ``value`` as float or raise :class:`ProfileInputError` naming ``name`` and the allowed range."""
     lo_b, u = ("(" if lo_open else "["), (f" {unit}" if unit else "")
     rng = f"{lo_b}{lo}, {hi}]{u}"
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{name}: expected a finite number in the allowed range {rng}, got {value!r}")
+        raise ProfileInputError(f"{name}: expected a finite number in the allowed range {rng}, got {value!r}")
     v = float(value)
     if not math.isfinite(v) or v < lo or v > hi or (lo_open and v == lo):
-        raise ValueError(f"{name} = {value}{u} is outside the allowed range {rng}")
+        raise ProfileInputError(f"{name} = {value}{u} is outside the allowed range {rng}")
     return v
 
 
@@ -139,7 +144,7 @@ def read_limit_defaults(path=None) -> dict[str, float]:
     for name, hi in (("a_max_mps2", 10.0), ("b_max_mps2", 10.0), ("j_max_mps3", 50.0), ("min_cruise_frac", 1.0)):
         try:
             check_value(f"driving_limits.{name}", values[name], 0.0, hi, "", lo_open=True)
-        except ValueError as exc:
+        except ProfileInputError as exc:
             raise ParameterError(f"{f}: {exc}") from None
     return {k: float(v) for k, v in values.items()}
 
@@ -425,7 +430,7 @@ def energy_samples(p: ProfileParams, n_samples: int | None = None):
     if n_samples is None:
         n_samples = default_energy_samples(float(p.t_arr_s))
     if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) or n_samples < 1:
-        raise ValueError(f"n_energy_samples = {n_samples!r} is outside the allowed range [1, inf) (integer)")
+        raise ProfileInputError(f"n_energy_samples = {n_samples!r} is outside the allowed range [1, inf) (integer)")
     phases = 0.5 * math.pi * (np.arange(n_samples) + 0.5) / n_samples
     out = []
     for piece, dur in ((1, p.t_p_s), (2, p.t_q_s - p.t_p_s)):
@@ -544,7 +549,7 @@ def _fit_bounds(v0: float, t_arr: float, profile_type: str, lim: DrivingLimits) 
     else:
         vp_lo, vp_hi = lim.v_min_mps, v0
     if vp_lo > vp_hi:
-        raise ValueError(f"v0_mps = {v0} m/s: a {profile_type} profile needs v0 >= the minimum cruise speed "
+        raise ProfileInputError(f"v0_mps = {v0} m/s: a {profile_type} profile needs v0 >= the minimum cruise speed "
                          f"{lim.v_min_mps:.3f} m/s")
     rate = (0.5 * math.pi / t_arr, 2.0 * math.pi)   # t_p <= t_arr; quarter periods of at least 0.25 s
     return {"vp": (vp_lo, vp_hi), "m": rate, "n": rate}
@@ -602,7 +607,7 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     See :data:`LATEX` and the module notes for the model and the derivation of the limits.
     """
     if profile_type not in FIT_TYPES:
-        raise ValueError(f"profile_type = {profile_type!r} is not fitted by the NLP; allowed: {FIT_TYPES}")
+        raise ProfileInputError(f"profile_type = {profile_type!r} is not fitted by the NLP; allowed: {FIT_TYPES}")
     check_value("smooth_w", smooth_w, 0.0, 1e4, "W", lo_open=True)
     plant = plant or load_plant()
 
@@ -856,7 +861,7 @@ def departure_params(v0_mps: float, v_target_mps: float, a_peak_mps2: float, j_m
     """
     dv = float(v_target_mps) - float(v0_mps)
     if not dv > 0.0:
-        raise ValueError(f"v_target_mps = {v_target_mps} m/s must exceed v0_mps = {v0_mps} m/s for a departure")
+        raise ProfileInputError(f"v_target_mps = {v_target_mps} m/s must exceed v0_mps = {v0_mps} m/s for a departure")
     check_value("a_peak_mps2", a_peak_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
     check_value("j_max_mps3", j_max_mps3, 0.0, 50.0, "m/s^3", lo_open=True)
     a = min(float(a_peak_mps2), math.sqrt(dv * j_max_mps3 / 2.0))

@@ -5,6 +5,9 @@ Both follow the simulator's controller protocol (:mod:`hevptm.solvers.simulate`)
 * A/C controllers: ``reset(plant, cabin_state)`` and ``act(k, obs) -> (w_bl_kgps, t_evap_sp_c)``.
 * Power-split controllers: ``reset(plant, soc_pct)`` and ``act(k, obs) -> p_eng_w`` (0 = engine
   off), where ``obs`` carries ``p_trac_w, p_ac_w, soc_pct, v_mps``.
+
+Each takes its settings explicitly; ``from_scenario(sc)`` takes them from a
+:class:`~hevptm.formulations.scenario.Scenario` (the PI's set-point is the comfort band's ``T_sp``).
 """
 
 from __future__ import annotations
@@ -13,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hevptm.formulations.params import ACBaselineParams, PlantParams, RuleSplitParams, load_controllers
+from hevptm.formulations.params import ACBaselineParams, PlantParams, RuleSplitParams
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.powertrain import mg_power_bounds_w
 
 
@@ -33,11 +37,15 @@ class ConstantSetpointAC:
 
     name = "constant"
 
-    def __init__(self, params: ACBaselineParams | None = None, t_sp_c: float | None = None):
-        self.params = params or load_controllers()[1]
-        if t_sp_c is not None:
-            self.params = self.params.replace(t_sp_c=t_sp_c)
+    def __init__(self, params: ACBaselineParams, t_sp_c: float):
+        """``params``: the PI gains; ``t_sp_c``: the cabin set-point [°C] (the comfort band's)."""
+        self.params, self.t_sp_c = params, float(t_sp_c)
         self._i = 0.0
+
+    @classmethod
+    def from_scenario(cls, scenario: Scenario) -> "ConstantSetpointAC":
+        """The PI of ``scenario.controllers.ac_baseline`` at the comfort band's set-point ``T_sp``."""
+        return cls(scenario.controllers.ac_baseline, scenario.comfort.t_sp_c)
 
     def reset(self, plant: PlantParams, cabin_state=None) -> None:
         self.cab = plant.cabin
@@ -60,11 +68,11 @@ class ConstantSetpointAC:
     def take_over(self, w_bl_kgps: float, t_evap_sp_c: float, t_cab_c: float) -> None:
         """Bumpless transfer: set the integrator so the next output repeats these commands."""
         u = self.output_for(w_bl_kgps, t_evap_sp_c)
-        self._i = u - self.params.kp_per_k * (t_cab_c - self.params.t_sp_c)
+        self._i = u - self.params.kp_per_k * (t_cab_c - self.t_sp_c)
 
     def act(self, k: int, obs: dict) -> tuple[float, float]:
         p = self.params
-        e = obs["t_cab_c"] - p.t_sp_c
+        e = obs["t_cab_c"] - self.t_sp_c
         u_raw = p.kp_per_k * e + self._i
         if 0.0 < u_raw < 1.0 or (u_raw >= 1.0 and e < 0) or (u_raw <= 0.0 and e > 0):
             self._i += p.ki_per_ks * e
@@ -84,8 +92,8 @@ class RuleBasedSplit:
 
     * the engine starts when the traction demand exceeds ``p_on_w``, the speed exceeds
       ``v_ev_max_mps``, the SOC falls ``soc_on_band_pct`` below its reference while moving (or
-      ``soc_idle_on_band_pct`` below it at standstill: a long idle with the A/C on charges with
-      the engine), or the electric path cannot meet the demand; it stops (after running ``min_on_s``) when braking, or
+      ``soc_idle_on_band_pct`` below it at standstill, up to ``v_standstill_mps``: a long idle with
+      the A/C on charges with the engine), or the electric path cannot meet the demand; it stops (after running ``min_on_s``) when braking, or
       when the demand is below ``p_off_w``, the speed below ``v_ev_max_mps`` and the SOC less than
       ``soc_off_band_pct`` below its reference;
     * when on, it delivers the traction demand and the A/C load plus a charging share
@@ -99,9 +107,14 @@ class RuleBasedSplit:
 
     name = "rule"
 
-    def __init__(self, params: RuleSplitParams | None = None):
-        self.params = params or load_controllers()[0]
+    def __init__(self, params: RuleSplitParams):
+        self.params = params
         self.s = _RuleState()
+
+    @classmethod
+    def from_scenario(cls, scenario: Scenario) -> "RuleBasedSplit":
+        """The rule of ``scenario.controllers.rule_split``."""
+        return cls(scenario.controllers.rule_split)
 
     def reset(self, plant: PlantParams, soc_pct: float) -> None:
         self.plant = plant
@@ -118,7 +131,7 @@ class RuleBasedSplit:
         p_trac, soc, v = obs["p_trac_w"], obs["soc_pct"], obs["v_mps"]
         soc_ref = self.soc_reference_pct(v)
         lo, hi = mg_power_bounds_w(obs["p_ac_w"], self.plant.motor, self.plant.battery)
-        band = p.soc_on_band_pct if v > 0.5 else p.soc_idle_on_band_pct
+        band = p.soc_on_band_pct if v > p.v_standstill_mps else p.soc_idle_on_band_pct
         must_on = p_trac > hi or soc < soc_ref - band
         if not s.engine_on:
             if must_on or p_trac > p.p_on_w or v > p.v_ev_max_mps:
@@ -134,6 +147,22 @@ class RuleBasedSplit:
         # P_M/G = P_trac - P_eng must lie in [lo, hi]
         p_eng = _clip(p_eng, p_trac - hi, p_trac - lo)
         return float(np.clip(p_eng, eng.p_min_on_w, eng.p_max_w))
+
+
+class ScheduleController:
+    """Open-loop engine-power schedule for the simulator: ``p_eng_w[k]`` (0 = off), e.g. an
+    optimizer's schedule replayed on the plant."""
+
+    name = "schedule"
+
+    def __init__(self, p_eng_w):
+        self.p_eng_w = np.asarray(p_eng_w, float)
+
+    def reset(self, plant: PlantParams, soc_pct: float) -> None:
+        pass
+
+    def act(self, k: int, obs: dict) -> float:
+        return float(self.p_eng_w[k])
 
 
 class ReplayAC:

@@ -44,10 +44,12 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.sparse as sp
 
 from hevptm.formulations import powertrain as pt
-from hevptm.formulations.params import ParameterError, PlantParams, check_range, load_plant
+from hevptm.formulations.params import ParameterError, PlantParams, check_range
 from hevptm.formulations.powersplit_mip import powersplit_data
+from hevptm.solvers.baseline import ScheduleController
 
 KW = 1e3
 
@@ -66,7 +68,7 @@ class ConvexSolveError(RuntimeError):
 
 def installed_cvxpy_solvers() -> list[str]:
     """Names of the solvers cvxpy can call here (upper case)."""
-    import cvxpy as cp
+    import cvxpy as cp  # imported on use: ~1.8 s to import, and only the convex rows need it
     return sorted(cp.installed_solvers())
 
 
@@ -123,8 +125,7 @@ def solve_qp_cvxpy(P, q, A, l, u, solver: str = "CLARABEL", time_limit_s: float 
     **solver_options
         Passed to the solver (e.g. OSQP's ``eps_abs``).
     """
-    import cvxpy as cp
-    import scipy.sparse as sp
+    import cvxpy as cp  # imported on use: ~1.8 s to import, and only the convex rows need it
 
     name = check_cvxpy_solver(solver)
     t0 = time.perf_counter()
@@ -181,12 +182,10 @@ class ConvexResult:
 
     def controller(self):
         """Open-loop engine-power schedule for the simulator."""
-        from hevptm.solvers.mip import ScheduleController
         return ScheduleController(np.where(self.engine_on, self.p_eng_w, 0.0))
 
 
-def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams | None = None,
-                       soc0_pct: float | None = None, *, solver: str = "CLARABEL", terminal: str = "equal",
+def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: float, *, solver: str = "CLARABEL", terminal: str = "equal",
                        soc_tol_pct: float = 0.1, soc_final_pct: float | None = None,
                        time_limit_s: float | None = None) -> ConvexResult:
     """Convex power split for a given engine on/off sequence (see the module notes).
@@ -198,9 +197,9 @@ def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams | None = 
     engine_on : array of bool (n,)
         Engine mode per step (e.g. ``p_eng_w > 0`` of a DP or rule-based replay).  Steps where
         the requested mode is inadmissible take the other mode (counted in ``info``).
-    plant : PlantParams, optional
-    soc0_pct : float, optional
-        Initial SOC [%]; default ``battery.soc_init_pct``.
+    plant : PlantParams
+    soc0_pct : float
+        Initial SOC [%].
     solver : str
         cvxpy solver (``"CLARABEL"`` default; ``"ECOS"``, ``"SCS"`` if installed).
     terminal : {"equal", "cost"}
@@ -224,12 +223,11 @@ def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams | None = 
     ConvexSolveError
         The solver found no solution (infeasible on/off sequence, time limit, numerical failure).
     """
-    import cvxpy as cp
+    import cvxpy as cp  # imported on use: ~1.8 s to import, and only the convex rows need it
 
     name = check_cvxpy_solver(solver)
-    plant = plant or load_plant()
     bat, eng = plant.battery, plant.engine
-    soc0 = bat.soc_init_pct if soc0_pct is None else float(soc0_pct)
+    soc0 = float(soc0_pct)
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     check_range("soc_tol_pct", float(soc_tol_pct), 0.0, 100.0, "%")
     if terminal not in ("equal", "cost"):

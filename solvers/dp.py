@@ -87,7 +87,7 @@ from numpy.lib.stride_tricks import sliding_window_view
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import PlantParams, check_range, load_plant
+from hevptm.formulations.params import PlantParams, check_range
 from hevptm.formulations.powertrain import InfeasibleDemandError, demand_exceeds_message, split_limits
 
 BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
@@ -146,8 +146,8 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     n_sub : int
         Sub-divisions of a SOC cell (``grid="lattice"``).
     soc_pct : float, optional
-        SOC [%] at which a SOC-dependent battery model evaluates ``dsoc_pct`` (default its initial
-        SOC); ignored by Eq. (3).
+        SOC [%] at which a SOC-dependent battery model evaluates ``dsoc_pct`` (required for it);
+        ignored by Eq. (3).
 
     Returns
     -------
@@ -446,7 +446,7 @@ class DPSolution:
         pt_ = self.p_trac_w[k] if p_trac_w is None else p_trac_w
         pa_ = self.p_ac_w[k] if p_ac_w is None else p_ac_w
         c = control_set([pt_], [pa_], self.plant, self.n_pmg, check=False, grid=self.control_grid, h_pct=self.h,
-                        n_sub=self.n_sub)
+                        n_sub=self.n_sub, soc_pct=self.soc0_pct)  # a SOC-dependent dsoc is re-evaluated in _dsoc_at
         return {key: (v[0] if isinstance(v, np.ndarray) else v) for key, v in c.items()}
 
     @property
@@ -550,7 +550,7 @@ def _terminal_phi(x, soc_ref, plant, phi_quad):
     return pt.equivalent_energy_j(0.0, soc_ref, x, eng, battery_model(plant), acc) + phi_quad * (np.asarray(x) - soc_ref) ** 2
 
 
-def solve_dp(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
+def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
              n_soc: int | None = None, soc_step_pct: float = 0.05, soc_range_pct: tuple | None = None,
              n_pmg: int = 201, control_grid: str = "auto", n_sub: int = 4, terminal: str = "equal", soc_tol_pct: float = 0.1,
              soc_final_pct: float | None = None, phi_quad_j_per_pct2: float = 0.0,
@@ -561,9 +561,9 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float
     ----------
     p_trac_w, p_ac_w : array (n,)
         Traction and A/C power per 1-s step [W] (from the baseline simulation).
-    plant : PlantParams, optional
-    soc0_pct : float, optional
-        Initial SOC [%]; default ``battery.soc_init_pct``.  Used for Φ's reference and the value.
+    plant : PlantParams
+    soc0_pct : float
+        Initial SOC [%] (``scenario.initial.soc_pct``).  Used for Φ's reference and the value.
     n_soc : int, optional
         SOC grid points; default from ``soc_step_pct``.
     soc_step_pct : float
@@ -604,7 +604,6 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float
         When the SOC window or the terminal condition cannot be met from ``soc0_pct``.
     """
     t0 = time.perf_counter()
-    plant = plant or load_plant()
     bat = plant.battery
     model = battery_model(plant)
     p_trac = np.asarray(p_trac_w, float)
@@ -620,8 +619,8 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float
         raise ValueError(f"p_ac_w = {p_ac[k]} W at step {k} is outside the allowed range [0, 20000] W")
     n = p_trac.size
     t_s = np.arange(n, dtype=float) if t_s is None else np.asarray(t_s, float)
-    soc0 = bat.soc_init_pct if soc0_pct is None else float(soc0_pct)
-    check_range("soc0_pct", float(soc0), bat.soc_min_pct, bat.soc_max_pct, "%")
+    soc0 = float(soc0_pct)
+    check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     if terminal not in ("equal", "cost"):
         raise ValueError(f"terminal must be 'equal' or 'cost', got {terminal!r}")
     if kernel not in ("auto", "fast", "reference"):

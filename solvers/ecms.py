@@ -57,7 +57,7 @@ import numpy as np
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import ParameterError, PlantParams, check_range, load_plant
+from hevptm.formulations.params import ParameterError, PlantParams, check_range
 from hevptm.formulations.powersplit_mip import powersplit_data
 
 #: Adaptive-ECMS feedback gain [1/%] (chosen, see the module notes).
@@ -68,14 +68,13 @@ S_BRACKET = (0.0, 5.0)
 N_LEVELS = 161
 
 
-def _charge_per_pct_j(plant: PlantParams) -> float:
-    """``φ`` [J/%]: equivalent-energy charge of +1 % SOC at the start SOC (negative; the DP's
-    terminal charge)."""
-    soc0 = plant.battery.soc_init_pct
+def _charge_per_pct_j(plant: PlantParams, soc0: float) -> float:
+    """``φ`` [J/%]: equivalent-energy charge of +1 % SOC at the trip's start SOC ``soc0`` [%]
+    (negative; the DP's terminal charge)."""
     return float(pt.equivalent_energy_j(0.0, soc0, soc0 + 1.0, plant.engine, battery_model(plant), plant.accounting))
 
 
-def ecms_engine_power_w(p_trac_w, p_ac_w, s, plant: PlantParams, soc_pct=None):
+def ecms_engine_power_w(p_trac_w, p_ac_w, s, plant: PlantParams, soc0_pct: float, soc_pct=None):
     """ECMS decision: engine power [W] (0 = off) minimizing ``H`` (module notes) per step.
 
     Parameters
@@ -85,19 +84,22 @@ def ecms_engine_power_w(p_trac_w, p_ac_w, s, plant: PlantParams, soc_pct=None):
     s : float or array
         Equivalence factor [-] (≥ 0).
     plant : PlantParams
+    soc0_pct : float
+        The trip's start SOC [%], where ``φ`` is evaluated.
     soc_pct : float or array, optional
-        SOC at the step [%] — used by a SOC-dependent battery (default its initial SOC), ignored by
-        Eq. (3).
+        SOC at the step [%] — needed by a SOC-dependent battery, ignored by Eq. (3).
     """
     p_trac = np.atleast_1d(np.asarray(p_trac_w, float))
     p_ac = np.broadcast_to(np.asarray(p_ac_w, float), p_trac.shape)
-    lam = np.broadcast_to(np.asarray(s, float), p_trac.shape) * _charge_per_pct_j(plant)  # J per %, ≤ 0
+    lam = np.broadcast_to(np.asarray(s, float), p_trac.shape) * _charge_per_pct_j(plant, soc0_pct)  # J per %, ≤ 0
     eng, bat, dt = plant.engine, plant.battery, plant.battery.dt_s
     d = powersplit_data(p_trac, p_ac, plant)
     L, U, p_pt = d["L"], d["U"], d["p_pt"]
     model = battery_model(plant)
     if model.state_dependent:
-        out = _ecms_levels(d, p_ac, lam, plant, model, bat.soc_init_pct if soc_pct is None else soc_pct)
+        if soc_pct is None:
+            raise ParameterError("ecms_engine_power_w: the physical battery needs soc_pct (its SOC at the step)")
+        out = _ecms_levels(d, p_ac, lam, plant, model, soc_pct)
         return float(out[0]) if np.ndim(p_trac_w) == 0 else out
 
     def h(p_eng):  # equivalent fuel energy of the step [J], engine on at p_eng
@@ -153,7 +155,7 @@ class ECMSController:
         self.name = "a-ecms" if k_p_per_pct > 0 else "ecms"
 
     def reset(self, plant: PlantParams, soc_pct: float) -> None:
-        self.plant = plant
+        self.plant, self.soc0 = plant, float(soc_pct)
         self.soc_ref = float(soc_pct if self._soc_ref is None else self._soc_ref)
 
     def factor(self, soc_pct: float) -> float:
@@ -162,7 +164,7 @@ class ECMSController:
 
     def act(self, k: int, obs: dict) -> float:
         return float(ecms_engine_power_w(obs["p_trac_w"], obs["p_ac_w"], self.factor(obs["soc_pct"]), self.plant,
-                                         obs["soc_pct"]))
+                                         self.soc0, obs["soc_pct"]))
 
 
 def rollout(p_trac_w, p_ac_w, s: float, plant: PlantParams, soc0_pct: float, k_p_per_pct: float = 0.0,
@@ -173,7 +175,7 @@ def rollout(p_trac_w, p_ac_w, s: float, plant: PlantParams, soc0_pct: float, k_p
     p_pt = powersplit_data(p_trac, p_ac, plant)["p_pt"]
     model = battery_model(plant)
     if k_p_per_pct == 0.0 and not model.state_dependent:  # decisions independent of SOC: one vectorized pass
-        p_eng = ecms_engine_power_w(p_trac, p_ac, s, plant)
+        p_eng = ecms_engine_power_w(p_trac, p_ac, s, plant, soc0_pct)
         return {"p_eng_w": p_eng, "soc_pct": pt.soc_trajectory_pct(soc0_pct, p_pt - p_eng, p_ac, plant.battery)}
     ctl = ECMSController(s, k_p_per_pct, soc_ref_pct)
     ctl.reset(plant, soc0_pct)
@@ -181,7 +183,7 @@ def rollout(p_trac_w, p_ac_w, s: float, plant: PlantParams, soc0_pct: float, k_p
     p_eng, soc = np.zeros(n), np.empty(n + 1)
     soc[0] = soc0_pct
     for k in range(n):
-        p_eng[k] = ecms_engine_power_w(p_trac[k], p_ac[k], ctl.factor(soc[k]), plant, soc[k])
+        p_eng[k] = ecms_engine_power_w(p_trac[k], p_ac[k], ctl.factor(soc[k]), plant, soc0_pct, soc[k])
         soc[k + 1] = soc[k] + model.soc_increment_pct(p_pt[k] - p_eng[k], p_ac[k], soc[k])
     return {"p_eng_w": p_eng, "soc_pct": soc}
 
@@ -201,7 +203,7 @@ class ECMSTuning:
         return ECMSController(self.s, self.k_p_per_pct, soc_ref_pct)
 
 
-def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
+def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
               k_p_per_pct: float = 0.0, soc_target_pct: float | None = None, soc_window_pct: float = 0.1,
               bracket: tuple[float, float] = S_BRACKET, max_iter: int = 80) -> ECMSTuning:
     """Equivalence factor ``s`` (or ``s_0``) that ends the loads charge-sustaining, by bisection.
@@ -215,9 +217,9 @@ def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
     ----------
     p_trac_w, p_ac_w : array (n,)
         Loads [W] (as for the DP).
-    plant : PlantParams, optional
-    soc0_pct : float, optional
-        Initial SOC [%]; default ``battery.soc_init_pct``.
+    plant : PlantParams
+    soc0_pct : float
+        Initial SOC [%].
     k_p_per_pct : float
         Adaptive-ECMS gain [1/%] (0: plain ECMS).
     soc_target_pct : float, optional
@@ -234,9 +236,8 @@ def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
     ParameterError
         The target SOC is not reachable within the bracket (names both ends' final SOC).
     """
-    plant = plant or load_plant()
     bat = plant.battery
-    soc0 = bat.soc_init_pct if soc0_pct is None else float(soc0_pct)
+    soc0 = float(soc0_pct)
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     target = soc0 if soc_target_pct is None else float(soc_target_pct)
     check_range("soc_window_pct", float(soc_window_pct), 0.0, 10.0, "%")

@@ -52,10 +52,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from hevptm.formulations.params import PlantParams, _build, _data_path, _p, _Validated, read_param_file
-from hevptm.formulations.queue import QueueModelParams, arrival_windows, prediction_row
+from hevptm.formulations.queue import QueueModelParams, SpatHorizonError, arrival_windows, prediction_row
 from hevptm.formulations.speed_profile import (
     ECODRIVE_FILE,
     DrivingLimits,
+    ProfileInputError,
     ProfileParams,
     SpeedPlan,
     departure_params,
@@ -324,22 +325,19 @@ class EcoDriver:
         try:
             pred = sim.predict_queue(vid, self.qp)
             spat = sim.spat_for_vehicle(vid)
-            windows = arrival_windows(pred, spat, h, self.p.n_later_windows)
+            windows = arrival_windows(pred, spat, h, self.p.n_later_windows)  # h enters here, once
             v0 = min(max(st.speed_mps, 0.0), lim.v_limit_mps)
             # stop at the queue tail if the vehicle gets there before the queue starts moving, else at the bar
             x_tail = pred.eco_stop_pos_m
             reach_tail = now + 2.0 * (st.dist_to_stop_m - x_tail) / v0 if v0 > 0.0 else math.inf
             stop_at = st.dist_to_stop_m - x_tail if reach_tail < pred.eco_release_s else st.dist_to_stop_m
             stop_at = max(stop_at, min(st.dist_to_stop_m, self.p.min_plan_dist_m))
-            # earliest arrival t3 + h behind a queue; without one, the green's start plus h (arriving as the
-            # light switches would meet SUMO's red-light check still braking)
-            g0 = max(pred.window_start_s - h, pred.green_start_s)
-            plan = plan_approach(v0, st.dist_to_stop_m, g0, max(pred.window_end_s, g0),
+            plan = plan_approach(v0, st.dist_to_stop_m, *windows[0],
                                  now, lim.v_limit_mps, h, lim.a_max_mps2, lim.b_max_mps2, lim.j_max_mps3,
                                  lim.min_cruise_frac, plant=self.plant, n_energy_samples=self.p.energy_samples,
                                  later_windows=windows[1:],
                                  stop_dist_m=stop_at, relax_rolling_stops=True)
-        except ValueError as exc:  # SPaT horizon or planner input: depart/cruise, SUMO's checks keep it safe
+        except (SpatHorizonError, ProfileInputError) as exc:  # depart/cruise, SUMO's checks keep it safe
             self.plans.setdefault(vid, []).append(dict(row, profile_type="none", message=f"no plan, departs: {exc}"))
             vs.plan = None
             self._info(vid, st.tls_id, profile_type="none")

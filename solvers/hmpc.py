@@ -3,11 +3,10 @@
 :class:`HMPCController` follows the simulator's A/C controller protocol
 (``reset(plant, cabin_state)``, ``act(k, obs) -> (w_bl_kgps, t_evap_sp_c)``), so::
 
-    from hevptm.solvers.simulate import simulate
-    from hevptm.solvers.baseline import RuleBasedSplit
-    ctrl = HMPCController(trace)                    # speed preview = the trace (held beyond its end)
-    res = simulate(trace, ctrl, RuleBasedSplit())   # the simulator scores it
-    log = ctrl.log_frame()                          # per-step reference, eps, solve times, status
+    sc = load_scenario()                                  # hevptm.formulations.scenario
+    ctrl = HMPCController.from_scenario(trace, sc)        # speed preview = the trace (held beyond its end)
+    res = simulate(trace, ctrl, RuleBasedSplit.from_scenario(sc), sc)   # the simulator scores it
+    log = ctrl.log_frame()                                # per-step reference, eps, solve times, status
 
 Per step ``k`` (1 s):
 
@@ -18,16 +17,21 @@ Per step ``k`` (1 s):
    (default 180 s, 5 s), ``η_AC`` from the speed preview averaged over each step, solved by the
    persistent IPOPT bridge with warm start.  Its plan ``ε(t)`` is kept in absolute time and
    interpolated linearly to 1 s.
-3. **Piloting** at 1 s over ``H_s`` (default 30 s) tracking ``T_ref(t) = T_UL(t) − ε(t)``: the
+3. **Piloting** at 1 s over ``H_s`` (default 30 s) tracking ``T_ref(t) = T_UL(t) − ε(t)``
+   (``T_UL(t)``: :meth:`~hevptm.formulations.params.ComfortParams.upper_limit_c` of the comfort
+   band, from the cabin temperature at the start): the
    Eq. (6) NLP (:class:`PilotingNLP`) or its linearization about the current trajectory solved
    by OSQP (:class:`PilotingQP`).  The first input is applied.
 
 Failure handling: a solve that raises, does not converge (IPOPT not optimal, OSQP not solved) or
 is failed on purpose by ``fault_injector(k, layer)`` leaves that layer on its previous plan
-shifted by one step (the plans are stored in absolute time); the failure is logged.  After three
-consecutive failed steps the constant set-point PI (:class:`~hevptm.solvers.baseline.ConstantSetpointAC`)
-takes over (bumpless: its integrator is set to reproduce the last command) until both layers
-solve again.
+shifted by one step (the plans are stored in absolute time); the failure is logged.  After
+``fallback_after_failed_steps`` (``data/ac_mpc.yaml``) consecutive failed steps the constant
+set-point PI (:class:`~hevptm.solvers.baseline.ConstantSetpointAC`) takes over (bumpless: its
+integrator is set to reproduce the last command) until both layers solve again.
+
+The layers' models are built and compiled at their first solve, from the state, previews and
+comfort limit of that solve (no value is assumed beforehand), then only their bounds change.
 """
 
 from __future__ import annotations
@@ -45,11 +49,14 @@ from pyomo.opt import TerminationCondition
 
 from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import cabin as cab
-from hevptm.formulations.params import CabinParams, ParameterError, PlantParams, check_range
+from hevptm.formulations.params import ACBaselineParams, CabinParams, ComfortParams, ParameterError, PlantParams, check_range
+from hevptm.formulations.scenario import Scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.solvers.convex import check_cvxpy_solver, solve_qp_cvxpy
 from hevptm.solvers.ipopt_bridge import PersistentIpopt
 
-__all__ = ["HMPCController", "SchedulingNLP", "PilotingNLP", "PilotingQP", "PilotingQPData", "LayerResult", "PILOTING_KINDS", "comfort_upper_limit_c"]
+__all__ = ["HMPCController", "SchedulingNLP", "PilotingNLP", "PilotingQP", "PilotingQPData", "LayerResult",
+           "PILOTING_KINDS", "check_mpc_comfort", "T_UL_ABOVE_SP_MAX_K"]
 
 PILOTING_KINDS = ("nlp", "qp")
 STATE_KEYS = ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")
@@ -73,15 +80,26 @@ def _ipopt_options(mp: am.ACMPCParams, extra: dict | None) -> dict:
 
 
 class _PersistentLayer:
-    """Common code of the two NLP layers: persistent IPOPT, parameter updates, status check."""
+    """Common code of the two NLP layers: persistent IPOPT, parameter updates, status check.
 
-    def __init__(self, model, mp, ipopt_options=None, backend="casadi"):
+    The model is built by :meth:`_build` at the first solve (from that solve's data) and compiled
+    once; later solves only update its parameter variables.
+    """
+
+    def __init__(self, mp, ipopt_options=None, backend="casadi"):
+        self.mp, self.backend = mp, backend
+        self._options = _ipopt_options(mp, ipopt_options)
+        self.m = self.opt = None
+        self._last = {}
+
+    def _compile(self, model) -> None:
         self.m = model
-        self.opt = PersistentIpopt(model, backend=backend, options=_ipopt_options(mp, ipopt_options))
+        self.opt = PersistentIpopt(model, backend=self.backend, options=self._options)
         self._last = {}
 
     def reset_warm_start(self):
-        self.opt.reset_warm_start()
+        if self.opt is not None:
+            self.opt.reset_warm_start()
 
     def _set_vec(self, name, comp, values):
         values = np.asarray(values, dtype=float)
@@ -119,18 +137,23 @@ class _PersistentLayer:
 
 
 class SchedulingNLP(_PersistentLayer):
-    """Scheduling layer, Eq. (5), compiled once and re-solved with new bounds.
+    """Scheduling layer, Eq. (5), compiled at its first solve and re-solved with new bounds.
 
     ``solve(x0, eta, t_amb_c, q_solar_w, t_ul)`` with ``eta`` per model step and ``t_ul`` per
     node returns a :class:`LayerResult` whose plan has ``eps_c, t_cab_c`` (nodes) and
-    ``w_bl_kgps, t_evap_sp_c`` (steps).
+    ``w_bl_kgps, t_evap_sp_c`` (steps).  ``comfort`` supplies ``T_sp`` and ``T_LL``.
     """
 
-    def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, ipopt_options=None, backend="casadi"):
+    def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, comfort: ComfortParams, ipopt_options=None,
+                 backend="casadi"):
         self.n, self.dt = mp.n_sched, mp.dt_sched_s
-        super().__init__(am.build_scheduling_model(cabin, mp), mp, ipopt_options, backend)
+        self.cabin, self.comfort = cabin, comfort
+        super().__init__(mp, ipopt_options, backend)
 
     def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ul) -> LayerResult:
+        if self.m is None:
+            self._compile(am.build_scheduling_model(self.cabin, self.mp, self.comfort, x0=x0, t_amb_c=t_amb_c,
+                                                    q_solar_w=q_solar_w, t_ul_c=t_ul, eta=eta))
         t0 = time.perf_counter()
         m = self.m
         self._set_preview(x0, eta, t_amb_c, q_solar_w)
@@ -146,7 +169,7 @@ class SchedulingNLP(_PersistentLayer):
 
 
 class PilotingNLP(_PersistentLayer):
-    """Piloting layer, Eq. (6), as an NLP (persistent IPOPT).
+    """Piloting layer, Eq. (6), as an NLP (persistent IPOPT, compiled at its first solve).
 
     ``solve(x0, eta, t_amb_c, q_solar_w, t_ref)`` (``eta`` per step, ``t_ref`` per node) returns
     a :class:`LayerResult` whose plan has ``u`` (steps × [W_bl, T_evap^sp]) and ``t_cab_c``.
@@ -156,9 +179,13 @@ class PilotingNLP(_PersistentLayer):
 
     def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, ipopt_options=None, backend="casadi"):
         self.n = mp.n_pilot
-        super().__init__(am.build_piloting_model(cabin, mp), mp, ipopt_options, backend)
+        self.cabin = cabin
+        super().__init__(mp, ipopt_options, backend)
 
     def solve(self, x0: dict, eta, t_amb_c: float, q_solar_w: float, t_ref) -> LayerResult:
+        if self.m is None:
+            self._compile(am.build_piloting_model(self.cabin, self.mp, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w,
+                                                  t_ref_c=t_ref, eta=eta))
         t0 = time.perf_counter()
         m = self.m
         self._set_preview(x0, eta, t_amb_c, q_solar_w)
@@ -221,7 +248,7 @@ class PilotingQP:
 
     def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, osqp_settings: dict | None = None,
                  solver: str = "osqp", time_limit_s: float | None = None):
-        import osqp
+        import osqp  # imported on use: ~1 s to import, and only the QP piloting needs it
 
         self.c, self.mp, self.n = cabin, mp, mp.n_pilot
         self.settings = {"verbose": False, "eps_abs": 1e-6, "eps_rel": 1e-6, "max_iter": 20000,
@@ -244,7 +271,6 @@ class PilotingQP:
         if solver == "osqp":
             return solver
         if isinstance(solver, str) and solver.startswith("cvxpy-"):
-            from hevptm.solvers.convex import check_cvxpy_solver
             check_cvxpy_solver(solver[len("cvxpy-"):], field_name="qp solver")
             return solver
         raise ParameterError(f"qp solver = {solver!r}; allowed 'osqp' or 'cvxpy-<installed cvxpy solver>'")
@@ -374,7 +400,6 @@ class PilotingQP:
         return status == "solved", status, res.x, int(res.info.iter)
 
     def _solve_cvxpy(self, d: PilotingQPData):
-        from hevptm.solvers.convex import solve_qp_cvxpy
         name = self.solver[len("cvxpy-"):]
         opts = {}
         if name.upper() == "OSQP":  # the same tolerances as the direct OSQP call
@@ -403,24 +428,18 @@ class PilotingQP:
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 
-def comfort_upper_limit_c(t_s, t_ul_c: float, t_cab0_c: float, rate_c_per_s: float) -> np.ndarray:
-    """Comfort upper limit ``T_UL(t) = max(T_UL, T_cab(0) − r t)`` [°C] (``r = 0``: constant ``T_UL``).
+#: Allowed range of the comfort upper limit for the H-MPC: from the set-point to this far above it
+#: [K] (a validity range, as the ranges of the parameter classes; the weights of data/ac_mpc.yaml
+#: were tuned at T_UL = T_sp + 1 K).
+T_UL_ABOVE_SP_MAX_K = 5.0
 
-    Parameters
-    ----------
-    t_s : array
-        Time since the A/C start [s].
-    t_ul_c : float
-        Steady upper limit ``T_sp + offset`` [°C].
-    t_cab0_c : float
-        Cabin temperature at the start [°C].
-    rate_c_per_s : float
-        Cool-down ramp rate [K/s].
-    """
-    t_s = np.asarray(t_s, dtype=float)
-    if rate_c_per_s <= 0.0:
-        return np.full(t_s.shape, float(t_ul_c))
-    return np.maximum(t_ul_c, max(t_cab0_c, t_ul_c) - rate_c_per_s * t_s)
+
+def check_mpc_comfort(comfort: ComfortParams) -> None:
+    """Refuse a comfort band the H-MPC is not formulated for: ``T_sp <= T_UL <= T_sp + 5 K``."""
+    lo, hi = comfort.t_sp_c, comfort.t_sp_c + T_UL_ABOVE_SP_MAX_K
+    if not lo <= comfort.t_ul_c <= hi:
+        raise ParameterError(f"comfort.t_ul_c = {comfort.t_ul_c:g} °C is outside the allowed range [{lo:g}, {hi:g}] °C "
+                             f"of the H-MPC (from the set-point T_sp = {lo:g} °C to {T_UL_ABOVE_SP_MAX_K:g} K above it)")
 
 
 def _speed_preview(preview) -> Callable[[np.ndarray], np.ndarray]:
@@ -447,16 +466,18 @@ class HMPCController:
         Speed preview: a trace (``v_mps`` column), per-second speeds [m/s], or a function of the
         step index array returning the step mean speed [m/s].  Beyond the end of a trace or
         array the last speed is held.
-    params : ACMPCParams, optional
-        Default :func:`hevptm.formulations.ac_mpc.load_ac_mpc`.
+    params : ACMPCParams
+        Weights, horizons and solver settings (``scenario.controllers.ac_mpc``).
+    comfort : ComfortParams
+        The comfort band: ``T_sp``, ``T_LL``, ``T_UL`` and the cool-down ramp of ``T_UL(t)``
+        (:meth:`~hevptm.formulations.params.ComfortParams.upper_limit_c`) (``scenario.comfort``).
+    fallback : ACBaselineParams
+        Gains of the constant set-point PI that takes over after repeated failures
+        (``scenario.controllers.ac_baseline``).
     piloting : {"nlp", "qp"}
         Piloting layer: Eq. (6) NLP (IPOPT) or its linearized QP (OSQP).
     sched_period_s : int
         Scheduling update period [steps of 1 s] (default 1: every step).
-    cooldown_rate_c_per_s : float, optional
-        If > 0, the comfort upper limit descends from the initial cabin temperature at this rate
-        to ``T_UL`` (cool-down ramp, :func:`comfort_upper_limit_c`); 0 keeps ``T_UL`` constant.
-        Default ``params.cooldown_rate_c_per_s``.
     fault_injector : callable, optional
         ``fault_injector(k, layer) -> bool`` with ``layer`` in ``{"scheduling", "piloting"}``;
         ``True`` makes that solve count as failed (for testing the fallback).
@@ -468,14 +489,14 @@ class HMPCController:
     Notes
     -----
     Full state measurement is assumed: the four cabin states are read from the simulator's
-    observation at every step.
+    observation at every step.  :meth:`from_scenario` takes ``params``, ``comfort`` and
+    ``fallback`` from a scenario.
     """
 
     name = "hmpc"
-    MAX_FAILS = 3
 
-    def __init__(self, preview, params: am.ACMPCParams | None = None, piloting: str = "nlp",
-                 sched_period_s: int = 1, cooldown_rate_c_per_s: float | None = None,
+    def __init__(self, preview, params: am.ACMPCParams, comfort: ComfortParams, fallback: ACBaselineParams, *,
+                 piloting: str = "nlp", sched_period_s: int = 1,
                  fault_injector: Callable[[int, str], bool] | None = None,
                  ipopt_options: dict | None = None, backend: str = "casadi"):
         if piloting not in PILOTING_KINDS:
@@ -483,13 +504,10 @@ class HMPCController:
         check_range("sched_period_s", sched_period_s, 1, 3600, "s")
         if int(sched_period_s) != sched_period_s:
             raise ParameterError(f"sched_period_s = {sched_period_s} must be a whole number of steps")
-        self.mp = params or am.load_ac_mpc()
-        if cooldown_rate_c_per_s is None:
-            cooldown_rate_c_per_s = self.mp.cooldown_rate_c_per_s
-        check_range("cooldown_rate_c_per_s", cooldown_rate_c_per_s, 0.0, 1.0, "K/s")
+        check_mpc_comfort(comfort)
+        self.mp, self.comfort, self.fallback = params, comfort, fallback
         self.piloting_kind = piloting
         self.sched_period = int(sched_period_s)
-        self.cooldown_rate = float(cooldown_rate_c_per_s)
         self.fault_injector = fault_injector
         self.ipopt_options = ipopt_options
         self.backend = backend
@@ -498,17 +516,25 @@ class HMPCController:
         self.sched = self.pilot = None
         self.log: list[dict] = []
 
+    @classmethod
+    def from_scenario(cls, preview, scenario: Scenario, **kwargs) -> "HMPCController":
+        """The controller with the scenario's MPC settings, comfort band and fallback gains
+        (``kwargs``: ``piloting``, ``sched_period_s``, ...)."""
+        c = scenario.controllers
+        return cls(preview, c.ac_mpc, scenario.comfort, c.ac_baseline, **kwargs)
+
     # --- comfort limit --------------------------------------------------------------------
     def t_ul_at(self, t_s) -> np.ndarray:
         """Comfort upper limit ``T_UL(t)`` [°C] (constant, or the cool-down ramp)."""
-        return comfort_upper_limit_c(t_s, self.mp.t_ul_c, self.t_cab0, self.cooldown_rate)
+        return self.comfort.upper_limit_c(t_s, self.t_cab0)
 
     # --- protocol -------------------------------------------------------------------------
-    def reset(self, plant: PlantParams, cabin_state: dict | None = None) -> None:
-        """Build (first call or new cabin parameters) and compile both layers; clear the plans."""
+    def reset(self, plant: PlantParams, cabin_state: dict) -> None:
+        """New layers (first call or new cabin parameters; compiled at their first solve) or a cold
+        restart of the existing ones; clear the plans."""
         c = plant.cabin
         if self._cabin is not c or self.sched is None:
-            self.sched = SchedulingNLP(c, self.mp, self.ipopt_options, self.backend)
+            self.sched = SchedulingNLP(c, self.mp, self.comfort, self.ipopt_options, self.backend)
             self.pilot = (PilotingNLP(c, self.mp, self.ipopt_options, self.backend) if self.piloting_kind == "nlp"
                           else PilotingQP(c, self.mp))
             self._cabin = c
@@ -516,9 +542,8 @@ class HMPCController:
             self.sched.reset_warm_start()
             self.pilot.reset_warm_start()
         self.cab = c
-        x = cabin_state or {}
-        self.t_cab0 = max(float(x.get("t_cab_c", c.t_cab_init_c)), self.mp.t_ul_c)
-        self.baseline = ConstantSetpointAC(t_sp_c=self.mp.t_sp_c)
+        self.t_cab0 = max(float(cabin_state["t_cab_c"]), self.comfort.t_ul_c)
+        self.baseline = ConstantSetpointAC(self.fallback, self.comfort.t_sp_c)
         self.baseline.reset(plant, cabin_state)
         self.sched_plan = None   # (node times [s], eps nodes)
         self.pilot_plan = None   # (k of the plan, u array)
@@ -532,7 +557,7 @@ class HMPCController:
         before any plan exists)."""
         t_s = np.asarray(t_s, dtype=float)
         if self.sched_plan is None:
-            return np.full(t_s.shape, self.mp.t_ul_c - self.mp.t_sp_c)
+            return np.full(t_s.shape, self.comfort.t_ul_c - self.comfort.t_sp_c)
         times, eps = self.sched_plan
         return np.interp(t_s, times, eps)
 
@@ -585,7 +610,7 @@ class HMPCController:
                 u = self.u_last
         # --- fallback logic ---------------------------------------------------------
         self.fail_streak = self.fail_streak + 1 if step_failed else 0
-        if self.fail_streak >= self.MAX_FAILS:
+        if self.fail_streak >= self.mp.fallback_after_failed_steps:
             if not self.in_baseline:
                 self._bumpless(obs)
                 self.in_baseline = True

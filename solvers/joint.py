@@ -30,11 +30,12 @@ from hevptm.formulations.blocks import add_horizon, set_scaling
 from hevptm.formulations.blocks.joint import JointScenario, build_joint_model
 from hevptm.formulations.blocks.longitudinal import DrivingTask, add_longitudinal_block, speed_trace
 from hevptm.formulations.params import PlantParams
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
 from hevptm.solvers.baseline import ReplayAC
 from hevptm.solvers.dp import DPSolution, solve_dp
 from hevptm.solvers.scaling import factor, scale_in_place
-from hevptm.solvers.simulate import Ambient, SimResult, simulate
+from hevptm.solvers.simulate import SimResult, simulate
 
 __all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "IPOPT_OPTIONS"]
 
@@ -160,9 +161,10 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
                       info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time)})
 
 
-def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, plant: PlantParams, ambient: Ambient, soc0_pct: float,
-                      cabin0: dict | None = None, dp_kwargs: dict | None = None) -> tuple[SimResult, DPSolution]:
-    """Score a (speed, A/C commands) policy on the plant with the power split repaired by DP.
+def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,
+                      dp_kwargs: dict | None = None) -> tuple[SimResult, DPSolution]:
+    """Score a (speed, A/C commands) policy on the plant of ``scenario`` (from its ambient and
+    initial state) with the power split repaired by DP.
 
     The A/C commands are replayed on the plant (cabin states and A/C load as the plant computes
     them), the DP is solved on the plant's traction and A/C loads (charge-sustaining within its
@@ -183,14 +185,13 @@ def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, plant: PlantParams, ambient
     v = np.asarray(v_mps, dtype=float)
     trace = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
     cmds = pd.DataFrame({"w_bl_kgps": np.asarray(w_bl_kgps, float), "t_evap_sp_c": np.asarray(t_evap_sp_c, float)})
-    ac_only = simulate(trace, ReplayAC(cmds), _HoldCharge(), plant=plant, ambient=ambient, soc0_pct=soc0_pct,
-                       cabin0=cabin0, soc_window="flag")
+    plant = scenario.plant
+    ac_only = simulate(trace, ReplayAC(cmds), _HoldCharge(), scenario, soc_window="flag")
     loads = trace_traction(v, plant.vehicle, plant.motor)
     p_ac = ac_only.timeseries["p_ac_w"].to_numpy()
-    sol = solve_dp(loads["p_trac_w"], p_ac, plant, soc0_pct, **(dp_kwargs or {}))
+    sol = solve_dp(loads["p_trac_w"], p_ac, plant, scenario.initial.soc_pct, **(dp_kwargs or {}))
     ctl = sol.controller()
-    res = simulate(trace, ReplayAC(cmds), ctl, plant=plant, ambient=ambient, soc0_pct=soc0_pct,
-                   cabin0=cabin0, soc_window="flag")
+    res = simulate(trace, ReplayAC(cmds), ctl, scenario, soc_window="flag")
     v = res.summary["soc_window_violation"]
     if v is not None:
         b = plant.battery

@@ -57,17 +57,22 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import highspy
 import pandas as pd
 import pyomo.environ as pyo
+from pyomo.common.collections import ComponentMap
 from pyomo.common.timing import HierarchicalTimer
+from pyomo.contrib.solver.common.factory import SolverFactory
+from pyomo.contrib.solver.common.results import TerminationCondition
 
 from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import PlantParams, load_plant
+from hevptm.formulations.params import PlantParams
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
 from hevptm.solvers import convex
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit, ScheduleController
 from hevptm.solvers.scaling import factor, scale_in_place, unscaled_value
 from hevptm.solvers.simulate import simulate
 
@@ -79,34 +84,20 @@ class MIPSolveError(RuntimeError):
     """HiGHS returned no usable solution (status named in the message)."""
 
 
-def baseline_loads(trace: pd.DataFrame, plant: PlantParams | None = None, ac_controller=None, **sim_kw) -> dict:
-    """Loads of the power-split problem from the baseline run (constant set-point A/C, rule split).
+def baseline_loads(trace: pd.DataFrame, scenario: Scenario, ac_controller=None, **sim_kw) -> dict:
+    """Loads of the power-split problem from the baseline run of ``scenario`` (constant set-point
+    A/C unless ``ac_controller`` is given, rule split).
 
     Returns dict with arrays ``t_s``, ``p_trac_w``, ``p_ac_w`` [W] and the baseline ``result``.
     ``p_trac_w`` is the regen-limited demand the simulator passes to the split controller (the
     logged ``p_trac_w`` after brake blending may differ where the battery limits braking).
     """
-    plant = plant or load_plant()
-    ac = ac_controller or ConstantSetpointAC()
-    res = simulate(trace, ac, RuleBasedSplit(), plant=plant, **sim_kw)
+    plant = scenario.plant
+    ac = ac_controller or ConstantSetpointAC.from_scenario(scenario)
+    res = simulate(trace, ac, RuleBasedSplit.from_scenario(scenario), scenario, **sim_kw)
     tr = trace_traction(trace["v_mps"].to_numpy(float), plant.vehicle, plant.motor)
     return {"t_s": res.timeseries["t_s"].to_numpy(), "p_trac_w": tr["p_trac_w"],
             "p_ac_w": res.timeseries["p_ac_w"].to_numpy(), "result": res}
-
-
-class ScheduleController:
-    """Open-loop engine-power schedule for the simulator: ``p_eng_w[k]`` (0 = off)."""
-
-    name = "schedule"
-
-    def __init__(self, p_eng_w):
-        self.p_eng_w = np.asarray(p_eng_w, float)
-
-    def reset(self, plant, soc_pct):
-        pass
-
-    def act(self, k, obs):
-        return float(self.p_eng_w[k])
 
 
 def mip_gap(incumbent: float, bound: float) -> float:
@@ -184,13 +175,11 @@ class MIPResult:
 
 
 def _highs():
-    from pyomo.contrib.solver.common.factory import SolverFactory
     return SolverFactory("highs")
 
 
 def _set_warm_start(opt, model, values: dict) -> None:
     """Pass a primal point ``{var: value}`` to the loaded HiGHS instance (raises on failure)."""
-    import highspy
     h = opt._solver_model
     vmap = opt._pyomo_var_to_solver_var_map
     ncol = h.getNumCol()
@@ -208,7 +197,6 @@ def _set_warm_start(opt, model, values: dict) -> None:
 def warm_start_values(model, p_trac_w, p_ac_w, p_eng_w, plant: PlantParams, soc0_pct: float) -> dict:
     """Values of all model variables for an engine-power schedule (e.g. the DP's), Eq. (3) exact,
     in the model's (possibly scaled) units."""
-    from pyomo.common.collections import ComponentMap
     d = pt.split_limits(p_trac_w, p_ac_w, plant)
     pe = np.asarray(p_eng_w, float)
     u = (pe > 0).astype(float)
@@ -258,7 +246,7 @@ def correct_schedule(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: 
                                      time_limit_s=time_limit_s)
 
 
-def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
+def solve_mip(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
               relax: bool = False, rel_gap: float = 0.005, time_limit_s: float = 60.0, warm_start_p_eng_w=None,
               correct: bool | None = None, threads: int | None = None, tee: bool = False,
               solver_options: dict | None = None, **formulation) -> MIPResult:
@@ -299,12 +287,10 @@ def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
     ValueError
         Bad options (each names the field and its allowed range) or a SOC-dependent battery.
     """
-    from pyomo.contrib.solver.common.results import TerminationCondition
-    plant = plant or load_plant()
     if battery_model(plant).state_dependent:
         raise ValueError(f"the power-split MILP relaxes Eq. (3); battery model {plant.battery_model!r} is not "
                          "supported (use the DP, which handles it exactly)")
-    soc0 = plant.battery.soc_init_pct if soc0_pct is None else float(soc0_pct)
+    soc0 = float(soc0_pct)
     if isinstance(rel_gap, bool) or not (0.0 <= rel_gap < 1.0):
         raise ValueError(f"rel_gap = {rel_gap} is outside the allowed range [0, 1)")
     if isinstance(time_limit_s, bool) or not (0.0 < time_limit_s <= 1e5):
@@ -395,7 +381,7 @@ def _apply_correction(out: MIPResult, p_trac_w, p_ac_w, plant, soc0, formulation
     out.info["correction"] = rec
 
 
-def solve_mip_rolling(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
+def solve_mip_rolling(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
                       window_s: int = 300, overlap_s: int = 100, rel_gap: float = 0.005,
                       time_limit_s: float = 60.0, soc_tol_pct: float = 0.1, progress: bool = False,
                       **formulation) -> MIPResult:
@@ -408,9 +394,8 @@ def solve_mip_rolling(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_p
     incumbent, not a bound (``bound_j`` is nan): the per-window bounds do not add up to a bound
     of the whole horizon because the windows' terminal SOC is fixed heuristically.
     """
-    plant = plant or load_plant()
     bat = plant.battery
-    soc0 = bat.soc_init_pct if soc0_pct is None else float(soc0_pct)
+    soc0 = float(soc0_pct)
     p_trac = np.asarray(p_trac_w, float)
     p_ac = np.asarray(p_ac_w, float)
     n = p_trac.size

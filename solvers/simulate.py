@@ -42,12 +42,13 @@ from hevptm.formulations import cabin as cab
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import SocWindowError, battery_model
 from hevptm.formulations.cycles import validate_trace
-from hevptm.formulations.params import ParameterError, PlantParams, check_range, load_plant
+from hevptm.formulations.params import ParameterError, PlantParams
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.powertrain import InfeasibleDemandError, apply_split, demand_exceeds_message
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 
-__all__ = ["simulate", "summarize", "SimResult", "Ambient", "InfeasibleDemandError", "SocWindowError",
-           "split_step", "demand_exceeds_message", "resolve_plant", "TIMESERIES_COLUMNS", "SOC_WINDOW_MODES"]
+__all__ = ["simulate", "summarize", "SimResult", "InfeasibleDemandError", "SocWindowError",
+           "split_step", "demand_exceeds_message", "TIMESERIES_COLUMNS", "SOC_WINDOW_MODES"]
 
 TIMESERIES_COLUMNS = [
     "t_s", "v_mps", "p_wheel_w", "p_trac_w", "p_brake_w", "p_eng_w", "p_mg_w", "p_mg_elec_w", "p_bat_w",
@@ -57,24 +58,12 @@ TIMESERIES_COLUMNS = [
 SOC_WINDOW_MODES = ("raise", "flag")
 
 
-@dataclass(frozen=True)
-class Ambient:
-    """Ambient conditions [°C], [W]; ``None`` takes the defaults of ``data/cabin.yaml``."""
-
-    t_amb_c: float | None = None
-    q_solar_w: float | None = None
-
-
 @dataclass
 class SimResult:
     """Simulation output: the 1-s time series and its summary."""
 
     timeseries: pd.DataFrame
     summary: dict = field(default_factory=dict)
-
-
-def resolve_plant(plant: PlantParams | None) -> PlantParams:
-    return plant if plant is not None else load_plant()
 
 
 def split_step(k: int, t_s: float, p_trac_w: float, p_ac_w: float, p_eng_cmd_w: float, plant: PlantParams):
@@ -88,8 +77,7 @@ def split_step(k: int, t_s: float, p_trac_w: float, p_ac_w: float, p_eng_cmd_w: 
     return apply_split(k, t_s, p_trac_w, p_ac_w, p_eng_cmd_w, plant)
 
 
-def simulate(trace: pd.DataFrame, ac_controller, split_controller, plant: PlantParams | None = None,
-             ambient: Ambient | None = None, soc0_pct: float | None = None, cabin0: dict | None = None,
+def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Scenario, *,
              progress: bool = False, soc_window: str = "raise") -> SimResult:
     """Run a speed trace through the A/C and power-split controllers and the plant.
 
@@ -99,13 +87,10 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, plant: PlantP
         Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s (validated).
     ac_controller, split_controller
         Controller objects (see :mod:`hevptm.solvers.baseline`).
-    plant : PlantParams, optional
-        Defaults to :func:`hevptm.formulations.params.load_plant`.
-    ambient : Ambient, optional
-    soc0_pct : float, optional
-        Initial SOC [%]; default ``battery.soc_init_pct``.
-    cabin0 : dict, optional
-        Initial ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C]; defaults from ``data/cabin.yaml``.
+    scenario : Scenario
+        The plant (``scenario.plant``), the ambient (``scenario.ambient``) and the initial SOC and
+        cabin states (``scenario.initial``) of the run
+        (:func:`hevptm.formulations.scenario.load_scenario`).
     soc_window : {"raise", "flag"}
         What happens when SOC leaves ``[soc_min_pct, soc_max_pct]``: stop with
         :class:`~hevptm.formulations.battery.SocWindowError`, or finish and mark the run infeasible.
@@ -121,27 +106,17 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, plant: PlantP
     SocWindowError
         With ``soc_window="raise"``, when SOC leaves the window.
     """
-    plant = resolve_plant(plant)
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"simulate: scenario must be a Scenario (load_scenario()), got {type(scenario).__name__}")
     if soc_window not in SOC_WINDOW_MODES:
         raise ParameterError(f"soc_window = {soc_window!r}; allowed {list(SOC_WINDOW_MODES)}")
+    plant = scenario.plant
     batt = battery_model(plant)
     trace = validate_trace(trace, v_max_mps=plant.vehicle.speed_limit_mps)
     c, bat = plant.cabin, plant.battery
-    ambient = ambient or Ambient()
-    t_amb = c.t_amb_c if ambient.t_amb_c is None else ambient.t_amb_c
-    q_sol = c.q_solar_w if ambient.q_solar_w is None else ambient.q_solar_w
-    check_range("ambient.t_amb_c", t_amb, -30.0, 55.0, "°C")
-    check_range("ambient.q_solar_w", q_sol, 0.0, 3000.0, "W")
-    soc = bat.soc_init_pct if soc0_pct is None else soc0_pct
-    check_range("soc0_pct", soc, bat.soc_min_pct, bat.soc_max_pct, "%")
-    x = {"t_cab_c": c.t_cab_init_c, "t_int_c": c.t_int_init_c, "t_shell_c": c.t_shell_init_c,
-         "t_evap_c": c.t_evap_init_c}
-    if cabin0:
-        for key, val in cabin0.items():
-            if key not in x:
-                raise ValueError(f"cabin0: unknown state '{key}'; allowed {sorted(x)}")
-            check_range(f"cabin0.{key}", val, -30.0, 80.0, "°C")
-            x[key] = float(val)
+    t_amb, q_sol = scenario.ambient.t_amb_c, scenario.ambient.q_solar_w
+    soc = scenario.initial.soc_pct
+    x = {k: float(v) for k, v in scenario.initial.cabin.items()}
 
     t = trace["t_s"].to_numpy()
     v = trace["v_mps"].to_numpy()

@@ -3,9 +3,11 @@
 :func:`solve_speed_fit` solves :func:`~hevptm.formulations.speed_profile.build_speed_fit_model`
 with IPOPT (``SolverFactory("hevptm_ipopt")``) and polishes the distance closure;
 :func:`plan_approach` picks the paper's profile type — ``cruise``, ``speed_up``, ``slow_down``
-or ``stop`` — for the green window predicted by the queue model, trying later greens when the
-first cannot be made, and returns a checked
-:class:`~hevptm.formulations.speed_profile.SpeedPlan`.
+or ``stop`` — for the arrival windows of the queue model
+(:func:`hevptm.formulations.queue.arrival_windows`: the predicted green window, then later
+greens), trying the later ones when the first cannot be made, and returns a checked
+:class:`~hevptm.formulations.speed_profile.SpeedPlan`.  Bad input raises
+:class:`~hevptm.formulations.speed_profile.ProfileInputError` (a ``ParameterError``).
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from typing import Sequence
 import numpy as np
 import pyomo.environ as pyo
 
-from hevptm.formulations.params import PlantParams, load_plant
+from hevptm.formulations.params import PlantParams
 from hevptm.formulations.speed_profile import (
     DEFAULT_A_MAX_MPS2,
     DEFAULT_B_MAX_MPS2,
@@ -27,6 +29,7 @@ from hevptm.formulations.speed_profile import (
     FIT_TYPES,
     MIN_CRUISE_FRAC,
     DrivingLimits,
+    ProfileInputError,
     ProfileParams,
     SpeedPlan,
     build_speed_fit_model,
@@ -89,7 +92,7 @@ def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantP
 def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type: str,
                     v_limit_mps: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
                     b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
-                    min_cruise_frac: float = MIN_CRUISE_FRAC, plant: PlantParams | None = None,
+                    min_cruise_frac: float = MIN_CRUISE_FRAC, *, plant: PlantParams,
                     n_energy_samples: int | None = None, fix_vp_to_mean: bool = False,
                     solver_options: dict | None = None, t_start_s: float = 0.0,
                     message: str = "") -> SpeedPlan:
@@ -105,7 +108,7 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
 
     Raises
     ------
-    ValueError
+    ProfileInputError
         Invalid input.
     SpeedFitError
         IPOPT did not converge to an optimum (e.g. the limits leave no profile), or the polished
@@ -122,10 +125,9 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
     :func:`closing_vp_mps`, so the distance closes to rounding error rather than to IPOPT's
     constraint tolerance (the change in ``v_p`` is of that tolerance's order).
     """
-    plant = plant or load_plant()
     lim = DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac)
     if profile_type not in FIT_TYPES:
-        raise ValueError(f"profile_type = {profile_type!r} is not fitted by the NLP; allowed: {FIT_TYPES}")
+        raise ProfileInputError(f"profile_type = {profile_type!r} is not fitted by the NLP; allowed: {FIT_TYPES}")
     t_arr = check_value("t_arr_s", t_arr_s, 0.0, 3600.0, "s", lo_open=True)
     n_samples = n_energy_samples if n_energy_samples is not None else default_energy_samples(t_arr)
     t0 = time.perf_counter()
@@ -150,10 +152,10 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
     return plan
 
 
-def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_end_s: float, now_s: float,
+def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_end_s: float, now_s: float,
                   v_limit_mps: float, h_sat_s: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
                   b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
-                  min_cruise_frac: float = MIN_CRUISE_FRAC, plant: PlantParams | None = None,
+                  min_cruise_frac: float = MIN_CRUISE_FRAC, *, plant: PlantParams,
                   n_energy_samples: int | None = None, solver_options: dict | None = None,
                   later_windows: Sequence[tuple[float, float]] = (), stop_dist_m: float | None = None,
                   relax_rolling_stops: bool = False) -> SpeedPlan:
@@ -165,15 +167,17 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
         Current speed [m/s], in ``[0, v_limit]``.
     d_stop_m : float
         Distance to the stop bar [m], in ``(0, 1e5]``.
-    green_start_s, green_end_s : float
-        Green window: ``t3`` (the predicted departure of the queue end, paper §II) and the end of
-        the window, absolute [s]; ``green_end_s >= green_start_s``.
+    window_start_s, window_end_s : float
+        The first arrival window, absolute [s]: the earliest arrival (``t3 + h`` behind a queue,
+        paper §II; the first element of :func:`hevptm.formulations.queue.arrival_windows`) and the
+        latest; ``window_end_s >= window_start_s``.
     now_s : float
         Current absolute time [s].
     v_limit_mps : float
         Speed limit [m/s].
     h_sat_s : float
-        Saturation headway ``h`` [s], in ``[0, 60]``; earliest arrival ``t3 + h``.
+        Saturation headway ``h`` [s], in ``[0, 60]``: a speed-up aims one headway before a window
+        closes (the windows already include it at their start).
     a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac : float
         Limits (see :class:`~hevptm.formulations.speed_profile.DrivingLimits`).
     plant, n_energy_samples, solver_options
@@ -198,7 +202,7 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
 
     Raises
     ------
-    ValueError
+    ProfileInputError
         Invalid input (the message names the field and the allowed range).
 
     Notes
@@ -219,8 +223,8 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
       fit is returned (every candidate is first screened by the closed-form grid of the IPOPT
       start and skipped when no grid point is feasible, which spares IPOPT most infeasible
       problems);
-    * ``t_c < t_lo`` → **slow down**, arriving at ``t_arr = t_lo = t3 + h`` (the paper's
-      arrival time) if ``v0 >= v_min`` and ``d_stop / t_lo >= v_min`` (the average, and so the
+    * ``t_c < t_lo`` → **slow down**, arriving at ``t_arr = t_lo`` (the window's start, ``t3 + h``:
+      the paper's arrival time) if ``v0 >= v_min`` and ``d_stop / t_lo >= v_min`` (the average, and so the
       cruise speed, keeps the minimum cruise speed).  Deviation (``relax_rolling_stops``): when
       the average falls below ``v_min`` but the paper's stop profile would not have come to
       rest by ``t_lo`` (``2 d_stop / v0 > t_lo``: the "stop" is a glide that is still rolling,
@@ -241,19 +245,18 @@ def plan_approach(v0_mps: float, d_stop_m: float, green_start_s: float, green_en
     v0 = check_value("v0_mps", v0_mps, 0.0, lim.v_limit_mps, "m/s")
     d = check_value("d_stop_m", d_stop_m, 0.0, 1e5, "m", lo_open=True)
     now = check_value("now_s", now_s, -1e9, 1e9, "s")
-    g0 = check_value("green_start_s", green_start_s, -1e9, 1e9, "s")
-    g1 = check_value("green_end_s", green_end_s, -1e9, 1e9, "s")
+    g0 = check_value("window_start_s", window_start_s, -1e9, 1e9, "s")
+    g1 = check_value("window_end_s", window_end_s, -1e9, 1e9, "s")
     if g1 < g0:
-        raise ValueError(f"green_end_s = {green_end_s} s is outside the allowed range [green_start_s = {g0}, 1e9] s "
-                         f"(the window must not end before it starts)")
+        raise ProfileInputError(f"window_end_s = {window_end_s} s is outside the allowed range [window_start_s = "
+                                f"{g0}, 1e9] s (the window must not end before it starts)")
     h = check_value("h_sat_s", h_sat_s, 0.0, 60.0, "s")
     d_stop = d if stop_dist_m is None else check_value("stop_dist_m", stop_dist_m, 0.0, d, "m", lo_open=True)
-    windows = [(g0 + h, g1)]
+    windows = [(g0, g1)]
     for k, (lo, hi) in enumerate(later_windows):
         check_value(f"later_windows[{k}] start", lo, -1e9, 1e9, "s")
         check_value(f"later_windows[{k}] end", hi, lo, 1e9, "s")
         windows.append((float(lo), float(hi)))
-    plant = plant or load_plant()
     common = dict(v_limit_mps=lim.v_limit_mps, a_max_mps2=lim.a_max_mps2, b_max_mps2=lim.b_max_mps2,
                   j_max_mps3=lim.j_max_mps3, min_cruise_frac=lim.min_cruise_frac, plant=plant,
                   n_energy_samples=n_energy_samples, solver_options=solver_options, t_start_s=now)

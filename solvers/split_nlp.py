@@ -25,9 +25,10 @@ import pyomo.environ as pyo
 from pyomo.opt import TerminationCondition
 
 from hevptm.formulations.blocks.powersplit import build_powersplit_nlp_model
-from hevptm.formulations.params import PlantParams, load_plant
+from hevptm.formulations.params import PlantParams
 from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
-from hevptm.solvers.mip import CORRECTION_MARGIN_PCT, ScheduleController
+from hevptm.solvers.baseline import ScheduleController
+from hevptm.solvers.mip import CORRECTION_MARGIN_PCT
 from hevptm.solvers.scaling import factor, scale_in_place
 
 __all__ = ["SplitNlpError", "SplitNlpResult", "solve_split_nlp", "IPOPT_OPTIONS"]
@@ -71,7 +72,7 @@ def _solve(m, options: dict, backend: str):
     return res, ok, time.perf_counter() - t0
 
 
-def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams | None = None, *, threshold: float = 0.5,
+def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *, threshold: float = 0.5,
                     backend: str = "casadi", time_limit_s: float | None = None,
                     options: dict | None = None) -> SplitNlpResult:
     """Relaxed-mode NLP, rounding at ``threshold``, fixed-mode NLP (see the module notes).
@@ -79,10 +80,12 @@ def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams | None = None, *, thres
     Parameters
     ----------
     p_trac_w, p_ac_w : array (n,)
-        Loads [W] (those of the DP and the MILP); the initial SOC is the battery's initial SOC and
-        the terminal window ``±0.1 %`` around it (the block's defaults).
-    plant : PlantParams, optional
+        Loads [W] (those of the DP and the MILP); the terminal window is ``±0.1 %`` around the
+        initial SOC (the block's default).
+    plant : PlantParams
         ``plant.battery_model`` selects Eq. (3) or the equivalent-circuit pack.
+    soc0_pct : float
+        Initial SOC [%].
     threshold : float
         Rounding threshold of the relaxed mode (in ``(0, 1)``).
     backend : {"casadi", "cyipopt"}
@@ -99,12 +102,11 @@ def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams | None = None, *, thres
     """
     if not 0.0 < threshold < 1.0:
         raise ValueError(f"threshold = {threshold} is outside the allowed range (0, 1)")
-    plant = plant or load_plant()
     opts = dict(options or {})
     if time_limit_s is not None:
         opts["max_wall_time"] = float(time_limit_s)
     t0 = time.perf_counter()
-    m = build_powersplit_nlp_model(p_trac_w, p_ac_w, plant)
+    m = build_powersplit_nlp_model(p_trac_w, p_ac_w, plant, soc0_pct)
     last = m.time.last()
     for con, shift in ((m.soc_term_lo, CORRECTION_MARGIN_PCT), (m.soc_term_hi, -CORRECTION_MARGIN_PCT)):
         bound = (con.lower if shift > 0 else con.upper) + shift

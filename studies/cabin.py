@@ -16,39 +16,39 @@ rule-based power split; the simulator scores them.  Writes into ``DIR``:
 * ``cabin_fig9.png`` — cabin temperature (with ``T_UL(t) − ε`` and the comfort limits) and A/C
   power of both controllers, as the paper's Fig. 9.
 
-``T_UL(t)``: the comfort upper limit, ``max(T_sp + 1, T_cab(0) − r t)`` with the cool-down ramp
-``r`` (``data/ac_mpc.yaml``, ``--cooldown-rate``); cool-down ends when ``T_UL(t)`` reaches its
-steady value (with ``r = 0``: when the cabin first reaches ``T_UL``).
+``T_UL(t)``: the comfort upper limit of the scenario's comfort band,
+:meth:`~hevptm.formulations.params.ComfortParams.upper_limit_c` = ``max(T_UL, T_cab(0) − r t)`` with
+the cool-down ramp ``r`` (``data/scenario.yaml``, ``--t-ul``, ``--cooldown-rate``); cool-down ends
+when ``T_UL(t)`` reaches its steady value (with ``r = 0``: when the cabin first reaches ``T_UL``).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from hevptm.formulations import ac_mpc as am
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.params import ComfortParams, ParameterError
+from hevptm.formulations.scenario import Scenario
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, comfort_upper_limit_c
-from hevptm.solvers.simulate import Ambient, simulate
+from hevptm.solvers.hmpc import HMPCController, check_mpc_comfort
+from hevptm.solvers.simulate import simulate
 
 from . import io, plots
-from .options import add_ambient_arguments, add_cycle_argument, add_soc0_argument
-from .plant_options import add_battery_argument, plant_for
+from .options import (add_ambient_arguments, add_battery_argument, add_comfort_arguments, add_cycle_argument,
+                      add_set_point_argument, add_soc0_argument, scenario_from_args)
 
 __all__ = ["add_cabin_arguments", "run_cabin", "run_controller", "comfort_metrics", "signatures",
-           "compare_piloting", "plot_fig9"]
+           "compare_piloting", "plot_fig9", "cabin_scenario"]
 
 CONTROLLERS = ("constant", "hmpc")
 
 _DEFAULTS = {"cycle": "udds", "controller": "hmpc", "piloting": "nlp", "sched_period": 1,
-             "cooldown_rate": None, "t_ul": None, "h_long": None, "h_short": None, "dt_sched": None,
+             "cooldown_rate": None, "t_ul": None, "t_sp": None, "h_long": None, "h_short": None, "dt_sched": None,
              "t_amb": None, "q_solar": None, "soc0": None, "compare_piloting": False, "no_plot": False,
              "params": None, "battery": "eq3"}
 
@@ -60,9 +60,8 @@ def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--piloting", choices=("nlp", "qp"), default="nlp",
                         help="H-MPC piloting layer: Eq. (6) NLP (IPOPT) or linearized QP (OSQP)")
     parser.add_argument("--sched-period", type=int, default=1, help="scheduling update period [s]")
-    parser.add_argument("--cooldown-rate", type=float, default=None,
-                        help="cool-down ramp of the comfort upper limit [K/s] (0: constant T_UL)")
-    parser.add_argument("--t-ul", type=float, default=None, help="comfort upper limit T_UL [°C] (default T_sp + 1)")
+    add_set_point_argument(parser)
+    add_comfort_arguments(parser)
     parser.add_argument("--h-long", type=float, default=None, help="scheduling horizon H_l [s] (default 180)")
     parser.add_argument("--h-short", type=float, default=None, help="piloting horizon H_s [s] (default 30)")
     parser.add_argument("--dt-sched", type=float, default=None, help="scheduling model step [s] (default 5)")
@@ -82,23 +81,17 @@ def _args(args) -> argparse.Namespace:
     return argparse.Namespace(**d)
 
 
-def mpc_params(a) -> am.ACMPCParams:
-    """A/C MPC parameters from the file and the command-line overrides."""
-    mp = am.load_ac_mpc(a.params)
-    changes = {}
-    if a.t_ul is not None:
-        changes["t_ul_offset_c"] = a.t_ul - mp.t_sp_c
-    for key, name in (("h_long", "h_long_s"), ("h_short", "h_short_s"), ("dt_sched", "dt_sched_s"),
-                      ("cooldown_rate", "cooldown_rate_c_per_s")):
-        if getattr(a, key) is not None:
-            changes[name] = getattr(a, key)
-    return mp.replace(**changes) if changes else mp
+def cabin_scenario(args) -> Scenario:
+    """The study's scenario: ``data/`` (the A/C MPC file ``--params``) with the command-line options."""
+    a = _args(args)
+    return scenario_from_args(a, ac_mpc_file=a.params).updated(h_long_s=a.h_long, h_short_s=a.h_short,
+                                                                dt_sched_s=a.dt_sched)
 
 
-def comfort_metrics(ts: pd.DataFrame, mp: am.ACMPCParams, t_ul_c: np.ndarray, ramp_end_s: float | None) -> dict:
+def comfort_metrics(ts: pd.DataFrame, comfort: ComfortParams, t_ul_c: np.ndarray, ramp_end_s: float | None) -> dict:
     """Comfort figures of a run against ``T_LL`` and ``T_UL(t)`` (1-s rows) [K s], [K], [°C]."""
     t, tc = ts["t_s"].to_numpy(), ts["t_cab_c"].to_numpy()
-    exc = np.maximum(tc - t_ul_c, 0.0) + np.maximum(mp.t_ll_c - tc, 0.0)
+    exc = np.maximum(tc - t_ul_c, 0.0) + np.maximum(comfort.t_ll_c - tc, 0.0)
     if ramp_end_s is None:  # constant T_UL: cool-down ends when the cabin first reaches it
         inside = np.nonzero(tc <= t_ul_c)[0]
         k_end = int(inside[0]) if len(inside) else len(tc)
@@ -114,31 +107,30 @@ def comfort_metrics(ts: pd.DataFrame, mp: am.ACMPCParams, t_ul_c: np.ndarray, ra
     }
 
 
-def run_controller(trace: pd.DataFrame, controller: str, mp: am.ACMPCParams, piloting: str = "nlp",
-                   sched_period: int = 1, plant=None, ambient: Ambient | None = None, soc0_pct=None,
-                   fault_injector=None, progress: bool = False):
-    """Simulate one A/C controller with the rule-based split; returns ``(timeseries, summary)``.
+def run_controller(trace: pd.DataFrame, controller: str, scenario: Scenario, piloting: str = "nlp",
+                   sched_period: int = 1, fault_injector=None, progress: bool = False):
+    """Simulate one A/C controller with the rule-based split on ``scenario``; returns
+    ``(timeseries, summary)``.
 
     The time series carries ``t_cab_ref_c, t_ul_c, eps_c`` (for ``constant``: ``T_sp``, ``T_UL(t)``
     and ``T_UL(t) − T_sp``) and, for ``hmpc``, the controller log columns.
     """
-    plant = plant or load_plant()
-    ambient = ambient or Ambient()
+    comfort = scenario.comfort
     t0_wall = time.perf_counter()
     if controller == "constant":
-        ctrl = ConstantSetpointAC(t_sp_c=mp.t_sp_c)
+        ctrl = ConstantSetpointAC.from_scenario(scenario)
     elif controller == "hmpc":
-        ctrl = HMPCController(trace, params=mp, piloting=piloting, sched_period_s=sched_period,
-                              fault_injector=fault_injector)
+        ctrl = HMPCController.from_scenario(trace, scenario, piloting=piloting, sched_period_s=sched_period,
+                                            fault_injector=fault_injector)
     else:
         raise ParameterError(f"controller = {controller!r}; allowed {CONTROLLERS}")
-    res = simulate(trace, ctrl, RuleBasedSplit(), plant=plant, ambient=ambient, soc0_pct=soc0_pct, progress=progress)
+    res = simulate(trace, ctrl, RuleBasedSplit.from_scenario(scenario), scenario, progress=progress)
     wall = time.perf_counter() - t0_wall
     ts = res.timeseries.copy()
     t_rel = ts["t_s"].to_numpy() - ts["t_s"].iloc[0]
     t_cab0 = float(ts["t_cab_c"].iloc[0])
-    t_ul = comfort_upper_limit_c(t_rel, mp.t_ul_c, t_cab0, mp.cooldown_rate_c_per_s)
-    ramp_end = (max(t_cab0 - mp.t_ul_c, 0.0) / mp.cooldown_rate_c_per_s) if mp.cooldown_rate_c_per_s > 0 else None
+    t_ul = comfort.upper_limit_c(t_rel, t_cab0)
+    ramp_end = comfort.ramp_end_s(t_cab0)
     summary = dict(res.summary)
     summary.update(controller=controller, piloting=piloting if controller == "hmpc" else None,
                    loop_wall_s=wall, real_time_factor=wall / len(ts))
@@ -161,11 +153,12 @@ def run_controller(trace: pd.DataFrame, controller: str, mp: am.ACMPCParams, pil
             tracking_rmse_c=float(np.sqrt(np.mean((ts["t_cab_c"] - ts["t_cab_ref_c"]).to_numpy()[1:] ** 2))))
     else:
         ts["t_ul_c"] = t_ul
-        ts["t_cab_ref_c"] = mp.t_sp_c
-        ts["eps_c"] = t_ul - mp.t_sp_c
+        ts["t_cab_ref_c"] = comfort.t_sp_c
+        ts["eps_c"] = t_ul - comfort.t_sp_c
         summary.update(solve_time_p50_s=0.0, solve_time_max_s=0.0, failed_solves=0)
-    summary.update(comfort_metrics(ts, mp, t_ul, ramp_end))
-    summary.update(t_sp_c=mp.t_sp_c, t_ul_c=mp.t_ul_c, t_ll_c=mp.t_ll_c, cooldown_rate_c_per_s=mp.cooldown_rate_c_per_s)
+    summary.update(comfort_metrics(ts, comfort, t_ul, ramp_end))
+    summary.update(t_sp_c=comfort.t_sp_c, t_ul_c=comfort.t_ul_c, t_ll_c=comfort.t_ll_c,
+                   cooldown_rate_c_per_s=comfort.cooldown_rate_c_per_s)
     return ts, summary
 
 
@@ -207,13 +200,12 @@ def _savings(summary: dict, base: dict) -> dict:
     }
 
 
-def compare_piloting(trace: pd.DataFrame, mp: am.ACMPCParams, plant=None, ambient=None, soc0_pct=None,
-                     sched_period: int = 1, base: dict | None = None, progress: bool = False) -> pd.DataFrame:
+def compare_piloting(trace: pd.DataFrame, scenario: Scenario, sched_period: int = 1, base: dict | None = None,
+                     progress: bool = False) -> pd.DataFrame:
     """NLP vs QP piloting on the same run: A/C and total energy, tracking error, solve times."""
     rows = []
     for kind in ("nlp", "qp"):
-        ts, s = run_controller(trace, "hmpc", mp, piloting=kind, sched_period=sched_period, plant=plant,
-                               ambient=ambient, soc0_pct=soc0_pct, progress=progress)
+        ts, s = run_controller(trace, "hmpc", scenario, piloting=kind, sched_period=sched_period, progress=progress)
         row = {"piloting": kind, "ac_energy_mj": s["ac_energy_mj"], "energy_equiv_mj": s["energy_equiv_mj"],
                "tracking_rmse_c": s["tracking_rmse_c"], "mean_cabin_after_cooldown_c": s["mean_cabin_after_cooldown_c"],
                "max_excursion_after_cooldown_c": s["max_excursion_after_cooldown_c"],
@@ -227,7 +219,7 @@ def compare_piloting(trace: pd.DataFrame, mp: am.ACMPCParams, plant=None, ambien
     return pd.DataFrame(rows)
 
 
-def plot_fig9(path: Path, runs: dict[str, pd.DataFrame], mp: am.ACMPCParams, title: str = "") -> None:
+def plot_fig9(path: Path, runs: dict[str, pd.DataFrame], comfort: ComfortParams, title: str = "") -> None:
     """Cabin temperature and A/C power of the controllers (paper Fig. 9)."""
     fig, axes = plots.plt.subplots(3, 1, figsize=(10, 8), sharex=True, gridspec_kw={"height_ratios": [1, 2, 2]})
     first = next(iter(runs.values()))
@@ -241,9 +233,9 @@ def plot_fig9(path: Path, runs: dict[str, pd.DataFrame], mp: am.ACMPCParams, tit
         if name.startswith("hmpc"):
             axes[1].plot(ts["t_s"], ts["t_cab_ref_c"], color=col, lw=0.8, ls="--", label="T_UL − ε (scheduled)")
     axes[1].plot(first["t_s"], first["t_ul_c"], color="0.3", lw=0.8, ls=":", label="T_UL(t)")
-    axes[1].axhline(mp.t_sp_c, color="tab:blue", lw=0.6, ls=":", label="T_sp")
+    axes[1].axhline(comfort.t_sp_c, color="tab:blue", lw=0.6, ls=":", label="T_sp")
     axes[1].set_ylabel("cabin air [°C]")
-    axes[1].set_ylim(mp.t_sp_c - 2.0, max(mp.t_ul_c + 0.5, float(first["t_cab_c"].max()) + 0.3))
+    axes[1].set_ylim(comfort.t_sp_c - 2.0, max(comfort.t_ul_c + 0.5, float(first["t_cab_c"].max()) + 0.3))
     axes[1].legend(loc="upper right", fontsize=8, ncol=2)
     axes[2].set_ylabel("A/C power [kW]")
     axes[2].set_xlabel("time [s]")
@@ -254,39 +246,32 @@ def plot_fig9(path: Path, runs: dict[str, pd.DataFrame], mp: am.ACMPCParams, tit
     plots.save_figure(fig, path, dpi=120)
 
 
-def _json_default(o):
-    if isinstance(o, (np.floating, np.integer)):
-        return o.item()
-    raise TypeError(type(o))
-
-
 def run_cabin(args, out_dir) -> dict:
     """Run the Stage II study (see the module docstring); returns the summary written to
     ``summary.json``.  ``args`` is an argparse namespace from :func:`add_cabin_arguments` or a
     dict of the same keys (``cycle, controller, piloting, sched_period, ...``)."""
     a = _args(args)
     out = Path(out_dir)
-    mp = mpc_params(a)
-    plant = plant_for(a.battery)
-    trace = load_trace(a.cycle, v_max_mps=plant.vehicle.speed_limit_mps)
-    ambient = Ambient(t_amb_c=a.t_amb, q_solar_w=a.q_solar)
-    kw = dict(plant=plant, ambient=ambient, soc0_pct=a.soc0)
+    sc = cabin_scenario(a)
+    if a.controller == "hmpc":
+        check_mpc_comfort(sc.comfort)  # before anything is computed
+    trace = load_trace(a.cycle, v_max_mps=sc.plant.vehicle.speed_limit_mps)
     print(f"cabin: {a.cycle}, {len(trace)} s, controller {a.controller}"
           + (f" ({a.piloting} piloting, scheduling every {a.sched_period} s)" if a.controller == "hmpc" else ""), flush=True)
-    base_ts, base = run_controller(trace, "constant", mp, **kw)
+    base_ts, base = run_controller(trace, "constant", sc)
     if a.controller == "constant":
         ts, summary = base_ts, base
         runs = {"constant": base_ts}
         comparison = None
     else:
-        ts, summary = run_controller(trace, "hmpc", mp, piloting=a.piloting, sched_period=a.sched_period,
-                                     progress=True, **kw)
+        ts, summary = run_controller(trace, "hmpc", sc, piloting=a.piloting, sched_period=a.sched_period,
+                                     progress=True)
         summary.update(_savings(summary, base))
         summary["signatures"] = signatures(ts, summary, base_ts)
         runs = {"constant": base_ts, f"hmpc ({a.piloting})": ts}
         comparison = None
         if a.compare_piloting:
-            comparison = compare_piloting(trace, mp, sched_period=a.sched_period, base=base, **kw)
+            comparison = compare_piloting(trace, sc, sched_period=a.sched_period, base=base)
     summary["cycle"] = str(a.cycle)
     # write only when everything has succeeded (atomically, summary.json last)
     io.write_csv(out / "timeseries.csv", ts, float_format=None)
@@ -296,15 +281,7 @@ def run_cabin(args, out_dir) -> dict:
         io.write_csv(out / "piloting_comparison.csv", comparison, float_format=None)
         summary["piloting_comparison"] = comparison.to_dict(orient="records")
     if not a.no_plot:
-        plot_fig9(out / "cabin_fig9.png", runs, mp, title=f"Stage II eco-cooling, {a.cycle}")
+        plot_fig9(out / "cabin_fig9.png", runs, sc.comfort, title=f"Stage II eco-cooling, {a.cycle}")
     io.write_json(out / "summary.json", summary)
     return summary
 
-
-if __name__ == "__main__":  # pragma: no cover
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_cabin_arguments(p)
-    p.add_argument("--out", required=True)
-    ns = p.parse_args()
-    s = run_cabin(ns, ns.out)
-    print(json.dumps({k: v for k, v in s.items() if not isinstance(v, (dict, list))}, indent=1, default=_json_default))

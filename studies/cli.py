@@ -38,7 +38,7 @@ from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
 from .sequential import run_sequential
-from .plant_options import add_battery_argument, plant_for
+from .options import add_battery_argument, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 
@@ -141,7 +141,7 @@ def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int):
 
 def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3") -> int:
     base, eco, info = _vehicle_traces(rd, seed, release_s, lane)
-    s = run_sequential(base, eco, rd.path, plant=plant_for(battery), piloting=piloting, info=info)
+    s = run_sequential(base, eco, rd.path, scenario_from_args({"battery": battery}), piloting=piloting, info=info)
     print(f"sequential study -> {rd.path}")
     for case, pct in s["energy_saving_pct"].items():
         print(f"  {case:16s} energy saving {pct:6.2f} %  (paper {PAPER[case]:.1f} %)")

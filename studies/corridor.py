@@ -9,8 +9,8 @@ same SUMO seed, driven by SUMO's own driver (no eco-driving).  The eco vehicles 
 entry into communication range to each stop bar (queue prediction, green window, planner), gentle
 Eq. (4) departures after every stop bar and stop, and cruise at the speed limit in between.  Both
 trajectories (0.1 s) are resampled to 1 s, written to ``traces/``, read back and scored by the
-plant simulator (:func:`hevptm.solvers.simulate.simulate` with ``ConstantSetpointAC()`` at 26 °C
-and ``RuleBasedSplit()``): the score is computed from exactly the saved file.
+plant simulator (:func:`hevptm.solvers.simulate.simulate` with the constant set-point A/C at 26 °C
+and the rule-based split of the settings' scenario): the score is computed from exactly the saved file.
 
 Layers (each a plain function of its inputs, so it can run as a task):
 
@@ -84,13 +84,11 @@ from scipy import stats
 from hevptm.formulations.cycles import resample_trace
 from hevptm.formulations.params import (
     ParameterError,
-    PlantParams,
     _build,
     _data_path,
     _p,
     _Validated,
     check_range,
-    load_plant,
     read_param_file,
 )
 from hevptm.formulations.queue import (
@@ -101,6 +99,7 @@ from hevptm.formulations.queue import (
     prediction_errors,
     queue_error_summary,
 )
+from hevptm.formulations.scenario import Scenario, load_scenario
 from hevptm.formulations.speed_profile import DrivingLimits, min_stopping_distance_m, read_limit_defaults
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.solvers.corridor_network import (
@@ -298,7 +297,9 @@ class CorridorSettings:
     queue : QueueModelParams
     limits : DrivingLimits
         Driving limits at the route's speed limit.
-    plant : PlantParams
+    scenario : Scenario
+        Plant, ambient, initial state and controllers of the scoring (``scenario.plant`` is also
+        the plant of the planner's fuel objective).
     twin_drivers : dict
         ``{"ideal": DriverParams, "human": DriverParams}``.
     scoring : ScoringParams
@@ -311,7 +312,7 @@ class CorridorSettings:
     ecodrive: EcoDriveParams
     queue: QueueModelParams
     limits: DrivingLimits
-    plant: PlantParams
+    scenario: Scenario
     twin_drivers: dict
     scoring: ScoringParams
     speed_limit_mps: float
@@ -338,7 +339,7 @@ def load_settings(study_file: str | Path | None = None, plain_dir: Path | str = 
         ecodrive=load_ecodrive_params(),
         queue=load_queue_params(),
         limits=DrivingLimits(v_lim, lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"]),
-        plant=load_plant(),
+        scenario=load_scenario(),
         twin_drivers={name: _driver(doc.get(f"twin_{name}"), f"{f}: twin_{name}") for name in TWIN_DRIVERS},
         scoring=_build(ScoringParams, doc.get("scoring"), str(f)),
         speed_limit_mps=v_lim,
@@ -462,7 +463,7 @@ def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode:
         twin = settings.twin_drivers[cfg.twin_driver] if mode == "baseline" else None
         for vid, rel, lane in releases:
             sim.release_eco(vid, float(rel), lane=int(lane), direction=cfg.direction, driver=twin)
-        driver = (EcoDriver(sim, cfg.comm_range_m, settings.ecodrive, settings.queue, settings.limits, settings.plant)
+        driver = (EcoDriver(sim, cfg.comm_range_m, settings.ecodrive, settings.queue, settings.limits, settings.scenario.plant)
                   if mode == "eco" else None)
         first = min(r[1] for r in releases)
         sim.run_until(math.floor(first / sim.step_s) * sim.step_s)
@@ -545,15 +546,19 @@ def trace_1s(traj: pd.DataFrame) -> pd.DataFrame:
     return tr
 
 
-def score_trace(trace: pd.DataFrame) -> dict:
+def _baseline_run(trace: pd.DataFrame, scenario: Scenario):
+    return simulate(trace[["t_s", "v_mps"]], ConstantSetpointAC.from_scenario(scenario),
+                    RuleBasedSplit.from_scenario(scenario), scenario)
+
+
+def score_trace(trace: pd.DataFrame, scenario: Scenario) -> dict:
     """Score a 1-s speed trace with the plant simulator (Stage I setting of the paper §V).
 
-    Runs :func:`hevptm.solvers.simulate.simulate` with ``ConstantSetpointAC()`` (26 °C) and
-    ``RuleBasedSplit()``; returns the simulator's summary (``energy_equiv_mj`` [MJ],
+    Runs :func:`hevptm.solvers.simulate.simulate` on ``scenario`` with the constant set-point A/C
+    (26 °C) and the rule-based split; returns the simulator's summary (``energy_equiv_mj`` [MJ],
     ``fuel_g`` [g], ``soc_end_pct`` [%], ...).
     """
-    res = simulate(trace[["t_s", "v_mps"]], ConstantSetpointAC(), RuleBasedSplit())
-    return res.summary
+    return _baseline_run(trace, scenario).summary
 
 
 def _override_episodes(vid: str, traj: pd.DataFrame, crossings: list) -> list[dict]:
@@ -574,7 +579,7 @@ def _override_episodes(vid: str, traj: pd.DataFrame, crossings: list) -> list[di
 
 
 def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path | None,
-                   scoring: ScoringParams) -> dict:
+                   scoring: ScoringParams, scenario: Scenario) -> dict:
     """Resample, save, read back and score one vehicle's pair of traces; the per-vehicle record.
 
     Parameters
@@ -587,6 +592,8 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
     out_dir : path or None
         Where ``traces/`` go (None: not saved; scored from memory).
     scoring : ScoringParams
+    scenario : Scenario
+        Of the scoring (:func:`score_trace`).
 
     Returns
     -------
@@ -603,7 +610,7 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
             write_csv(path, tr)
             tr = pd.read_csv(path)  # score exactly what is saved
         traces[run.mode] = tr
-    sb, se = score_trace(traces["baseline"]), score_trace(traces["eco"])
+    sb, se = score_trace(traces["baseline"], scenario), score_trace(traces["eco"], scenario)
     tt_b = len(base.trajectory) * 0.1
     tt_e = len(eco.trajectory) * 0.1
     overrides = _override_episodes(vid, eco.trajectory, eco.crossings)
@@ -677,7 +684,7 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
     eco, _ = simulate_batch(int(seed), rel, "eco", cfg, settings)
     base, _ = simulate_batch(int(seed), rel, "baseline", cfg, settings)
     meta = dict(vehicle_id="veh", batch=0, sumo_seed=int(seed), release_s=float(release_s), lane=int(lane))
-    rec = vehicle_record(meta, eco["veh"], base["veh"], None, settings.scoring)
+    rec = vehicle_record(meta, eco["veh"], base["veh"], None, settings.scoring, settings.scenario)
     info = dict(rec["row"], crossings=rec["crossings"], overrides=rec["overrides"], plans=rec["plans"],
                 predictions=rec["predictions"])
     return rec["traces"]["baseline"], rec["traces"]["eco"], info
@@ -1000,7 +1007,7 @@ def _run_study(cfg: CorridorConfig, out: Path, settings: CorridorSettings, no_pl
         for meta in rows.to_dict("records"):
             vid = meta["vehicle_id"]
             meta = dict(meta, sumo_seed=seed_b, attempt=k)
-            rec = vehicle_record(meta, eco[vid], base[vid], out, settings.scoring)
+            rec = vehicle_record(meta, eco[vid], base[vid], out, settings.scoring, settings.scenario)
             rec.pop("traces")
             path = out / "vehicles" / f"{vid}.json"
             write_json(path, rec)
@@ -1024,8 +1031,8 @@ def _run_study(cfg: CorridorConfig, out: Path, settings: CorridorSettings, no_pl
         plot_savings(veh, out / "fig6_savings.png")
         ex = veh.iloc[int((veh["saving_pct"] - summary["mean_saving_pct"]).abs().argmin())]
         vid = ex["vehicle_id"]
-        ts = {m: simulate(pd.read_csv(out / "traces" / f"{vid}_{m}.csv")[["t_s", "v_mps"]], ConstantSetpointAC(),
-                          RuleBasedSplit()).timeseries for m in ("baseline", "eco")}
+        ts = {m: _baseline_run(pd.read_csv(out / "traces" / f"{vid}_{m}.csv"), settings.scenario).timeseries
+              for m in ("baseline", "eco")}
         plot_example(ts["baseline"], ts["eco"], out / "fig7_example.png",
                      title=f"{vid} (saving {ex['saving_pct']:.1f} %, closest to the mean): twin vs eco-driving")
         summary["example_vehicle"] = vid

@@ -52,21 +52,20 @@ import numpy as np
 import pandas as pd
 
 from hevptm.formulations import cabin as cab
-from hevptm.formulations.ac_mpc import load_ac_mpc
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.blocks.cabin import default_x0
 from hevptm.formulations.blocks.joint import COUPLINGS, JointScenario
 from hevptm.formulations.blocks.longitudinal import Arrival, DrivingTask, check_task
 from hevptm.formulations.cycles import TraceError, load_trace
-from hevptm.formulations.params import ParameterError, PlantParams, check_range, load_plant
+from hevptm.formulations.params import ComfortParams, ParameterError, PlantParams, check_range
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, comfort_upper_limit_c
+from hevptm.solvers.hmpc import HMPCController
 from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
-from hevptm.solvers.simulate import Ambient, SimResult, simulate
+from hevptm.solvers.simulate import SimResult, simulate
 
 from . import io, plots
-from .plant_options import add_battery_argument, batteries_of, plant_for
+from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, scenario_from_args
 from .ranking import SOC_TOL_PCT, marginal_figures, rank_runs
 
 __all__ = ["add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive", "scenario_for",
@@ -93,7 +92,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     """Options of ``hevptm joint`` (``--out`` is the command line's)."""
     parser.add_argument("--source", choices=SOURCES, default="cycle",
                         help="a drive-cycle window (default) or the main study's corridor vehicle")
-    parser.add_argument("--cycle", default="udds", help="cycle of the window: udds, hwfet or a CSV with t_s, v_mps")
+    add_cycle_argument(parser)
     parser.add_argument("--start", type=int, default=0, help="first second of the cycle window (default 0)")
     parser.add_argument("--duration", type=int, default=300,
                         help="length of the cycle window [s] (default 300; 0 = to the end of the cycle)")
@@ -107,10 +106,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="terminal SOC tolerance of both sides [%%] (default %(default)s)")
     parser.add_argument("--soc-window", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                         help="SOC window of both sides [%%] (default data/prius.yaml: 25 95)")
-    parser.add_argument("--t-ul", type=float, default=None,
-                        help="comfort upper limit T_UL [°C] of both sides (default data/ac_mpc.yaml: T_sp + 1)")
-    parser.add_argument("--cooldown-rate", type=float, default=None,
-                        help="cool-down ramp of the comfort upper limit [K/s] (default data/ac_mpc.yaml)")
+    add_comfort_arguments(parser)
     parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     add_battery_argument(parser, allow_both=True)
@@ -141,11 +137,9 @@ def read_windows(path) -> tuple:
     return tuple(out)
 
 
-def cycle_case(cycle: str = "udds", start: int = 0, duration: int = 300, plant: PlantParams | None = None,
-               windows=()) -> JointCase:
+def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, windows=()) -> JointCase:
     """A drive-cycle window: the speed is free between the window's distance and time, its start
     and end speeds, its top speed as the speed limit, and optional green windows."""
-    plant = plant or load_plant()
     trace = load_trace(cycle, plant.vehicle.speed_limit_mps)
     n = len(trace)
     check_range("start", start, 0, n - 3, "s")
@@ -201,12 +195,12 @@ def drive(v_mps, case: JointCase) -> tuple[pd.DataFrame, dict]:
 
 
 # ------------------------------------------------------------------------------------ helpers
-def _run_figures(res: SimResult, t_ul: np.ndarray, mp, value_j_per_pct: float, k_cool: int) -> dict:
+def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value_j_per_pct: float, k_cool: int) -> dict:
     s, ts = res.summary, res.timeseries
     t_cab = ts["t_cab_c"].to_numpy()
     n = len(t_cab)
     over = np.maximum(t_cab - t_ul[:n], 0.0)
-    under = np.maximum(mp.t_ll_c - t_cab, 0.0)
+    under = np.maximum(comfort.t_ll_c - t_cab, 0.0)
     out = {k: s[k] for k in ("energy_equiv_mj", "fuel_g", "fuel_mj", "soc_start_pct", "soc_end_pct", "soc_min_pct",
                              "soc_max_pct", "ac_energy_mj", "mean_cabin_c", "distance_m", "duration_s", "feasible",
                              "engine_starts", "friction_brake_mj")}
@@ -225,31 +219,29 @@ def _print(msg: str, progress: bool) -> None:
         print(f"  joint: {msg}", flush=True)
 
 
-def cooldown_end_s(mp, t_cab0_c: float) -> int:
+def cooldown_end_s(comfort: ComfortParams, t_cab0_c: float) -> int:
     """End of the cool-down [s]: when the comfort upper limit's ramp reaches T_UL (0 without a ramp)."""
-    if mp.cooldown_rate_c_per_s <= 0:
-        return 0
-    return int(np.ceil(max(t_cab0_c - mp.t_ul_c, 0.0) / mp.cooldown_rate_c_per_s))
+    end = comfort.ramp_end_s(t_cab0_c)
+    return 0 if end is None else int(np.ceil(end))
 
 
-def scenario_for(case: JointCase, plant: PlantParams, mp, ambient: Ambient, soc_tol: float,
-              mean_cabin_max_c: float | None, p_ac_seq_w=None) -> tuple[JointScenario, np.ndarray, int]:
-    """The joint scenario of a case: the comfort band with Stage II's cool-down ramp, the mean-cabin
-    cap after the cool-down, and (Eq. 3) the A/C range Eq. (3) is used on, widened per second to
-    the sequential solution's A/C power ``p_ac_seq_w`` so that it stays a feasible point."""
-    c = plant.cabin
-    x0 = default_x0(c)
+def scenario_for(case: JointCase, scenario: Scenario, soc_tol: float, mean_cabin_max_c: float | None,
+                 p_ac_seq_w=None) -> tuple[JointScenario, np.ndarray, int]:
+    """The joint scenario of a case on ``scenario`` (plant, ambient, initial state, comfort band):
+    the comfort band with Stage II's cool-down ramp, the mean-cabin cap after the cool-down, and
+    (Eq. 3) the A/C range Eq. (3) is used on, widened per second to the sequential solution's A/C
+    power ``p_ac_seq_w`` so that it stays a feasible point."""
+    plant, comfort = scenario.plant, scenario.comfort
+    x0 = scenario.initial.cabin
     n = case.task.duration_s
-    t_cab0 = max(x0["t_cab_c"], mp.t_ul_c)
-    t_ul = comfort_upper_limit_c(np.arange(n + 1, dtype=float), mp.t_ul_c, t_cab0, mp.cooldown_rate_c_per_s)
-    k_cool = min(cooldown_end_s(mp, t_cab0), n - 1)
+    t_cab0 = max(x0["t_cab_c"], comfort.t_ul_c)
+    t_ul = comfort.upper_limit_c(np.arange(n + 1, dtype=float), t_cab0)
+    k_cool = min(cooldown_end_s(comfort, t_cab0), n - 1)
     cap = None
     if plant.battery_model == "eq3" and p_ac_seq_w is not None:
         cap = tuple(float(x) for x in np.maximum(battery_model(plant).p_ac_max_w, np.asarray(p_ac_seq_w, float) + 1.0))
-    sc = JointScenario(case.task, tuple(float(x) for x in t_ul), mp.t_ll_c, x0,
-                       c.t_amb_c if ambient.t_amb_c is None else ambient.t_amb_c,
-                       c.q_solar_w if ambient.q_solar_w is None else ambient.q_solar_w,
-                       plant.battery.soc_init_pct, soc_tol, mean_cabin_max_c, k_cool, cap)
+    sc = JointScenario(case.task, tuple(float(x) for x in t_ul), comfort.t_ll_c, x0, scenario.ambient.t_amb_c,
+                       scenario.ambient.q_solar_w, scenario.initial.soc_pct, soc_tol, mean_cabin_max_c, k_cool, cap)
     return sc, t_ul, k_cool
 
 
@@ -269,10 +261,10 @@ def check_comfort_reachable(sc: JointScenario, plant: PlantParams) -> None:
                 f"{c.w_bl_max_kgps:g} kg/s, evaporator {c.t_evap_sp_min_c:g} °C) leaves the cabin at {x[0]:.2f} °C")
 
 
-def stage2_ac(trace: pd.DataFrame, plant: PlantParams, mp, ambient: Ambient, soc0: float):
+def stage2_ac(trace: pd.DataFrame, scenario: Scenario):
     """Stage II on a speed trace: the H-MPC in closed loop (the A/C does not depend on the split)."""
-    ctrl = HMPCController(trace, params=mp)
-    res = simulate(trace, ctrl, RuleBasedSplit(), plant=plant, ambient=ambient, soc0_pct=soc0, soc_window="flag")
+    ctrl = HMPCController.from_scenario(trace, scenario)
+    res = simulate(trace, ctrl, RuleBasedSplit.from_scenario(scenario), scenario, soc_window="flag")
     log = ctrl.log_frame()
     failed = int((~log["sched_ok"].astype(bool)).sum() + (~log["pilot_ok"].astype(bool)).sum())
     return res.timeseries, failed
@@ -286,20 +278,14 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
     check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     out = Path(out_dir)
     t_start = time.perf_counter()
-    base_plant = load_plant()
+    base = scenario_from_args(dict(a, battery="eq3"))  # comfort band from --t-ul, --cooldown-rate
     if a["soc_window"] is not None:
         lo, hi = (float(x) for x in a["soc_window"])
         check_range("soc_window[0]", lo, 0.0, 100.0, "%")
         check_range("soc_window[1]", hi, lo, 100.0, "%")
-        base_plant = base_plant.replace(battery=base_plant.battery.replace(soc_min_pct=lo, soc_max_pct=hi))
-    mp = load_ac_mpc()
-    changes = {}
-    if a["t_ul"] is not None:
-        changes["t_ul_offset_c"] = float(a["t_ul"]) - mp.t_sp_c
-    if a["cooldown_rate"] is not None:
-        changes["cooldown_rate_c_per_s"] = float(a["cooldown_rate"])
-    mp = mp.replace(**changes) if changes else mp
-    ambient = Ambient()
+        bp = base.plant
+        base = base.replace(plant=bp.replace(battery=bp.battery.replace(soc_min_pct=lo, soc_max_pct=hi)))
+    base_plant, comfort = base.plant, base.comfort
     if case is None:
         if a["source"] == "cycle":
             windows = read_windows(a["windows"]) if a["windows"] else ()
@@ -311,8 +297,8 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
-    soc0 = base_plant.battery.soc_init_pct
-    sc0, t_ul, k_cool = scenario_for(case, base_plant, mp, ambient, a["soc_tol"], None)
+    soc0 = base.initial.soc_pct
+    sc0, t_ul, k_cool = scenario_for(case, base, a["soc_tol"], None)
     check_comfort_reachable(sc0, base_plant)
     if k_cool >= case.task.duration_s - 1:
         raise ParameterError(f"the task ({case.task.duration_s} s) ends before the cabin cool-down ({k_cool} s): choose a "
@@ -325,7 +311,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
     seq_trace, seq_drive = drive(s1.policy["v_mps"], case)
     _print(f"Stage I solved ({s1.iterations} iterations, {s1.solve_s:.1f} s); Stage II H-MPC ...", progress)
     t0 = time.perf_counter()
-    ac_ts, ac_failed = stage2_ac(seq_trace, base_plant, mp, ambient, soc0)
+    ac_ts, ac_failed = stage2_ac(seq_trace, base)
     stage2_s = time.perf_counter() - t0
     ac_cmds = {"w_bl_kgps": ac_ts["w_bl_kgps"].to_numpy(), "t_evap_sp_c": ac_ts["t_evap_sp_c"].to_numpy()}
     v1 = seq_trace["v_mps"].to_numpy()
@@ -337,18 +323,19 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
     if case.info.get("source") == "corridor":
         # for reference: the main study's chain on Stage I's as-driven SUMO trace (H-MPC, then DP)
         _print("Stage II H-MPC on Stage I's as-driven trace (reference) ...", progress)
-        ref_ac, _ = stage2_ac(case.reference, base_plant, mp, ambient, soc0)
+        ref_ac, _ = stage2_ac(case.reference, base)
         as_driven = (case.reference["v_mps"].to_numpy(), ref_ac["w_bl_kgps"].to_numpy(), ref_ac["t_evap_sp_c"].to_numpy())
     results, runs, plans = {}, {}, {"t_s": np.arange(case.task.duration_s, dtype=float), "v_sequential_mps": v1}
     for bname in batteries_of(a["battery"]):
-        plant = plant_for(bname, base_plant)
+        scn = base.updated(battery=bname)
+        plant = scn.plant
         _print(f"[{bname}] Stage III DP on the sequential loads ...", progress)
         t0 = time.perf_counter()
-        seq_res, seq_sol = repair_and_replay(v1, ac_cmds["w_bl_kgps"], ac_cmds["t_evap_sp_c"], plant, ambient, soc0,
+        seq_res, seq_sol = repair_and_replay(v1, ac_cmds["w_bl_kgps"], ac_cmds["t_evap_sp_c"], scn,
                                              dp_kwargs={"soc_tol_pct": a["soc_tol"]})
         seq_dp_s = time.perf_counter() - t0
-        seq_fig = _run_figures(seq_res, t_ul, mp, seq_sol.marginal_soc_value_j_per_pct(), k_cool)
-        sc, _, _ = scenario_for(case, plant, mp, ambient, a["soc_tol"], seq_fig["mean_cabin_after_cooldown_c"],
+        seq_fig = _run_figures(seq_res, t_ul, comfort, seq_sol.marginal_soc_value_j_per_pct(), k_cool)
+        sc, _, _ = scenario_for(case, scn, a["soc_tol"], seq_fig["mean_cabin_after_cooldown_c"],
                                 seq_res.timeseries["p_ac_w"].to_numpy())
         sts = seq_res.timeseries
         warm = {"v_mps": v1, **ac_cmds, "p_eng_w": sts["p_eng_w"].to_numpy(),
@@ -359,8 +346,8 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
             """Repair by DP and replay a joint-model solution on the plant."""
             tr_, _ = drive(outcome.policy["v_mps"], case)
             res_, sol_ = repair_and_replay(tr_["v_mps"].to_numpy(), outcome.policy["w_bl_kgps"],
-                                           outcome.policy["t_evap_sp_c"], plant, ambient, soc0, dp_kwargs=dp_kw)
-            return res_, _run_figures(res_, t_ul, mp, sol_.marginal_soc_value_j_per_pct(), k_cool)
+                                           outcome.policy["t_evap_sp_c"], scn, dp_kwargs=dp_kw)
+            return res_, _run_figures(res_, t_ul, comfort, sol_.marginal_soc_value_j_per_pct(), k_cool)
 
         def warm_of(outcome, res_):
             ts_ = res_.timeseries
@@ -434,7 +421,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
             "decomposition": decomposition,
             "joint_start": j_start, "joint_starts_tried": tried,
             "sequential_as_driven_energy_mj": (None if as_driven is None else repair_and_replay(
-                *as_driven, plant, ambient, soc0, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
+                *as_driven, scn, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
             "solve": {"stage1_iterations": s1.iterations, "stage1_s": s1.build_s + s1.solve_s, "stage2_s": stage2_s,
                       "stage2_failed_solves": ac_failed, "sequential_dp_s": seq_dp_s, "joint_iterations": jo.iterations,
                       "joint_build_s": jo.build_s, "joint_solve_s": jo.solve_s, "joint_dp_s": j_dp_s,
@@ -452,7 +439,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         "task": {"duration_s": case.task.duration_s, "distance_m": case.task.distance_m, "v0_mps": case.task.v0_mps,
                  "v_end_mps": case.task.v_end_mps, "v_max_mps": case.task.v_max_mps,
                  "windows": [a_.__dict__ for a_ in case.task.arrivals]},
-        "comfort": {"t_ll_c": mp.t_ll_c, "t_ul_c": mp.t_ul_c, "cooldown_rate_c_per_s": mp.cooldown_rate_c_per_s,
+        "comfort": {"t_ll_c": comfort.t_ll_c, "t_ul_c": comfort.t_ul_c, "cooldown_rate_c_per_s": comfort.cooldown_rate_c_per_s,
                     "cooldown_end_s": k_cool,
                     "matched": "the joint's mean cabin temperature after the cool-down is held at most at the sequential one"},
         "soc_start_pct": soc0, "soc_tol_pct": a["soc_tol"],
@@ -467,7 +454,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         summary["sequential_as_driven_note"] = (
             "sequential_as_driven_energy_mj: the same chain (H-MPC, DP) on Stage I's as-driven SUMO trace, as the main "
             "study (hevptm sequential) scores it; the planned traces above are not yet driven through SUMO")
-    _write(out, summary, runs, plans, case, t_ul, mp, no_plot=a["no_plot"])
+    _write(out, summary, runs, plans, case, no_plot=a["no_plot"])
     return summary
 
 
@@ -523,7 +510,7 @@ def plot_comparison(runs: dict, battery: str, path: Path, title: str) -> Path:
                                          ("p_eng_w", "engine power [kW]"), ("t_cab_c", "cabin air [°C]")])
 
 
-def _write(out: Path, summary: dict, runs: dict, plans: dict, case: JointCase, t_ul, mp, no_plot: bool) -> None:
+def _write(out: Path, summary: dict, runs: dict, plans: dict, case: JointCase, no_plot: bool) -> None:
     """Write every file only now, when all cases have finished."""
     for (bname, name), res in runs.items():
         d = out / "cases" / bname / name.replace(", ", "_").replace(" ", "_")

@@ -1,7 +1,11 @@
-"""Command-line options shared by several subcommands: one name, one meaning, one help text.
+"""Command-line options shared by several subcommands: one name, one meaning, one help text, and
+the one place where they become the run's scenario.
 
 A study's ``add_*_arguments(parser)`` calls these for the options it shares with others; the
 command line (:mod:`hevptm.studies.cli`) adds ``--out`` to every command that writes.
+:func:`scenario_from_args` builds the study's :class:`~hevptm.formulations.scenario.Scenario`
+once from ``data/`` and the options given (``--battery``, ``--t-amb``, ``--q-solar``, ``--soc0``,
+``--t-sp``, ``--t-ul``, ``--cooldown-rate``, ``--params``).
 """
 
 from __future__ import annotations
@@ -10,6 +14,12 @@ import argparse
 import sys
 
 from hevptm.formulations.cycles import CYCLE_HELP
+from hevptm.formulations.params import BATTERY_MODELS
+from hevptm.formulations.scenario import Scenario, load_scenario
+
+__all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
+           "add_comfort_arguments",
+           "add_battery_argument", "batteries_of", "int_at_least", "scenario_from_args"]
 
 
 class _DeprecatedAlias(argparse.Action):
@@ -33,17 +43,60 @@ def add_cycle_argument(parser: argparse.ArgumentParser, default: str | None = "u
 
 
 def add_ambient_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--t-amb`` [°C] and ``--q-solar`` [W] (``--solar`` is a deprecated alias), defaults from ``data/cabin.yaml``."""
-    parser.add_argument("--t-amb", type=float, default=None, help="ambient temperature [°C] (default: data/cabin.yaml)")
+    """``--t-amb`` [°C] and ``--q-solar`` [W] (``--solar`` is a deprecated alias), defaults from ``data/scenario.yaml``."""
+    parser.add_argument("--t-amb", type=float, default=None, help="ambient temperature [°C] (default: data/scenario.yaml)")
     parser.add_argument("--q-solar", type=float, default=None, dest="q_solar",
-                        help="solar load on the cabin [W] (default: data/cabin.yaml)")
+                        help="solar load on the cabin [W] (default: data/scenario.yaml)")
     parser.add_argument("--solar", type=float, dest="q_solar", action=_DeprecatedAlias, new_name="--q-solar",
                         help=argparse.SUPPRESS)
 
 
 def add_soc0_argument(parser: argparse.ArgumentParser) -> None:
-    """``--soc0`` [%], default from ``data/prius.yaml``."""
-    parser.add_argument("--soc0", type=float, default=None, help="initial SOC [%%] (default: data/prius.yaml)")
+    """``--soc0`` [%], default from ``data/scenario.yaml``."""
+    parser.add_argument("--soc0", type=float, default=None, help="initial SOC [%%] (default: data/scenario.yaml)")
+
+
+def add_set_point_argument(parser: argparse.ArgumentParser) -> None:
+    """``--t-sp`` [°C]: the cabin set-point of the comfort band, default from ``data/scenario.yaml``."""
+    parser.add_argument("--t-sp", type=float, default=None,
+                        help="cabin set-point T_sp [°C] (default: data/scenario.yaml, 26)")
+
+
+def add_comfort_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--t-ul`` [°C] and ``--cooldown-rate`` [K/s], defaults from ``data/scenario.yaml``."""
+    parser.add_argument("--t-ul", type=float, default=None,
+                        help="comfort upper limit T_UL [°C] (default: data/scenario.yaml, T_sp + 1)")
+    parser.add_argument("--cooldown-rate", type=float, default=None,
+                        help="cool-down ramp of the comfort upper limit [K/s] (0: constant T_UL; default: "
+                             "data/scenario.yaml)")
+
+
+def add_battery_argument(parser: argparse.ArgumentParser, allow_both: bool = False) -> argparse.ArgumentParser:
+    """Add ``--battery {eq3,physical}`` (and ``both`` when ``allow_both``) to a study's options."""
+    choices = list(BATTERY_MODELS) + (["both"] if allow_both else [])
+    default = "both" if allow_both else "eq3"
+    parser.add_argument("--battery", choices=choices, default=default,
+                        help="battery model of the plant: eq3 (the paper's Eq. 3) or physical (equivalent-circuit "
+                             f"Li-ion pack, data/battery_ecm.yaml){'; both runs each' if allow_both else ''} "
+                             "(default %(default)s)")
+    return parser
+
+
+def batteries_of(choice: str) -> tuple[str, ...]:
+    """The battery models a ``--battery`` choice stands for (``both`` → all)."""
+    return tuple(BATTERY_MODELS) if choice == "both" else (choice,)
+
+
+def scenario_from_args(args, ac_mpc_file=None) -> Scenario:
+    """The run's scenario: :func:`~hevptm.formulations.scenario.load_scenario` (with the A/C MPC
+    file ``ac_mpc_file``, default ``data/ac_mpc.yaml``) and the options of ``args`` that are given
+    (an argparse namespace or a dict; missing or ``None`` options keep ``data/``'s values).
+    ``--battery both`` builds the Eq. (3) plant (switch with ``scenario.updated(battery=...)``)."""
+    a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
+    battery = a.get("battery") or "eq3"
+    sc = load_scenario("eq3" if battery == "both" else battery, ac_mpc_file=ac_mpc_file)
+    return sc.updated(t_amb_c=a.get("t_amb"), q_solar_w=a.get("q_solar"), soc_pct=a.get("soc0"), t_sp_c=a.get("t_sp"),
+                      t_ul_c=a.get("t_ul"), cooldown_rate_c_per_s=a.get("cooldown_rate"))
 
 
 def int_at_least(lo: int):

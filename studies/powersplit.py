@@ -4,7 +4,7 @@ Data flow: baseline simulation (constant set-point A/C, rule-based split) → it
 power → optimize the split → **replay** on the plant simulator with the same A/C controller (so
 the loads are identical) and the optimized split: DP as a closed-loop policy lookup on the
 plant's SOC (:class:`hevptm.solvers.dp.DPController`), MILP/relaxation as an open-loop
-engine-power schedule (:class:`hevptm.solvers.mip.ScheduleController`; the relaxation's
+engine-power schedule (:class:`hevptm.solvers.baseline.ScheduleController`; the relaxation's
 fractional modes are rounded at 0.5).  Every figure reported comes from the replay, except
 ``objective_mj``/``bound_mj``/``gap`` which are the optimizer's own.  ``status`` says how each
 optimizer ended; a MILP that stops at its time limit before its gap is reached reads
@@ -21,18 +21,17 @@ import argparse
 import time
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.scenario import Scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads, solve_mip
 from hevptm.solvers.simulate import simulate
 
 from . import io, plots
-from .options import add_cycle_argument, add_soc0_argument, int_at_least
-from .plant_options import add_battery_argument, plant_for
+from .options import add_battery_argument, add_cycle_argument, add_soc0_argument, int_at_least, scenario_from_args
 from .ranking import marginal_figures, rank_runs
 
 METHODS = ("rule", "dp", "mip", "relaxed")
@@ -74,12 +73,13 @@ def load_cycle(spec: str) -> pd.DataFrame:
     return load_trace(spec)
 
 
-def run_method(method: str, trace: pd.DataFrame, loads: dict, plant, o: dict) -> dict:
-    """Optimize (if needed) and replay one method; returns ``{"summary", "timeseries", ...}``.
+def run_method(method: str, trace: pd.DataFrame, loads: dict, scenario: Scenario, o: dict) -> dict:
+    """Optimize (if needed) and replay one method on ``scenario``; returns ``{"summary", "timeseries", ...}``.
 
     Replays flag (never hide) a run that leaves the SOC window: ``summary["feasible"]``.
     """
-    soc0 = o["soc0"]
+    plant, soc0 = scenario.plant, scenario.initial.soc_pct
+    ac = ConstantSetpointAC.from_scenario(scenario)
     sol = None
     if method == "rule":
         res = loads["result"]
@@ -92,7 +92,7 @@ def run_method(method: str, trace: pd.DataFrame, loads: dict, plant, o: dict) ->
                        soc_tol_pct=o["soc_tol"], t_s=loads["t_s"])
         dt = time.perf_counter() - t0
         ctl = sol.controller()
-        res = simulate(trace, ConstantSetpointAC(), ctl, plant=plant, soc0_pct=soc0, soc_window="flag")
+        res = simulate(trace, ac, ctl, scenario, soc_window="flag")
         extra = {"solve_time_s": dt, "objective_mj": sol.objective_j / 1e6, "status": "optimal (on its grid)",
                  "dp_soc_points": int(sol.soc_grid_pct.size),
                  "dp_control_grid": sol.control_grid, "dp_mean_controls": sol.evaluations / sol.soc_grid_pct.size / len(trace),
@@ -100,7 +100,7 @@ def run_method(method: str, trace: pd.DataFrame, loads: dict, plant, o: dict) ->
     elif method in ("mip", "relaxed"):
         r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, relax=method == "relaxed", rel_gap=o["mip_gap"],
                       time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"])
-        res = simulate(trace, ConstantSetpointAC(), r.controller(), plant=plant, soc0_pct=soc0, soc_window="flag")
+        res = simulate(trace, ac, r.controller(), scenario, soc_window="flag")
         extra = {"solve_time_s": r.total_time_s, "objective_mj": r.incumbent_j / 1e6, "bound_mj": r.bound_j / 1e6,
                  "gap": r.gap, "status": r.outcome(), "termination": r.termination, "gap_reached": r.gap_reached,
                  "time_limit_hit": r.time_limit_hit, "nodes": r.nodes, "highs_time_s": r.solve_time_s,
@@ -122,14 +122,14 @@ def run_powersplit(args, out_dir) -> dict:
     """Entry of ``hevptm powersplit``; returns the summary (or the comparison table as records)."""
     o = _opts(args)
     out = Path(out_dir)
-    plant = plant_for(o["battery"])
-    o["soc0"] = plant.battery.soc_init_pct if o["soc0"] is None else float(o["soc0"])
+    sc = scenario_from_args(o)
+    plant, soc0 = sc.plant, sc.initial.soc_pct
     trace = load_cycle(o["cycle"])
     print(f"powersplit: cycle {o['cycle']} ({len(trace)} s), {plant.battery_model} battery, baseline loads ...", flush=True)
-    loads = baseline_loads(trace, plant, soc0_pct=o["soc0"], soc_window="flag")
+    loads = baseline_loads(trace, sc, soc_window="flag")
     if not o["compare"]:
         print(f"powersplit: method {o['method']} ...", flush=True)
-        r = run_method(o["method"], trace, loads, plant, o)
+        r = run_method(o["method"], trace, loads, sc, o)
         base = loads["result"].summary["energy_equiv_mj"]
         r["summary"]["saving_vs_rule_pct"] = 100.0 * (1.0 - r["summary"]["energy_equiv_mj"] / base)
         _write(out, "", r)
@@ -138,10 +138,10 @@ def run_powersplit(args, out_dir) -> dict:
     methods = METHODS if plant.battery_model == "eq3" else ("rule", "dp")   # the MILP relaxes Eq. (3)
     for m in methods:
         print(f"powersplit: method {m} ...", flush=True)
-        results[m] = run_method(m, trace, loads, plant, o)
+        results[m] = run_method(m, trace, loads, sc, o)
     # the trip's marginal value of SOC: the DP's value function at the start SOC (charge-sustaining DP)
     sol = results["dp"]["dp"] if o["terminal"] == "equal" else solve_dp(
-        loads["p_trac_w"], loads["p_ac_w"], plant, o["soc0"], soc_step_pct=o["soc_step"], soc_tol_pct=o["soc_tol"],
+        loads["p_trac_w"], loads["p_ac_w"], plant, soc0, soc_step_pct=o["soc_step"], soc_tol_pct=o["soc_tol"],
         control_grid=o["control_grid"] if plant.battery_model == "eq3" else "pmg", t_s=loads["t_s"])
     value = sol.marginal_soc_value_j_per_pct()
     for m, r in results.items():
@@ -150,8 +150,7 @@ def run_powersplit(args, out_dir) -> dict:
         _write(out / m, "", results[m])
     table = comparison_table(results, o["soc_tol"])
     io.write_csv(out / "comparison.csv", table, float_format=None)
-    io.atomic_write_text(out / "comparison.md", table.to_markdown(index=False, floatfmt=".4g") if _has_tabulate()
-                         else _markdown(table))
+    io.atomic_write_text(out / "comparison.md", io.markdown_table(table))
     plot_comparison(results, out / "comparison.png", title=str(o["cycle"]))
     summary = {"cycle": str(o["cycle"]), "battery": plant.battery_model, "soc_value_j_per_pct": value,
                "table": table.to_dict(orient="records")}
@@ -181,22 +180,6 @@ def comparison_table(results: dict, soc_tol_pct: float = 0.1) -> pd.DataFrame:
                      "objective_mj": s["objective_mj"], "bound_mj": s.get("bound_mj", float("nan")),
                      "gap": s.get("gap", float("nan")), "solve_time_s": s["solve_time_s"]})
     return rank_runs(pd.DataFrame(rows), soc_tol_pct)
-
-
-def _has_tabulate() -> bool:
-    try:
-        import tabulate  # noqa: F401
-        return True
-    except ImportError:
-        return False
-
-
-def _markdown(df: pd.DataFrame) -> str:
-    def fmt(v):
-        return f"{v:.4g}" if isinstance(v, (float, np.floating)) else str(v)
-    lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
-    lines += ["| " + " | ".join(fmt(v) for v in row) + " |" for row in df.itertuples(index=False)]
-    return "\n".join(lines) + "\n"
 
 
 def plot_comparison(results: dict, path: Path, title: str = "") -> None:

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hevptm.formulations.params import PlantParams, load_plant
+from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
 from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
@@ -56,31 +56,34 @@ def _load_case(d: Path) -> SimResult | None:
         return None
 
 
-def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, plant: PlantParams,
+def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, scenario: Scenario,
              done: dict[str, SimResult], piloting: str = "nlp", dp_kwargs: dict | None = None) -> SimResult:
-    """Simulate one case (see the module table); earlier cases it builds on must be in ``done``.
+    """Simulate one case (see the module table) on ``scenario``; earlier cases it builds on must be in ``done``.
 
-    The plant's battery model (``plant.battery_model``) scores every case.  Each case's summary
+    The plant's battery model (``scenario.plant.battery_model``) scores every case.  Each case's summary
     also carries the trip's own marginal value of SOC (the charge-sustaining DP's value function
     slope at the start SOC, on that case's loads) and its equivalent energy at that value,
     ``energy_marginal_mj``, beside the fixed-factor ``energy_equiv_mj``.
     """
     t0 = time.perf_counter()
+    plant, soc0 = scenario.plant, scenario.initial.soc_pct
     extra: dict = {}
     if name == "baseline":
-        res = simulate(baseline_trace, ConstantSetpointAC(), RuleBasedSplit(), plant)
+        res = simulate(baseline_trace, ConstantSetpointAC.from_scenario(scenario), RuleBasedSplit.from_scenario(scenario),
+                       scenario)
     elif name == "speed":
-        res = simulate(eco_trace, ConstantSetpointAC(), RuleBasedSplit(), plant)
+        res = simulate(eco_trace, ConstantSetpointAC.from_scenario(scenario), RuleBasedSplit.from_scenario(scenario),
+                       scenario)
     elif name == "speed_cooling":
-        ctrl = HMPCController(eco_trace, piloting=piloting)
-        res = simulate(eco_trace, ctrl, RuleBasedSplit(), plant)
+        ctrl = HMPCController.from_scenario(eco_trace, scenario, piloting=piloting)
+        res = simulate(eco_trace, ctrl, RuleBasedSplit.from_scenario(scenario), scenario)
         log = ctrl.log_frame()
         extra = {"failed_solves": int((~log["sched_ok"].astype(bool) | ~log["pilot_ok"].astype(bool)).sum())}
     elif name == "sequential":
         prev = done["speed_cooling"].timeseries
         loads = trace_traction(eco_trace["v_mps"].to_numpy(), plant.vehicle, plant.motor)
-        sol = solve_dp(loads["p_trac_w"], prev["p_ac_w"].to_numpy(), plant, **(dp_kwargs or {}))
-        res = simulate(eco_trace, ReplayAC(prev), sol.controller(), plant)
+        sol = solve_dp(loads["p_trac_w"], prev["p_ac_w"].to_numpy(), plant, soc0, **(dp_kwargs or {}))
+        res = simulate(eco_trace, ReplayAC(prev), sol.controller(), scenario)
         np.testing.assert_allclose(res.timeseries["p_ac_w"], prev["p_ac_w"], rtol=1e-6, atol=1e-3,
                                    err_msg="replayed A/C loads differ from the H-MPC run")
         extra = {"dp_objective_mj": sol.objective_j / 1e6, "dp_solve_time_s": sol.solve_time_s}
@@ -96,23 +99,23 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, p
     return res
 
 
-def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_dir: Path,
-                   plant: PlantParams | None = None, piloting: str = "nlp", dp_kwargs: dict | None = None,
-                   info: dict | None = None, progress: bool = True) -> dict:
-    """Run the four cases, resuming from saved ones; write the table, plots and ``summary.json``."""
-    plant = plant or load_plant()
+def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_dir: Path, scenario: Scenario,
+                   piloting: str = "nlp", dp_kwargs: dict | None = None, info: dict | None = None,
+                   progress: bool = True) -> dict:
+    """Run the four cases on ``scenario``, resuming from saved ones; write the table, plots and
+    ``summary.json``."""
     with rundir.open_run(out_dir, "sequential", config={"piloting": piloting, "dp_kwargs": dp_kwargs or {}}) as rd:
-        return _run_cases(rd, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info, progress)
+        return _run_cases(rd, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info, progress)
 
 
-def _run_cases(rd: rundir.RunDir, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info, progress) -> dict:
+def _run_cases(rd: rundir.RunDir, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info, progress) -> dict:
     out = rd.path
     done: dict[str, SimResult] = {}
     for name in CASES:
         d = out / "cases" / name
         unit = f"cases/{name}"
         # every case is keyed by all the inputs (coarse, so it stays right whatever run_case uses)
-        key = rd.unit_key(unit, baseline_trace, eco_trace, plant, piloting, dp_kwargs or {})
+        key = rd.unit_key(unit, baseline_trace, eco_trace, scenario, piloting, dp_kwargs or {})
         res = _load_case(d) if rd.unit_done(unit, key) else None
         if res is None:
             if progress:
@@ -120,7 +123,7 @@ def _run_cases(rd: rundir.RunDir, baseline_trace, eco_trace, plant, piloting, dp
                 print(f"  sequential: case {name} ..." + (" (the saved one was made by another configuration)"
                                                          if stale else ""), flush=True)
             rd.start_unit(unit)
-            res = run_case(name, baseline_trace, eco_trace, plant, done, piloting, dp_kwargs)
+            res = run_case(name, baseline_trace, eco_trace, scenario, done, piloting, dp_kwargs)
             summary = dict(res.summary)
             io.write_result(d, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
             rd.finish_unit(unit, key)

@@ -7,35 +7,37 @@ from pathlib import Path
 
 from hevptm.formulations.cycles import load_trace
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import Ambient, simulate
+from hevptm.solvers.simulate import simulate
 
 from . import io, plots
-from .options import add_ambient_arguments, add_cycle_argument, add_soc0_argument
-from .plant_options import add_battery_argument, plant_for
+from .options import (add_ambient_arguments, add_battery_argument, add_cycle_argument, add_set_point_argument,
+                      add_soc0_argument, scenario_from_args)
 
 
 def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
     """Options of ``hevptm simulate`` (``--out`` is the command line's)."""
-    add_cycle_argument(p, default=None)
+    add_cycle_argument(p)
     add_ambient_arguments(p)
     add_soc0_argument(p)
-    p.add_argument("--t-sp", type=float, default=None, help="cabin set-point of the A/C controller [°C] (default 26)")
+    add_set_point_argument(p)
     add_battery_argument(p)
+
+
+def _baseline(trace, sc):
+    return simulate(trace, ConstantSetpointAC.from_scenario(sc), RuleBasedSplit.from_scenario(sc), sc)
 
 
 def run_simulate(args: argparse.Namespace) -> dict:
     """Simulate ``args.cycle`` and write ``summary.json``, ``timeseries.csv``, ``timings.json`` and the
     plots into ``args.out``; returns the summary."""
-    plant = plant_for(getattr(args, "battery", "eq3"))
-    trace = load_trace(args.cycle, plant.vehicle.speed_limit_mps)
-    res = simulate(trace, ConstantSetpointAC(t_sp_c=args.t_sp), RuleBasedSplit(), plant,
-                   Ambient(args.t_amb, args.q_solar), soc0_pct=args.soc0)
+    sc = scenario_from_args(args)
+    trace = load_trace(args.cycle, sc.plant.vehicle.speed_limit_mps)
+    res = _baseline(trace, sc)
     summary = {"cycle": str(args.cycle), "controller": "constant", "method": "rule", **res.summary}
     timings = io.pop_timings(summary)
-    if plant.battery_model != "eq3":
+    if sc.plant.battery_model != "eq3":
         # the same run on Eq. (3), for the comparison of the two battery models
-        ref = simulate(trace, ConstantSetpointAC(t_sp_c=args.t_sp), RuleBasedSplit(), plant_for("eq3"),
-                       Ambient(args.t_amb, args.q_solar), soc0_pct=args.soc0).summary
+        ref = _baseline(trace, sc.updated(battery="eq3")).summary
         summary["eq3_energy_equiv_mj"] = ref["energy_equiv_mj"]
         summary["vs_eq3_pct"] = 100.0 * (res.summary["energy_equiv_mj"] / ref["energy_equiv_mj"] - 1.0)
     out = Path(args.out)

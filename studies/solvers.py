@@ -79,7 +79,9 @@ import hevptm.solvers  # noqa: F401  (registers hevptm_ipopt)
 from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import speed_profile as sp
 from hevptm.formulations.cabin import eta_ac
+from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.params import BATTERY_MODELS, ParameterError, _data_path, check_range
+from hevptm.formulations.scenario import Scenario, load_scenario
 from hevptm.solvers import convex, ecms
 from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
@@ -90,8 +92,7 @@ from hevptm.solvers.simulate import simulate
 from hevptm.solvers.split_nlp import solve_split_nlp
 
 from . import io, plots
-from .plant_options import add_battery_argument, plant_for
-from .powersplit import load_cycle
+from .options import add_battery_argument, add_cycle_argument
 
 __all__ = ["STAGES", "COLUMNS", "SOLVER_KEYS", "add_solvers_arguments", "run_solvers",
            "UnknownStageError", "UnknownSolverError"]
@@ -200,9 +201,9 @@ class Case:
     fill: Callable[[Row], None]
 
 
-def _replay(row: Row, trace, ac, split, plant, **sim_kw):
+def _replay(row: Row, trace, ac, split, scenario: Scenario):
     # a replay that leaves the SOC window finishes and is flagged in the note (_replay_checks)
-    res = simulate(trace, ac, split, plant=plant, **{"soc_window": "flag", **sim_kw})
+    res = simulate(trace, ac, split, scenario, soc_window="flag")
     row.replay_energy_mj = res.summary["energy_equiv_mj"]
     row.soc_end_pct = res.summary["soc_end_pct"]
     row.replay = res
@@ -293,8 +294,8 @@ def _speed_trace(params: sp.ProfileParams, v_limit: float) -> pd.DataFrame:
     return pd.DataFrame({"t_s": t, "v_mps": v})
 
 
-def speed_cases(opts: Options, plant) -> list[Case]:
-    sc = SPEED_SCENARIO
+def speed_cases(opts: Options, scenario: Scenario) -> list[Case]:
+    sc, plant = SPEED_SCENARIO, scenario.plant
 
     def make(fix_vp: bool, backend: str):
         def fill(row: Row):
@@ -315,7 +316,8 @@ def speed_cases(opts: Options, plant) -> list[Case]:
             m, n = float(pyo.value(mdl.m)), float(pyo.value(mdl.n))
             vp = sp.closing_vp_mps(sc["v0_mps"], sc["d_stop_m"], sc["t_arr_s"], m, n)
             params = sp.ProfileParams(sc["v0_mps"], vp, m, n, sc["t_arr_s"])
-            _replay(row, _speed_trace(params, sc["v_limit_mps"]), ConstantSetpointAC(), RuleBasedSplit(), plant)
+            _replay(row, _speed_trace(params, sc["v_limit_mps"]), ConstantSetpointAC.from_scenario(scenario),
+                    RuleBasedSplit.from_scenario(scenario), scenario)
             row.note = f"v_p {vp:.3f} m/s, m {m:.4f}, n {n:.4f} rad/s, arrival {float(params.v_cruise_mps):.2f} m/s"
         return fill
 
@@ -333,9 +335,11 @@ class ACScenario:
     x0: dict
     soc0_pct: float
     t0_s: int
+    scenario: Scenario       # the run's scenario from that state
 
 
-def ac_scenario(trace: pd.DataFrame, base_ts: pd.DataFrame, mp) -> ACScenario:
+def ac_scenario(trace: pd.DataFrame, base_ts: pd.DataFrame, scenario: Scenario) -> ACScenario:
+    mp = scenario.controllers.ac_mpc
     n = len(trace)
     need = int(round(mp.h_long_s)) + 1
     if n < need:
@@ -345,39 +349,39 @@ def ac_scenario(trace: pd.DataFrame, base_ts: pd.DataFrame, mp) -> ACScenario:
     seg = trace.iloc[t0:].reset_index(drop=True).copy()
     seg["t_s"] = seg["t_s"] - seg["t_s"].iloc[0]
     x0 = {k: float(base_ts[k].iloc[t0]) for k in ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")}
-    return ACScenario(seg, x0, float(base_ts["soc_pct"].iloc[t0]), t0)
+    soc0 = float(base_ts["soc_pct"].iloc[t0])
+    return ACScenario(seg, x0, soc0, t0, scenario.updated(soc_pct=soc0, **x0))
 
 
-def _ac_replay(row: Row, sc: ACScenario, w_bl, t_sp, plant):
+def _ac_replay(row: Row, sc: ACScenario, w_bl, t_sp):
     n = len(w_bl)
     cmds = pd.DataFrame({"w_bl_kgps": w_bl, "t_evap_sp_c": t_sp})
-    res = _replay(row, sc.trace.iloc[:n].reset_index(drop=True), ReplayAC(cmds), RuleBasedSplit(), plant,
-                  soc0_pct=sc.soc0_pct, cabin0=sc.x0)
+    res = _replay(row, sc.trace.iloc[:n].reset_index(drop=True), ReplayAC(cmds),
+                  RuleBasedSplit.from_scenario(sc.scenario), sc.scenario)
     s = res.summary
     row.note = (f"{n} s from t = {sc.t0_s} s: A/C {s['ac_energy_mj'] * 1e3:.1f} kJ, mean cabin "
                 f"{s['mean_cabin_c']:.2f} °C" + (f"; {row.note}" if row.note else ""))
 
 
-def ac_cases(opts: Options, plant, trace, base_ts) -> list[Case]:
-    cab = plant.cabin
-    mp = am.load_ac_mpc()
-    sc = ac_scenario(trace, base_ts, mp)
-    t_amb, q_sol = cab.t_amb_c, cab.q_solar_w
+def ac_cases(opts: Options, scenario: Scenario, trace, base_ts) -> list[Case]:
+    cab, mp, comfort = scenario.plant.cabin, scenario.controllers.ac_mpc, scenario.comfort
+    sc = ac_scenario(trace, base_ts, scenario)
+    t_amb, q_sol = scenario.ambient.t_amb_c, scenario.ambient.q_solar_w
     v_mean = am.eta_preview(sc.trace["v_mps"].to_numpy())
     ipopt_opts = {"max_wall_time": opts.time_limit_s}
 
     def sched(backend):
         def fill(row: Row):
-            layer = SchedulingNLP(cab, mp, ipopt_opts, backend)
+            layer = SchedulingNLP(cab, mp, comfort, ipopt_opts, backend)
             block = int(round(mp.dt_sched_s))
             eta = am.block_means(eta_ac(v_mean, cab), 0, mp.n_sched, block)
-            r = layer.solve(sc.x0, eta, t_amb, q_sol, np.full(mp.n_sched + 1, mp.t_ul_c))
+            r = layer.solve(sc.x0, eta, t_amb, q_sol, np.full(mp.n_sched + 1, comfort.t_ul_c))
             _layer_row(row, r, layer.m)
             if r.ok:
-                _ac_replay(row, sc, np.repeat(r.plan["w_bl_kgps"], block), np.repeat(r.plan["t_evap_sp_c"], block), plant)
+                _ac_replay(row, sc, np.repeat(r.plan["w_bl_kgps"], block), np.repeat(r.plan["t_evap_sp_c"], block))
         return fill
 
-    t_ref = np.full(mp.n_pilot + 1, mp.t_ul_c - PILOT_REF_BELOW_UL_K)
+    t_ref = np.full(mp.n_pilot + 1, comfort.t_ul_c - PILOT_REF_BELOW_UL_K)
     eta_p = eta_ac(v_mean[:mp.n_pilot], cab)
 
     def pilot_nlp(backend):
@@ -386,7 +390,7 @@ def ac_cases(opts: Options, plant, trace, base_ts) -> list[Case]:
             r = layer.solve(sc.x0, eta_p, t_amb, q_sol, t_ref)
             _layer_row(row, r, layer.m)
             if r.ok:
-                _ac_replay(row, sc, r.plan["u"][:, 0], r.plan["u"][:, 1], plant)
+                _ac_replay(row, sc, r.plan["u"][:, 0], r.plan["u"][:, 1])
         return fill
 
     def pilot_qp(solver):
@@ -396,7 +400,7 @@ def ac_cases(opts: Options, plant, trace, base_ts) -> list[Case]:
             _layer_row(row, r, None)
             if r.ok:
                 row.objective = r.plan["objective_kj"] / 1e3
-                _ac_replay(row, sc, r.plan["u"][:, 0], r.plan["u"][:, 1], plant)
+                _ac_replay(row, sc, r.plan["u"][:, 0], r.plan["u"][:, 1])
         return fill
 
     out = [Case("ac", "scheduling, Eq. (5) (NLP)", f"ipopt-{b}", sched(b)) for b in BACKENDS]
@@ -451,13 +455,13 @@ def mip_row(row: Row, r) -> None:
     row.note = "; ".join(parts)
 
 
-def split_cases(opts: Options, plant, trace, loads) -> tuple[list[Case], dict]:
+def split_cases(opts: Options, scenario: Scenario, trace, loads) -> tuple[list[Case], dict]:
     p_trac, p_ac = loads["p_trac_w"], loads["p_ac_w"]
-    soc0 = plant.battery.soc_init_pct
+    plant, soc0 = scenario.plant, scenario.initial.soc_pct
     shared: dict = {}
 
     def replay_split(row: Row, controller):
-        return _replay(row, trace, ConstantSetpointAC(), controller, plant, soc0_pct=soc0)
+        return _replay(row, trace, ConstantSetpointAC.from_scenario(scenario), controller, scenario)
 
     def rule(row: Row):
         s = loads["result"].summary
@@ -511,7 +515,7 @@ def split_cases(opts: Options, plant, trace, loads) -> tuple[list[Case], dict]:
         return fill
 
     def nlp_row(row: Row):
-        r = solve_split_nlp(p_trac, p_ac, plant, time_limit_s=opts.time_limit_s)
+        r = solve_split_nlp(p_trac, p_ac, plant, soc0, time_limit_s=opts.time_limit_s)
         row.solve_time_s, row.iterations = r.solve_time_s, r.iterations
         row.objective = r.objective_j / 1e6
         row.status = "optimal (local; modes rounded)"
@@ -623,7 +627,7 @@ def _config(opts: Options) -> dict:
         ver = version("hevptm")
     except PackageNotFoundError:
         ver = "unknown"
-    files = ("prius.yaml", "cabin.yaml", "controllers.yaml", "ac_mpc.yaml") + \
+    files = ("prius.yaml", "cabin.yaml", "scenario.yaml", "controllers.yaml", "ac_mpc.yaml") + \
         (("battery_ecm.yaml",) if opts.battery == "physical" else ())
     return {"stages": list(opts.stages), "cycle": opts.cycle, "battery": opts.battery,
             "time_limit_s": opts.time_limit_s, "solvers": list(opts.solvers) if opts.solvers else "all",
@@ -652,23 +656,23 @@ def run_solvers(stage: str = "all", cycle: str = "udds", out: str | Path = "resu
     """
     opts = validate_options(stage, cycle, time_limit_s, solvers, convex_solver, mip_gap, progress, battery)
     out = Path(out)
-    plant = plant_for(opts.battery)
+    scenario = load_scenario(opts.battery)
     say = print if opts.progress else (lambda *a, **k: None)
     trace = None
     if "ac" in opts.stages or "split" in opts.stages:
-        trace = load_cycle(opts.cycle)
+        trace = load_trace(opts.cycle, scenario.plant.vehicle.speed_limit_mps)
     io.write_json(out / "config.json", _config(opts))
     cases: list[Case] = []
     shared: dict = {}
     if "speed" in opts.stages:
-        cases += speed_cases(opts, plant)
+        cases += speed_cases(opts, scenario)
     if trace is not None:
         say(f"solvers: cycle {opts.cycle} ({len(trace)} s), {opts.battery} battery, baseline loads ...", flush=True)
-        loads = baseline_loads(trace, plant)
+        loads = baseline_loads(trace, scenario)
         if "ac" in opts.stages:
-            cases += ac_cases(opts, plant, trace, loads["result"].timeseries)
+            cases += ac_cases(opts, scenario, trace, loads["result"].timeseries)
         if "split" in opts.stages:
-            sc, shared = split_cases(opts, plant, trace, loads)
+            sc, shared = split_cases(opts, scenario, trace, loads)
             cases += sc
     if opts.solvers:
         cases = [c for c in cases if c.solver in opts.solvers]
@@ -684,7 +688,7 @@ def run_solvers(stage: str = "all", cycle: str = "udds", out: str | Path = "resu
         except Exception as exc:  # noqa: BLE001 - a failing solver is a row, not the end of the run
             row.status = _failed_status(exc)
         if row.stage == "split" and row.replay is not None:
-            _replay_checks(row, row.replay, plant, plant.battery.soc_init_pct)
+            _replay_checks(row, row.replay, scenario.plant, scenario.initial.soc_pct)
         row.replay = None
         say(f"    {row.status}; objective {_fmt(row.objective)}, replay {_fmt(row.replay_energy_mj)} MJ, "
             f"SOC end {_fmt(row.soc_end_pct, '.4g')} %, {time.perf_counter() - t0:.1f} s", flush=True)
@@ -708,10 +712,7 @@ def run_solvers(stage: str = "all", cycle: str = "udds", out: str | Path = "resu
 
 def plot_table(df: pd.DataFrame, path: Path, title: str = "") -> Path:
     """Per stage: objective and replay energy [MJ] per row, and solve time [s] (log scale)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = plots.plt
     stages = [s for s in STAGES if (df["stage"] == s).any()]
     heights = [max(1.5, 0.45 * (df["stage"] == s).sum() + 0.8) for s in stages]
     fig, axes = plt.subplots(len(stages), 2, figsize=(13, sum(heights) + 0.8), squeeze=False,
@@ -752,8 +753,7 @@ def plot_table(df: pd.DataFrame, path: Path, title: str = "") -> Path:
 def add_solvers_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Options of ``hevptm solvers`` (``--out`` is added by the command line)."""
     parser.add_argument("--stage", choices=STAGES + ("all",), default="all", help="stage to compare (default all)")
-    parser.add_argument("--cycle", default="udds", help="udds, hwfet, stopgo or a CSV with t_s, v_mps (A/C and "
-                                                        "power-split scenarios; default udds)")
+    add_cycle_argument(parser)  # of the A/C and power-split scenarios
     parser.add_argument("--time-limit", type=float, default=60.0,
                         help="time limit of every solver call [s] (MILP, IPOPT, OSQP, Clarabel; default 60)")
     parser.add_argument("--solvers", default=None,

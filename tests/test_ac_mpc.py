@@ -12,15 +12,16 @@ import hevptm.solvers  # noqa: F401  (registers the IPOPT plugins)
 from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import cabin as cab
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, PilotingNLP, PilotingQP, SchedulingNLP
+from hevptm.solvers.hmpc import HMPCController, PilotingNLP, PilotingQP, SchedulingNLP, check_mpc_comfort
 from hevptm.solvers.simulate import simulate
 from hevptm.studies.cabin import run_cabin, run_controller
 
-PLANT = load_plant()
-CAB = PLANT.cabin
-MP = am.load_ac_mpc().replace(h_long_s=60.0, h_short_s=15.0)  # short horizons: fast tests
+SC = load_scenario().updated(h_long_s=60.0, h_short_s=15.0)  # short horizons: fast tests
+PLANT, CAB, MP, COMFORT, AMB = SC.plant, SC.plant.cabin, SC.controllers.ac_mpc, SC.comfort, SC.ambient
+INPUTS = dict(t_amb_c=AMB.t_amb_c, q_solar_w=AMB.q_solar_w)
 
 
 @pytest.fixture(scope="module")
@@ -30,8 +31,8 @@ def trace():
 
 @pytest.fixture(scope="module")
 def runs(trace):
-    base_ts, base = run_controller(trace, "constant", MP, plant=PLANT)
-    ts, s = run_controller(trace, "hmpc", MP, piloting="nlp", plant=PLANT)
+    base_ts, base = run_controller(trace, "constant", SC)
+    ts, s = run_controller(trace, "hmpc", SC, piloting="nlp")
     return base_ts, base, ts, s
 
 
@@ -43,9 +44,10 @@ def _solve(m):
 
 
 def test_params_loaded_and_validated():
-    mp = am.load_ac_mpc()
-    assert mp.t_ll_c == 22.0 and mp.eps_max_c == 3.0 and mp.h_long_s == 180.0 and mp.h_short_s == 30.0
-    assert mp.t_ul_c == pytest.approx(mp.t_sp_c + 1.0)
+    sc = load_scenario()
+    mp, comfort = sc.controllers.ac_mpc, sc.comfort
+    assert comfort.t_ll_c == 22.0 and mp.eps_max_c == 3.0 and mp.h_long_s == 180.0 and mp.h_short_s == 30.0
+    assert comfort.t_ul_c == pytest.approx(comfort.t_sp_c + 1.0)
     assert mp.n_sched == 36 and mp.n_pilot == 30
     with pytest.raises(ParameterError, match="h_long_s"):
         mp.replace(h_long_s=62.0)  # not a multiple of the 5-s model step
@@ -61,7 +63,7 @@ def test_scheduling_model_uses_plant_physics_and_shapes_eps():
     v = np.r_[np.zeros(30), np.full(31, 20.0)]  # 30 s stop, then 20 m/s
     eta = am.block_means(cab.eta_ac(am.eta_preview(v), CAB), 0, n, 5)
     x0 = {"t_cab_c": 26.5, "t_int_c": 28.0, "t_shell_c": 33.0, "t_evap_c": 8.0}
-    m = am.build_scheduling_model(CAB, MP, n_steps=n, dt_s=dt, eta=eta, x0=x0)
+    m = am.build_scheduling_model(CAB, MP, COMFORT, x0=x0, **INPUTS, n_steps=n, dt_s=dt, eta=eta)
     res = _solve(m)
     assert res.solver.termination_condition == TerminationCondition.optimal
     # the model's trajectory is the plant functions' rollout of its own inputs
@@ -70,29 +72,29 @@ def test_scheduling_model_uses_plant_physics_and_shapes_eps():
         w, sp = m.w_bl[i].value, m.t_evap_sp[i].value
         assert CAB.w_bl_min_kgps - 1e-7 <= w <= CAB.w_bl_max_kgps + 1e-7
         assert CAB.t_evap_sp_min_c - 1e-7 <= sp <= CAB.t_evap_sp_max_c + 1e-7
-        tc, ti, ts = cab.cabin_step(x[0], x[1], x[2], x[3], w, CAB.t_amb_c, CAB.q_solar_w, CAB, dt_s=dt)
+        tc, ti, ts = cab.cabin_step(x[0], x[1], x[2], x[3], w, AMB.t_amb_c, AMB.q_solar_w, CAB, dt_s=dt)
         x = [tc, ti, ts, cab.evap_step_c(x[3], sp, CAB, dt_s=dt)]
         assert m.t_cab[i + 1].value == pytest.approx(x[0], abs=1e-5)
         assert m.t_evap[i + 1].value == pytest.approx(x[3], abs=1e-5)
     eps = np.array([m.eps[i].value for i in m.K])
     t_cab = np.array([m.t_cab[i].value for i in m.K])
-    assert np.all(t_cab <= MP.t_ul_c - eps + 1e-5)  # comfort bound holds (no violation needed)
+    assert np.all(t_cab <= COMFORT.t_ul_c - eps + 1e-5)  # comfort bound holds (no violation needed)
     assert eps[:5].max() < 0.05  # standstill (eta = 1): the bound rises to T_UL
     assert eps[7:11].mean() > 0.3  # driving fast (eta > 1): the bound falls
     assert eta[-1] > 1.2
 
 
 def test_persistent_resolve_sees_new_initial_state():
-    s = SchedulingNLP(CAB, MP)
+    s = SchedulingNLP(CAB, MP, COMFORT)
     x0 = {"t_cab_c": 26.0, "t_int_c": 27.0, "t_shell_c": 32.0, "t_evap_c": 8.0}
     eta = np.full(MP.n_sched, 1.2)
-    t_ul = np.full(MP.n_sched + 1, MP.t_ul_c)
+    t_ul = np.full(MP.n_sched + 1, COMFORT.t_ul_c)
     r1 = s.solve(x0, eta, 35.0, 800.0, t_ul)
     r2 = s.solve(dict(x0, t_cab_c=26.8), eta, 35.0, 800.0, t_ul)
     assert r1.ok and r2.ok
     assert r1.plan["t_cab_c"][0] == pytest.approx(26.0) and r2.plan["t_cab_c"][0] == pytest.approx(26.8)
     # a fresh (non-persistent) solve of the same data gives the same plan
-    m = am.build_scheduling_model(CAB, MP, eta=eta, x0=dict(x0, t_cab_c=26.8))
+    m = am.build_scheduling_model(CAB, MP, COMFORT, x0=dict(x0, t_cab_c=26.8), t_amb_c=35.0, q_solar_w=800.0, eta=eta)
     assert _solve(m).solver.termination_condition == TerminationCondition.optimal
     assert np.allclose([m.t_cab[i].value for i in m.K], r2.plan["t_cab_c"], atol=2e-3)
 
@@ -150,7 +152,7 @@ def test_closed_loop_saves_ac_energy_and_keeps_comfort(runs):
 
 
 def test_closed_loop_qp_piloting_and_sched_period(trace):
-    ts, s = run_controller(trace, "hmpc", MP, piloting="qp", sched_period=5, plant=PLANT)
+    ts, s = run_controller(trace, "hmpc", SC, piloting="qp", sched_period=5)
     assert s["failed_solves"] == 0
     assert ts["mpc_sched_solve_s"].notna().sum() == int(np.ceil(len(trace) / 5))
     assert s["max_excursion_after_cooldown_c"] <= 0.2
@@ -160,8 +162,8 @@ def test_injected_failures_fall_back_and_recover(trace):
     def fault(k, layer):
         return 80 <= k < 95 or (layer == "scheduling" and k in (120, 121))
 
-    ctrl = HMPCController(trace, params=MP, piloting="nlp", fault_injector=fault)
-    res = simulate(trace, ctrl, RuleBasedSplit(), plant=PLANT)
+    ctrl = HMPCController.from_scenario(trace, SC, piloting="nlp", fault_injector=fault)
+    res = simulate(trace, ctrl, RuleBasedSplit.from_scenario(SC), SC)
     log = ctrl.log_frame()
     assert len(res.timeseries) == len(trace) == len(log)  # the loop completed
     assert list(log["mode"].iloc[80:82]) == ["shifted", "shifted"]  # previous plan shifted
@@ -171,12 +173,12 @@ def test_injected_failures_fall_back_and_recover(trace):
     assert (~log["pilot_ok"]).sum() == 15 and (~log["sched_ok"]).sum() == 17
     ts = res.timeseries
     window = ts.iloc[80:140]
-    assert window.t_cab_c.max() <= MP.t_ul_c + 0.2 and window.t_cab_c.min() >= MP.t_ll_c
+    assert window.t_cab_c.max() <= COMFORT.t_ul_c + 0.2 and window.t_cab_c.min() >= COMFORT.t_ll_c
 
 
 def test_genuine_solver_failure_is_caught(trace):
-    ctrl = HMPCController(trace.iloc[:40], params=MP, piloting="nlp", ipopt_options={"max_iter": 1})
-    res = simulate(trace.iloc[:40], ctrl, RuleBasedSplit(), plant=PLANT)
+    ctrl = HMPCController.from_scenario(trace.iloc[:40], SC, piloting="nlp", ipopt_options={"max_iter": 1})
+    res = simulate(trace.iloc[:40], ctrl, RuleBasedSplit.from_scenario(SC), SC)
     log = ctrl.log_frame()
     assert len(res.timeseries) == 40
     assert (~log["sched_ok"]).any()
@@ -186,11 +188,15 @@ def test_genuine_solver_failure_is_caught(trace):
 
 def test_bad_inputs_rejected(trace):
     with pytest.raises(ParameterError, match="piloting"):
-        HMPCController(trace, params=MP, piloting="lp")
+        HMPCController.from_scenario(trace, SC, piloting="lp")
     with pytest.raises(ParameterError, match="sched_period_s"):
-        HMPCController(trace, params=MP, sched_period_s=0)
+        HMPCController.from_scenario(trace, SC, sched_period_s=0)
     with pytest.raises(ParameterError, match="speed preview"):
-        HMPCController(np.array([1.0, -2.0]), params=MP)
+        HMPCController.from_scenario(np.array([1.0, -2.0]), SC)
+    # the H-MPC's comfort band: T_UL from the set-point to 5 K above it
+    with pytest.raises(ParameterError, match=r"comfort.t_ul_c = 25 °C is outside the allowed range \[26, 31\] °C"):
+        HMPCController.from_scenario(trace, SC.updated(t_ul_c=25.0))
+    check_mpc_comfort(SC.updated(t_ul_c=31.0).comfort)
 
 
 def test_run_cabin_writes_outputs(tmp_path, trace):

@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from hevptm.formulations import export
 from hevptm.studies import cli, io, rundir
 from hevptm.studies.cli import main
 
@@ -152,8 +153,6 @@ def test_export_extension_must_match_the_format(tmp_path, capsys, fmt, name):
 
 
 def test_every_export_format_has_its_extension():
-    from hevptm.formulations import export
-
     assert set(export.FORMATS) == set(cli.EXPORT_SUFFIXES) == set(cli.EXPORT_CONTENT)
 
 

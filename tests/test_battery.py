@@ -8,14 +8,17 @@ import pytest
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import Eq3Battery, EquivalentCircuitBattery, battery_model
 from hevptm.formulations.cycles import load_trace, stop_and_go_trace
-from hevptm.formulations.params import ParameterError, load_battery_ecm, load_plant, with_battery
+from hevptm.formulations.params import ParameterError, load_battery_ecm, with_battery
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads, solve_mip
 from hevptm.solvers.simulate import simulate
 
-PLANT = load_plant()
-PHYS = with_battery(PLANT, "physical")
+SC = load_scenario()
+SC_PHYS = SC.updated(battery="physical")
+PLANT, PHYS = SC.plant, SC_PHYS.plant
+AC = ConstantSetpointAC.from_scenario(SC)
 
 
 def test_models_and_parameters():
@@ -100,8 +103,8 @@ def test_eq3_and_physical_agree_over_the_operating_range():
 
 def test_simulate_physical_udds_within_10pct_of_eq3():
     tr = load_trace("udds")
-    a = simulate(tr, ConstantSetpointAC(), RuleBasedSplit()).summary
-    b = simulate(tr, ConstantSetpointAC(), RuleBasedSplit(), plant=PHYS).summary
+    a = simulate(tr, AC, RuleBasedSplit.from_scenario(SC), SC).summary
+    b = simulate(tr, AC, RuleBasedSplit.from_scenario(SC), SC_PHYS).summary
     assert b["battery"] == "physical" and b["feasible"]
     assert abs(b["energy_equiv_mj"] / a["energy_equiv_mj"] - 1) < 0.10
     assert abs(b["soc_end_pct"] - b["soc_start_pct"]) < 1.5
@@ -110,17 +113,17 @@ def test_simulate_physical_udds_within_10pct_of_eq3():
 @pytest.fixture(scope="module")
 def short_loads():
     trace = stop_and_go_trace(n_stops=2)
-    return trace, baseline_loads(trace, PHYS)
+    return trace, baseline_loads(trace, SC_PHYS)
 
 
 def test_dp_on_physical_battery_is_exact_on_its_grid(short_loads):
     trace, L = short_loads
     with pytest.raises(ValueError, match="depends on SOC"):
-        solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, kernel="fast")
-    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, soc_step_pct=0.05, soc_range_pct=(45, 75), n_pmg=101)
+        solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0, kernel="fast")
+    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0, soc_step_pct=0.05, soc_range_pct=(45, 75), n_pmg=101)
     assert sol.kernel == "reference" and sol.control_grid == "pmg"
     ctl = sol.controller()
-    res = simulate(trace, ConstantSetpointAC(), ctl, plant=PHYS)
+    res = simulate(trace, AC, ctl, SC_PHYS)
     assert not ctl.infeasible_steps and abs(res.summary["soc_end_pct"] - 60.0) <= 0.1 + 1e-9
     assert res.summary["energy_equiv_mj"] * 1e6 == pytest.approx(sol.objective_j, rel=3e-3)
     assert res.summary["energy_equiv_mj"] < L["result"].summary["energy_equiv_mj"]
@@ -130,15 +133,15 @@ def test_dp_on_physical_battery_is_exact_on_its_grid(short_loads):
     inc = b.soc_increment_pct(ts["p_mg_w"].to_numpy(), ts["p_ac_w"].to_numpy(), ts["soc_pct"].to_numpy())
     np.testing.assert_allclose(np.diff(ts["soc_pct"]), inc[:-1], atol=1e-10)
     with pytest.raises(ValueError, match="battery model 'physical' is not supported"):
-        solve_mip(L["p_trac_w"], L["p_ac_w"], PHYS)
+        solve_mip(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0)
 
 
 @pytest.mark.parametrize("cycle, lo, hi", [("udds", 2.95, 3.45), ("hwfet", 3.0, 3.5)])
 def test_marginal_value_of_soc(cycle, lo, hi):
     # the charge-sustaining marginal on UDDS is ~3.15 J of fuel per J of battery energy, HWFET ~3.24;
     # the fixed factor 1/(0.38 x 0.85) = 3.10 undervalues it
-    L = baseline_loads(load_trace(cycle))
-    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=0.1, soc_range_pct=(45, 75))
+    L = baseline_loads(load_trace(cycle), SC)
+    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SC.initial.soc_pct, soc_step_pct=0.1, soc_range_pct=(45, 75))
     ratio = sol.marginal_soc_value_j_per_pct() / PLANT.battery.energy_per_pct_j
     assert lo < ratio < hi
     assert ratio > pt.fuel_per_battery_energy(PLANT.accounting)

@@ -10,20 +10,23 @@ import hevptm.solvers  # noqa: F401  (registers hevptm_ipopt)
 from hevptm.formulations import cabin as cab
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.blocks import add_horizon
-from hevptm.formulations.blocks.cabin import ComfortBand, add_cabin_block, default_x0
+from hevptm.formulations.blocks.cabin import ComfortBand, add_cabin_block
 from hevptm.formulations.blocks.longitudinal import (Arrival, DrivingTask, TaskInfeasibleError, add_longitudinal_block,
                                                      check_task, speed_trace)
 from hevptm.formulations.blocks.powersplit import add_powersplit_block, export_loads
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.solvers.dp import control_set
 from hevptm.solvers.joint import solve_stage1
-from hevptm.solvers.scaling import deactivate_scaling, scale_in_place
+from hevptm.solvers.scaling import deactivate_scaling, scale_in_place, unscaled_value
 from hevptm.solvers.simulate import simulate
 
-PLANT = load_plant()
+SC = load_scenario()
+PLANT, AMB = SC.plant, SC.ambient
+INPUTS = dict(x0=SC.initial.cabin, t_amb_c=AMB.t_amb_c, q_solar_w=AMB.q_solar_w)
 
 
 def _window_task():
@@ -41,7 +44,7 @@ def test_stage1_on_the_block_meets_the_task_and_the_plant_agrees():
     assert v.shape == (task.duration_s,) and v.min() >= -1e-9 and v.max() <= task.v_max_mps + 1e-6
     # the simulator scores exactly the model's distance (same kinematics convention)
     trace = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
-    s = simulate(trace, ConstantSetpointAC(), RuleBasedSplit()).summary
+    s = simulate(trace, ConstantSetpointAC.from_scenario(SC), RuleBasedSplit.from_scenario(SC), SC).summary
     assert s["distance_m"] == pytest.approx(task.distance_m, rel=1e-6)
     # the stop bar is crossed inside its window, not before it opens
     x = np.concatenate([[0.0], np.cumsum(step_kinematics(v)[0])])
@@ -86,22 +89,23 @@ def test_cabin_block_takes_numbers_or_components_and_follows_the_plant():
     m.v = pyo.Var(h.steps, initialize=12.0)                       # a "speed variable" of a larger model
     m.cabin = pyo.Block()
     w, sp = np.linspace(0.08, 0.14, n), np.linspace(9.0, 4.0, n)
-    add_cabin_block(m.cabin, h, c, eta={k: cab.eta_ac(m.v[k], c) for k in h.steps}, inputs={"w_bl_kgps": w, "t_evap_sp_c": sp})
-    x = default_x0(c)
+    add_cabin_block(m.cabin, h, c, **INPUTS, eta={k: cab.eta_ac(m.v[k], c) for k in h.steps},
+                    inputs={"w_bl_kgps": w, "t_evap_sp_c": sp})
+    x = SC.initial.cabin
     xs = [x["t_cab_c"], x["t_int_c"], x["t_shell_c"], x["t_evap_c"]]
     for k in range(n):
-        p_ac = cab.ac_power_w(w[k], xs[0], c.t_amb_c, xs[3], 12.0, c)
+        p_ac = cab.ac_power_w(w[k], xs[0], AMB.t_amb_c, xs[3], 12.0, c)
         # the model's expressions at the plant's states reproduce the plant's A/C power
         for name, val in zip(("t_cab", "t_int", "t_shell", "t_evap"), xs):
             getattr(m.cabin, name)[k].set_value(val)
         assert pyo.value(m.cabin.p_ac_w[k]) == pytest.approx(p_ac, rel=1e-12)
-        xs = list(cab.cabin_step(*xs, w[k], c.t_amb_c, c.q_solar_w, c)) + [cab.evap_step_c(xs[3], sp[k], c)]
+        xs = list(cab.cabin_step(*xs, w[k], AMB.t_amb_c, AMB.q_solar_w, c)) + [cab.evap_step_c(xs[3], sp[k], c)]
     with pytest.raises(ParameterError, match="T_UL = 21 °C is below T_LL = 22 °C"):
-        add_cabin_block(pyo.Block(concrete=True), h, c, comfort=ComfortBand(22.0, 21.0))
+        add_cabin_block(pyo.Block(concrete=True), h, c, **INPUTS, comfort=ComfortBand(22.0, 21.0))
 
 
 def test_one_admissible_split_everywhere():
-    L = export_loads(PLANT)
+    L = export_loads(SC)
     d = pt.split_limits(L["p_trac_w"], L["p_ac_w"], PLANT)
     # the MILP block's engine range and M/G bounds
     m = pyo.ConcreteModel()
@@ -125,7 +129,7 @@ def test_one_admissible_split_everywhere():
 
 def test_nonlinear_split_block_with_expression_loads_solves():
     # loads as Pyomo components (here fixed variables standing for another block's expressions)
-    L = export_loads(PLANT)
+    L = export_loads(SC)
     n = 60
     m = pyo.ConcreteModel()
     h = add_horizon(m, n)
@@ -168,6 +172,5 @@ def test_scaling_keeps_named_expressions_shared_and_values_in_si():
     m.e.set_value(saved)
     res = pyo.SolverFactory("hevptm_ipopt").solve(m, options={"print_level": 0})
     assert res.solver.termination_condition == pyo.TerminationCondition.optimal
-    from hevptm.solvers.scaling import unscaled_value
     assert unscaled_value(m, m.p) == pytest.approx(1e3, rel=1e-6)
     deactivate_scaling(m)

@@ -10,7 +10,7 @@ from hevptm.formulations import export, registry
 from hevptm.formulations.cycles import TraceError, load_trace
 from hevptm.formulations.powertrain import soc_increment_pct
 from hevptm.formulations.params import load_plant
-from hevptm.studies.cli import main
+from hevptm.studies.cli import build_parser, main
 
 COLUMNS = ["t_s", "v_mps", "p_trac_w", "p_eng_w", "p_mg_w", "p_ac_w", "soc_pct", "fuel_rate_gps", "t_cab_c"]
 KEYS = ["distance_m", "duration_s", "fuel_g", "fuel_mj", "soc_start_pct", "soc_end_pct", "energy_equiv_mj",
@@ -73,8 +73,6 @@ def test_identical_runs_write_identical_files_and_timings_apart(tmp_path):
 
 
 def test_every_subcommand_has_help(capsys):
-    from hevptm.studies.cli import build_parser
-
     parser = build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")
     for name in sub.choices:

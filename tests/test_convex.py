@@ -5,9 +5,9 @@ import osqp
 import pytest
 import scipy.sparse as sp
 
-from hevptm.formulations import ac_mpc as am
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import convex
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
@@ -15,8 +15,8 @@ from hevptm.solvers.hmpc import PilotingQP
 from hevptm.solvers.mip import baseline_loads
 from hevptm.solvers.simulate import simulate
 
-PLANT = load_plant()
-MP = am.load_ac_mpc()
+SC = load_scenario()
+PLANT, MP = SC.plant, SC.controllers.ac_mpc
 
 
 def test_cvxpy_qp_equals_osqp_on_the_same_matrices():
@@ -77,9 +77,9 @@ def test_uninstalled_or_unknown_solver_is_a_clear_error():
 @pytest.fixture(scope="module")
 def split_case():
     trace = stop_and_go_trace().iloc[:300].reset_index(drop=True)
-    loads = baseline_loads(trace, PLANT)
+    loads = baseline_loads(trace, SC)
     sol = solve_dp(loads["p_trac_w"], loads["p_ac_w"], PLANT, 60.0, soc_step_pct=0.05)
-    dp = simulate(trace, ConstantSetpointAC(), sol.controller(), plant=PLANT, soc0_pct=60.0)
+    dp = simulate(trace, ConstantSetpointAC.from_scenario(SC), sol.controller(), SC)
     return trace, loads, dp
 
 
@@ -91,7 +91,7 @@ def test_convex_split_with_dp_modes_is_at_least_as_good_as_dp_and_tight(split_ca
     # the DP's trajectory is feasible for the convex problem (same modes, Eq. 3 with equality)
     assert r.objective_j / 1e6 <= dp.summary["energy_equiv_mj"] * (1 + 1e-6)
     assert r.info["relaxation_slack_pct"] < 1e-5  # Eq. (3) holds with equality at the optimum
-    res = simulate(trace, ConstantSetpointAC(), r.controller(), plant=PLANT, soc0_pct=60.0)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
     assert res.summary["energy_equiv_mj"] == pytest.approx(r.objective_j / 1e6, rel=1e-5)
     assert abs(res.summary["soc_end_pct"] - 60.0) <= 0.1 + 1e-6
     np.testing.assert_allclose(res.timeseries["soc_pct"], r.soc_model_pct[:-1], atol=1e-5)
@@ -101,7 +101,7 @@ def test_convex_split_with_rule_modes_is_worse_than_dp(split_case):
     trace, loads, dp = split_case
     rule_on = loads["result"].timeseries["p_eng_w"].to_numpy() > 0
     r = convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], rule_on, PLANT, 60.0)
-    res = simulate(trace, ConstantSetpointAC(), r.controller(), plant=PLANT, soc0_pct=60.0)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
     assert res.summary["energy_equiv_mj"] > dp.summary["energy_equiv_mj"]
     # and better than the rule itself on the same on/off sequence (or equal)
     assert res.summary["energy_equiv_mj"] <= loads["result"].summary["energy_equiv_mj"] + 1e-9
@@ -111,8 +111,8 @@ def test_convex_split_bad_input(split_case):
     _, loads, _ = split_case
     n = len(loads["p_trac_w"])
     with pytest.raises(ParameterError, match="equal length"):
-        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n - 1, bool), PLANT)
+        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n - 1, bool), PLANT, 60.0)
     with pytest.raises(ParameterError, match="terminal"):
-        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n, bool), PLANT, terminal="x")
+        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n, bool), PLANT, 60.0, terminal="x")
     with pytest.raises(ParameterError, match="time_limit_s"):
-        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n, bool), PLANT, time_limit_s=0.0)
+        convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], np.ones(n, bool), PLANT, 60.0, time_limit_s=0.0)

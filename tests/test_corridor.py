@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import time
 
 import numpy as np
@@ -92,7 +93,9 @@ def test_scoring_is_the_simulator_on_the_saved_trace(study):
     for _, row in veh.iterrows():
         for mode in ("eco", "baseline"):
             tr = pd.read_csv(out / "traces" / f"{row['vehicle_id']}_{mode}.csv")
-            res = cs.simulate(tr[["t_s", "v_mps"]], cs.ConstantSetpointAC(), cs.RuleBasedSplit())
+            sc = cs.load_scenario()
+            res = cs.simulate(tr[["t_s", "v_mps"]], cs.ConstantSetpointAC.from_scenario(sc),
+                              cs.RuleBasedSplit.from_scenario(sc), sc)
             assert row[f"{mode}_energy_mj"] == pytest.approx(res.summary["energy_equiv_mj"], rel=1e-5)
             assert row[f"{mode}_fuel_g"] == pytest.approx(res.summary["fuel_g"], rel=1e-5)
         expect = 100.0 * (row["baseline_energy_mj"] - row["eco_energy_mj"]) / row["baseline_energy_mj"]
@@ -137,8 +140,6 @@ def test_count_stops_hysteresis():
 
 
 def test_corrupted_saved_files_are_named(study, tmp_path):
-    import shutil
-
     out = tmp_path / "copy"
     shutil.copytree(study["out"], out)
     (out / "vehicles" / "veh_001.json").write_text('{"row": {"vehicle_id": "veh_0')
@@ -206,7 +207,7 @@ def test_one_vehicle_traces_pair():
         assert list(tr.columns[:2]) == ["t_s", "v_mps"]
         assert tr["t_s"].iloc[0] == 0.0 and np.allclose(np.diff(tr["t_s"]), 1.0)
         assert 3300.0 < tr["pos_m"].iloc[-1] < 3600.0
-    assert info["eco_energy_mj"] == pytest.approx(cs.score_trace(eco)["energy_equiv_mj"])
+    assert info["eco_energy_mj"] == pytest.approx(cs.score_trace(eco, cs.load_scenario())["energy_equiv_mj"])
     assert {c["tls_id"] for c in info["crossings"] if c["run"] == "eco"} == {f"I{k}" for k in range(1, 7)}
     assert all(c["signal_state"] != "r" for c in info["crossings"])
     assert eco["v_cmd_mps"].iloc[1:].notna().all() and base["v_cmd_mps"].isna().all()

@@ -5,30 +5,34 @@ import pytest
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import TerminalInfeasibleError, solve_dp
 from hevptm.solvers.mip import baseline_loads
 from hevptm.solvers.simulate import InfeasibleDemandError, simulate
 
 
+SC = load_scenario()
+PLANT, SOC0 = SC.plant, SC.initial.soc_pct
+
+
 @pytest.fixture(scope="module")
 def short():
     trace = stop_and_go_trace(n_stops=3)
-    return trace, baseline_loads(trace)
+    return trace, baseline_loads(trace, SC)
 
 
 @pytest.fixture(scope="module")
 def plant():
-    return load_plant()
+    return PLANT
 
 
 @pytest.mark.parametrize("grid", ["lattice", "pmg"])
 def test_fast_kernel_equals_reference(short, grid):
     _, L = short
     kw = dict(n_soc=201, soc_range_pct=(50.0, 70.0), control_grid=grid, n_pmg=41)
-    a = solve_dp(L["p_trac_w"], L["p_ac_w"], kernel="fast", **kw)
-    b = solve_dp(L["p_trac_w"], L["p_ac_w"], kernel="reference", **kw)
+    a = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="fast", **kw)
+    b = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="reference", **kw)
     assert a.objective_j == pytest.approx(b.objective_j, rel=1e-9)
     for k in (0, len(L["p_trac_w"]) // 2, len(L["p_trac_w"]) - 1):
         fa, fb = np.isfinite(a.ctg[k].J), np.isfinite(b.ctg[k].J)
@@ -38,9 +42,9 @@ def test_fast_kernel_equals_reference(short, grid):
 
 def test_dp_beats_rule_and_replay_respects_terminal_and_eq3(short, plant):
     trace, L = short
-    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=0.1, soc_tol_pct=0.1)
+    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=0.1, soc_tol_pct=0.1)
     ctl = sol.controller()
-    res = simulate(trace, ConstantSetpointAC(), ctl)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), ctl, SC)
     base = L["result"].summary["energy_equiv_mj"]
     assert res.summary["energy_equiv_mj"] < base
     assert abs(res.summary["soc_end_pct"] - 60.0) <= 0.1 + 1e-9
@@ -56,8 +60,8 @@ def test_dp_beats_rule_and_replay_respects_terminal_and_eq3(short, plant):
 
 def test_terminal_cost_mode_runs(short):
     _, L = short
-    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=0.2, terminal="cost", soc_range_pct=(40, 80))
-    e = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=0.2, terminal="equal", soc_range_pct=(40, 80))
+    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=0.2, terminal="cost", soc_range_pct=(40, 80))
+    e = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=0.2, terminal="equal", soc_range_pct=(40, 80))
     assert sol.objective_j <= e.objective_j + 1e-6     # the constraint can only raise the optimum
 
 
@@ -65,19 +69,19 @@ def test_grid_convergence(short):
     trace, L = short
     e = []
     for step in (0.2, 0.1, 0.05):
-        sol = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=step, soc_range_pct=(45, 75))
-        e.append(simulate(trace, ConstantSetpointAC(), sol.controller()).summary["energy_equiv_mj"])
+        sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=step, soc_range_pct=(45, 75))
+        e.append(simulate(trace, ConstantSetpointAC.from_scenario(SC), sol.controller(), SC).summary["energy_equiv_mj"])
     assert abs(e[2] - e[1]) / e[2] < 0.005
 
 
 def test_narrow_terminal_window_inside_one_cell(short):
     trace, L = short
-    sol = solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], soc_step_pct=0.5, soc_tol_pct=0.02, n_sub=32,
+    sol = solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], PLANT, SOC0, soc_step_pct=0.5, soc_tol_pct=0.02, n_sub=32,
                    soc_range_pct=(50, 70))
     out = sol.rollout()
     assert abs(out["soc_pct"][-1] - 60.0) <= 0.02 + 1e-9
     with pytest.raises(ValueError, match="soc_tol_pct"):
-        solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], soc_step_pct=0.5, soc_tol_pct=0.02, n_sub=4)
+        solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], PLANT, SOC0, soc_step_pct=0.5, soc_tol_pct=0.02, n_sub=4)
 
 
 def test_infeasible_demand_names_second_and_limit(short):
@@ -85,22 +89,22 @@ def test_infeasible_demand_names_second_and_limit(short):
     p = L["p_trac_w"].copy()
     p[37] = 130e3
     with pytest.raises(InfeasibleDemandError, match=r"t = 37 s.*engine max"):
-        solve_dp(p, L["p_ac_w"], soc_step_pct=0.5)
+        solve_dp(p, L["p_ac_w"], PLANT, SOC0, soc_step_pct=0.5)
 
 
 def test_unreachable_terminal_soc(short):
     _, L = short
     with pytest.raises(TerminalInfeasibleError, match="terminal SOC window"):
-        solve_dp(L["p_trac_w"][:60], L["p_ac_w"][:60], soc_step_pct=0.5, soc_final_pct=90.0)
+        solve_dp(L["p_trac_w"][:60], L["p_ac_w"][:60], PLANT, SOC0, soc_step_pct=0.5, soc_final_pct=90.0)
 
 
 def test_bad_arguments(short):
     _, L = short
     with pytest.raises(ValueError, match="terminal"):
-        solve_dp(L["p_trac_w"], L["p_ac_w"], terminal="free")
+        solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, terminal="free")
     with pytest.raises(ValueError, match="soc0_pct"):
-        solve_dp(L["p_trac_w"], L["p_ac_w"], soc0_pct=99.0)
+        solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, 99.0)
     bad = L["p_ac_w"].copy()
     bad[3] = np.nan
     with pytest.raises(ValueError, match="step 3"):
-        solve_dp(L["p_trac_w"], bad)
+        solve_dp(L["p_trac_w"], bad, PLANT, SOC0)

@@ -5,7 +5,8 @@ import pytest
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.powersplit_mip import powersplit_data
 from hevptm.solvers import ecms
 from hevptm.solvers.baseline import ConstantSetpointAC
@@ -13,13 +14,14 @@ from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads
 from hevptm.solvers.simulate import simulate
 
-PLANT = load_plant()
+SC = load_scenario()
+PLANT = SC.plant
 
 
 @pytest.fixture(scope="module")
 def case():
     trace = stop_and_go_trace().iloc[:400].reset_index(drop=True)
-    return trace, baseline_loads(trace, PLANT)
+    return trace, baseline_loads(trace, SC)
 
 
 def _h(p_eng, p_trac, p_ac, s):
@@ -37,7 +39,7 @@ def test_decision_is_the_exact_minimum_over_the_admissible_set(case, s):
     for k in rng.choice(len(loads["p_trac_w"]), 40, replace=False):
         p_trac, p_ac = loads["p_trac_w"][k], loads["p_ac_w"][k]
         d = powersplit_data([p_trac], [p_ac], PLANT)
-        pe = ecms.ecms_engine_power_w(p_trac, p_ac, s, PLANT)
+        pe = ecms.ecms_engine_power_w(p_trac, p_ac, s, PLANT, 60.0)
         cands = [0.0] if d["off_ok"][0] else []
         if d["on_ok"][0]:
             cands += list(np.linspace(d["L"][0], d["U"][0], 4001))
@@ -58,13 +60,13 @@ def test_tuned_ecms_is_charge_sustaining_and_matches_dp(case):
     trace, loads = case
     tu = ecms.tune_ecms(loads["p_trac_w"], loads["p_ac_w"], PLANT, 60.0)
     assert tu.converged and abs(tu.soc_end_pct - 60.0) <= 0.1
-    res = simulate(trace, ConstantSetpointAC(), tu.controller(), plant=PLANT, soc0_pct=60.0)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), tu.controller(), SC)
     # the replay reproduces the tuning rollout (admissible commands pass the plant unchanged)
     roll = ecms.rollout(loads["p_trac_w"], loads["p_ac_w"], tu.s, PLANT, 60.0)
     np.testing.assert_allclose(res.timeseries["p_eng_w"], roll["p_eng_w"], atol=1e-6)
     assert res.summary["soc_end_pct"] == pytest.approx(roll["soc_pct"][-1], abs=1e-9)
     sol = solve_dp(loads["p_trac_w"], loads["p_ac_w"], PLANT, 60.0, soc_step_pct=0.05)
-    dp = simulate(trace, ConstantSetpointAC(), sol.controller(), plant=PLANT, soc0_pct=60.0).summary
+    dp = simulate(trace, ConstantSetpointAC.from_scenario(SC), sol.controller(), SC).summary
     assert abs(res.summary["energy_equiv_mj"] / dp["energy_equiv_mj"] - 1.0) < 0.005
 
 
@@ -75,7 +77,7 @@ def test_adaptive_ecms_holds_the_soc_closer_to_its_reference(case):
     assert adapt.converged
     dev = {}
     for name, tu in (("plain", plain), ("adaptive", adapt)):
-        res = simulate(trace, ConstantSetpointAC(), tu.controller(), plant=PLANT, soc0_pct=60.0)
+        res = simulate(trace, ConstantSetpointAC.from_scenario(SC), tu.controller(), SC)
         dev[name] = np.abs(res.timeseries["soc_pct"] - 60.0).max()
         assert abs(res.summary["soc_end_pct"] - 60.0) <= 0.1
     assert dev["adaptive"] < dev["plain"]

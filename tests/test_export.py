@@ -30,7 +30,9 @@ from pyomo.core.expr.visitor import identify_variables
 
 import hevptm.solvers  # noqa: F401  (registers hevptm_ipopt)
 from hevptm.formulations import export, registry
+from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.mip import baseline_loads
 
 REL = 1e-8
@@ -42,13 +44,16 @@ LATEX_CHECKED = ("example", "ac_scheduling", "ac_piloting", "speed_fit", "powers
 
 @pytest.fixture(scope="module")
 def mip_loads():
-    return baseline_loads(stop_and_go_trace().iloc[:MIP_STEPS].reset_index(drop=True))
+    sc = load_scenario()
+    loads = baseline_loads(stop_and_go_trace().iloc[:MIP_STEPS].reset_index(drop=True), sc)
+    return dict(loads, plant=sc.plant, soc0_pct=sc.initial.soc_pct)
 
 
 def _build(name, mip_loads):
     entry = registry.get(name)
     if name.startswith("powersplit"):
-        return entry.build(p_trac_w=mip_loads["p_trac_w"], p_ac_w=mip_loads["p_ac_w"])
+        return entry.build(p_trac_w=mip_loads["p_trac_w"], p_ac_w=mip_loads["p_ac_w"], plant=mip_loads["plant"],
+                           soc0_pct=mip_loads["soc0_pct"])
     return entry.build()
 
 
@@ -267,8 +272,8 @@ def test_latex_names_every_constraint_family_of_the_code(name):
 @pytest.mark.parametrize("options", [dict(fuel="bigm"), dict(soc_cuts="plain"), dict(terminal="cost"),
                                      dict(min_on_s=3, min_off_s=2), dict(relax=True, fuel="bigm")])
 def test_mip_latex_follows_the_options_it_was_built_with(options, mip_loads):
-    from hevptm.formulations import powersplit_mip as psm
-    model = psm.build_powersplit_mip_model(mip_loads["p_trac_w"], mip_loads["p_ac_w"], **options)
+    model = psm.build_powersplit_mip_model(mip_loads["p_trac_w"], mip_loads["p_ac_w"], mip_loads["plant"],
+                                           soc0_pct=mip_loads["soc0_pct"], **options)
     _check_tags(model)
     tex = model.latex
     assert ("big-M" in tex) == (options.get("fuel") == "bigm")

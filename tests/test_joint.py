@@ -2,6 +2,7 @@
 invariants, the decomposition, the corridor task, and bad inputs."""
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -122,6 +123,5 @@ def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra
     err = capsys.readouterr().err
     assert rc == 2
     assert "error" in err and "Traceback" not in err
-    import re
     assert re.search(message, err), err
     assert not out.exists() or not any(out.iterdir())

@@ -1,24 +1,35 @@
 """Stage III MILP / LP relaxation: bounds ordering, agreement with DP, replay, export builders."""
 
+import argparse
+import json
+
 import numpy as np
+import pandas as pd
+import pyomo.environ as pyo
 import pytest
 
 from hevptm.formulations import powersplit_mip as psm
+from hevptm.formulations import powertrain as pt
 from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.mip import baseline_loads, solve_mip, solve_mip_rolling
 from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.studies.powersplit import add_powersplit_arguments, run_powersplit
+
+SC = load_scenario()
+PLANT, SOC0 = SC.plant, SC.initial.soc_pct
 
 
 @pytest.fixture(scope="module")
 def case():
     trace = stop_and_go_trace(n_stops=2)
-    L = baseline_loads(trace)
-    dp = solve_dp(L["p_trac_w"], L["p_ac_w"], soc_step_pct=0.05, soc_range_pct=(45, 75))
-    dp_rep = simulate(trace, ConstantSetpointAC(), dp.controller())
-    mip = solve_mip(L["p_trac_w"], L["p_ac_w"], time_limit_s=30)
-    lp = solve_mip(L["p_trac_w"], L["p_ac_w"], relax=True, time_limit_s=30)
+    L = baseline_loads(trace, SC)
+    dp = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=0.05, soc_range_pct=(45, 75))
+    dp_rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), dp.controller(), SC)
+    mip = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, time_limit_s=30)
+    lp = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, relax=True, time_limit_s=30)
     return trace, L, dp, dp_rep, mip, lp
 
 
@@ -35,7 +46,7 @@ def test_relaxation_below_mip_and_bound_below_dp(case):
 
 def test_mip_replay_agrees_with_dp(case):
     trace, L, dp, dp_rep, mip, lp = case
-    rep = simulate(trace, ConstantSetpointAC(), mip.controller())
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), mip.controller(), SC)
     e_mip, e_dp = rep.summary["energy_equiv_mj"], dp_rep.summary["energy_equiv_mj"]
     assert abs(e_mip - e_dp) / e_dp < 0.03
     assert e_mip < L["result"].summary["energy_equiv_mj"]
@@ -45,14 +56,14 @@ def test_mip_replay_agrees_with_dp(case):
 
 def test_bigm_relaxation_is_weaker(case):
     trace, L, dp, dp_rep, mip, lp = case
-    lp_bigm = solve_mip(L["p_trac_w"], L["p_ac_w"], relax=True, fuel="bigm")
+    lp_bigm = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, relax=True, fuel="bigm")
     assert lp_bigm.incumbent_j < lp.incumbent_j
 
 
 def test_rolling_horizon_feasible(case):
     trace, L, dp, dp_rep, mip, lp = case
-    r = solve_mip_rolling(L["p_trac_w"], L["p_ac_w"], window_s=120, overlap_s=40, time_limit_s=30)
-    rep = simulate(trace, ConstantSetpointAC(), r.controller())
+    r = solve_mip_rolling(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, window_s=120, overlap_s=40, time_limit_s=30)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
     assert rep.summary["energy_equiv_mj"] < L["result"].summary["energy_equiv_mj"]
     assert r.incumbent_j == pytest.approx(rep.summary["energy_equiv_mj"] * 1e6, rel=1e-6)
 
@@ -70,18 +81,14 @@ def test_infeasible_demand(case):
     p = L["p_trac_w"].copy()
     p[11] = 150e3
     with pytest.raises(InfeasibleDemandError, match="step 11"):
-        solve_mip(p, L["p_ac_w"])
+        solve_mip(p, L["p_ac_w"], PLANT, SOC0)
     with pytest.raises(ValueError, match="rel_gap"):
-        solve_mip(L["p_trac_w"], L["p_ac_w"], rel_gap=2.0)
+        solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, rel_gap=2.0)
 
 
 def test_study_compare_and_single(tmp_path):
-    import argparse
-    import json
 
-    import pandas as pd
 
-    from hevptm.studies.powersplit import add_powersplit_arguments, run_powersplit
     csv = tmp_path / "short.csv"
     stop_and_go_trace(n_stops=1).to_csv(csv, index=False)
     ap = add_powersplit_arguments(argparse.ArgumentParser())
@@ -117,43 +124,39 @@ def test_one_gap_definition_nodes_and_corrected_replay_in_the_window(case):
     c = mip.info["correction"]
     assert c["status"] == "ok" and c["mode_changes"] == 0
     assert np.array_equal(mip.p_eng_w > 0, mip.u > 0.5)
-    rep = simulate(trace, ConstantSetpointAC(), mip.controller())
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), mip.controller(), SC)
     assert abs(rep.summary["soc_end_pct"] - 60.0) <= 0.1 - 0.5e-3
     assert rep.summary["soc_end_pct"] == pytest.approx(c["soc_end_exact_after_pct"], abs=1e-9)
     # ... and does not cost more than the DP's schedule beyond its grid error
     assert rep.summary["energy_equiv_mj"] <= dp_rep.summary["energy_equiv_mj"] * (1 + 1e-4)
     # without the correction the MILP's own schedule is replayed
-    raw = solve_mip(L["p_trac_w"], L["p_ac_w"], time_limit_s=30, correct=False)
+    raw = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, time_limit_s=30, correct=False)
     assert "correction" not in raw.info and np.allclose(raw.p_eng_w, raw.p_eng_milp_w)
 
 
 def test_perspective_soc_cuts_tighten_the_relaxation(case):
     trace, L, dp, dp_rep, mip, lp = case
-    plain = solve_mip(L["p_trac_w"], L["p_ac_w"], relax=True, soc_cuts="plain", time_limit_s=30)
+    plain = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, relax=True, soc_cuts="plain", time_limit_s=30)
     assert lp.incumbent_j > plain.incumbent_j
     # the hull formulation's relaxation is within 0.5 % of the MILP (Eq. 3 coupled only through SOC)
     assert (mip.incumbent_j - lp.incumbent_j) / mip.incumbent_j < 0.005
     with pytest.raises(ValueError, match="soc_cuts must be 'perspective' or 'plain'"):
-        solve_mip(L["p_trac_w"], L["p_ac_w"], soc_cuts="hull")
+        solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_cuts="hull")
 
 
 def test_warm_start_is_taken_by_highs(case):
     """HiGHS stops at the first incumbent that meets an objective target: with a target every
     point meets, that incumbent is the start point when HiGHS took it."""
-    import pyomo.environ as pyo
-
-    from hevptm.formulations import powertrain as pt
-    from hevptm.formulations.params import load_plant
     trace, L, *_ = case
-    plant = load_plant()
+    plant = PLANT
     start = L["result"].timeseries["p_eng_w"].to_numpy()   # the rule's schedule, far from optimal
-    r = solve_mip(L["p_trac_w"], L["p_ac_w"], terminal="cost", warm_start_p_eng_w=start, correct=False,
+    r = solve_mip(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, terminal="cost", warm_start_p_eng_w=start, correct=False,
                   solver_options={"objective_target": 1e12})
     assert r.info["warm_start"] == "used" and r.termination == "objectiveLimit"
     d = pt.split_limits(L["p_trac_w"], L["p_ac_w"], plant)
     soc = pt.soc_trajectory_pct(60.0, d["p_pt_off"] - start, L["p_ac_w"], plant.battery)
     fuel = np.where(start > 0, pt.engine_fuel_power_w(start, plant.engine), 0.0).sum()
-    m = psm.build_powersplit_mip_model(L["p_trac_w"], L["p_ac_w"], plant, terminal="cost")
+    m = psm.build_powersplit_mip_model(L["p_trac_w"], L["p_ac_w"], plant, SOC0, terminal="cost")
     expected = fuel + m.phi_j_per_pct * (soc[-1] - 60.0)
     assert r.incumbent_j == pytest.approx(expected, rel=1e-7)
     assert np.allclose(r.p_eng_w, start, atol=1e-3)

@@ -3,15 +3,25 @@
 import math
 
 import numpy as np
+import pandas as pd
 import pyomo.environ as pyo
 import pytest
 
 from hevptm.formulations import cabin as cab
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations import vehicle as veh
+from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.formulations.scenario import load_scenario
+from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.solvers.simulate import simulate
 
-PLANT = load_plant()
+SC = load_scenario()
+PLANT = SC.plant
+
+
+def _baseline(trace):
+    return simulate(trace, ConstantSetpointAC.from_scenario(SC), RuleBasedSplit.from_scenario(SC), SC)
 
 
 def test_eq3_coefficients_are_the_papers():
@@ -60,11 +70,7 @@ def test_engine_fit_tracks_fastsim_curve():
 
 
 def test_power_balance_each_step_in_simulation():
-    from hevptm.formulations.cycles import load_trace
-    from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-    from hevptm.solvers.simulate import simulate
-
-    ts = simulate(load_trace("udds").iloc[:400], ConstantSetpointAC(), RuleBasedSplit()).timeseries
+    ts = _baseline(load_trace("udds").iloc[:400]).timeseries
     # powertrain: P_trac = P_eng + P_M/G, and P_trac + friction brake = demand from the road load
     demand = veh.split_braking(veh.traction_power_w(ts["p_wheel_w"].to_numpy(), PLANT.vehicle), PLANT.motor)
     np.testing.assert_allclose(ts["p_trac_w"], ts["p_eng_w"] + ts["p_mg_w"], atol=1e-6)
@@ -91,9 +97,9 @@ def test_eta_ac_shape():
 
 
 def _cool_down(c, t_amb=35.0, w=0.15, sp=3.0, n=600):
-    x = [c.t_cab_init_c, c.t_int_init_c, c.t_shell_init_c, c.t_evap_init_c]
+    x = list(SC.initial.cabin.values())
     for k in range(n):
-        x = list(cab.cabin_step(*x, w, t_amb, c.q_solar_w, c)) + [cab.evap_step_c(x[3], sp, c)]
+        x = list(cab.cabin_step(*x, w, t_amb, SC.ambient.q_solar_w, c)) + [cab.evap_step_c(x[3], sp, c)]
         if x[0] <= 26.0:
             return k + 1
     return math.inf
@@ -101,23 +107,18 @@ def _cool_down(c, t_amb=35.0, w=0.15, sp=3.0, n=600):
 
 def test_cool_down_time_in_calibration_range():
     c = PLANT.cabin
-    assert c.t_cab_init_c == 30.0 and c.t_amb_c == 35.0
+    assert SC.initial.t_cab_c == 30.0 and SC.ambient.t_amb_c == 35.0
     assert 60 <= _cool_down(c) <= 120
 
 
 def test_steady_ac_power_in_calibration_range():
-    from hevptm.formulations.cycles import stop_and_go_trace
-    from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-    from hevptm.solvers.simulate import simulate
-    import pandas as pd
-
     trace = pd.DataFrame({"t_s": np.arange(900.0), "v_mps": np.zeros(900)})
-    ts = simulate(trace, ConstantSetpointAC(), RuleBasedSplit()).timeseries
+    ts = _baseline(trace).timeseries
     tail = ts.iloc[-300:]
     assert abs(tail["t_cab_c"].mean() - 26.0) < 0.1
     assert 1000.0 <= tail["p_ac_w"].mean() <= 2500.0
     # driving: same cabin, lower A/C power (eta_AC > 1)
-    ts2 = simulate(stop_and_go_trace(n_stops=8), ConstantSetpointAC(), RuleBasedSplit()).timeseries
+    ts2 = _baseline(stop_and_go_trace(n_stops=8)).timeseries
     moving = ts2.iloc[300:][ts2["v_mps"].iloc[300:] > 10]
     standing = ts2.iloc[300:][ts2["v_mps"].iloc[300:] == 0]
     assert moving["p_comp_w"].mean() < standing["p_comp_w"].mean()
@@ -129,8 +130,10 @@ def test_parameter_out_of_range_names_field_and_range(tmp_path):
     bad.write_text(src.replace("mass_kg:            {value: 1635.0", "mass_kg:            {value: -5.0"))
     with pytest.raises(ParameterError, match=r"vehicle.mass_kg = -5.0 kg is outside the allowed range \[500.0, 5000.0\]"):
         load_plant(vehicle_file=bad)
-    with pytest.raises(ParameterError, match="battery.soc_init_pct"):
-        PLANT.battery.replace(soc_init_pct=99.0)
+    with pytest.raises(ParameterError, match=r"initial_state.soc_pct = 99.0 % is outside the allowed range \[25.0, 95.0\] %"):
+        SC.updated(soc_pct=99.0)
+    with pytest.raises(ParameterError, match=r"initial_state.soc_pct = 60.0 % is outside the allowed range \[65.0, 95.0\] %"):
+        SC.replace(plant=PLANT.replace(battery=PLANT.battery.replace(soc_min_pct=65.0)))
     with pytest.raises(ParameterError, match="cabin.w_bl_min_kgps must not exceed"):
         PLANT.cabin.replace(w_bl_min_kgps=0.2)
     with pytest.raises(ParameterError, match="not found"):

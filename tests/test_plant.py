@@ -8,11 +8,22 @@ import pytest
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations import vehicle as veh
 from hevptm.formulations.battery import SocWindowError, battery_model
-from hevptm.formulations.params import load_plant, with_battery
+from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import Ambient, InfeasibleDemandError, simulate
+from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.studies.ranking import marginal_figures, rank_runs
 
-PLANT = load_plant()
+SC = load_scenario()
+PLANT = SC.plant
+
+
+def _ac(sc=SC):
+    return ConstantSetpointAC.from_scenario(sc)
+
+
+def _rule(sc=SC):
+    return RuleBasedSplit.from_scenario(sc)
 
 
 def random_trace(rng, n=400):
@@ -74,8 +85,8 @@ def _check_conservation(ts, plant):
 def test_energy_conserved_every_step_random_traces(seed):
     rng = np.random.default_rng(seed)
     trace = random_trace(rng)
-    split = RuleBasedSplit() if seed % 2 else RandomSplit(seed)
-    res = simulate(trace, ConstantSetpointAC(), split, soc_window="flag")
+    split = _rule() if seed % 2 else RandomSplit(seed)
+    res = simulate(trace, _ac(), split, SC, soc_window="flag")
     _check_conservation(res.timeseries, PLANT)
     s = res.summary
     assert s["friction_brake_mj"] >= 0.0
@@ -85,9 +96,7 @@ def test_energy_conserved_every_step_random_traces(seed):
 def test_regression_t115_udds_no_negative_braking():
     # UDDS t = 115 s: the engine was on while braking beyond the charging limit; the plant used to
     # book the gap as +518 W of "braking"
-    from hevptm.formulations.cycles import load_trace
-
-    res = simulate(load_trace("udds"), ConstantSetpointAC(), RuleBasedSplit())
+    res = simulate(load_trace("udds"), _ac(), _rule(), SC)
     _check_conservation(res.timeseries, PLANT)
     assert res.timeseries["p_brake_w"].max() <= 0.0
     assert res.summary["friction_brake_mj"] >= 0.0
@@ -111,9 +120,10 @@ def test_apply_split_branches():
 
 @pytest.mark.parametrize("battery", ["eq3", "physical"])
 def test_two_hour_idle_with_ac_keeps_soc_in_window(battery):
-    plant = with_battery(load_plant(), battery)
+    sc = SC.updated(battery=battery, t_amb_c=35.0, q_solar_w=800.0)
+    plant = sc.plant
     idle = pd.DataFrame({"t_s": np.arange(7200.0), "v_mps": np.zeros(7200)})
-    res = simulate(idle, ConstantSetpointAC(), RuleBasedSplit(), plant=plant, ambient=Ambient(35.0, 800.0))
+    res = simulate(idle, _ac(sc), _rule(sc), sc)
     s = res.summary
     b = plant.battery
     assert s["feasible"] and b.soc_min_pct <= s["soc_min_pct"] and s["soc_max_pct"] <= b.soc_max_pct
@@ -137,24 +147,20 @@ def _always_off():
 
 
 def test_leaving_the_soc_window_is_refused_or_flagged():
-    from hevptm.formulations.cycles import load_trace
-
     trace = load_trace("udds")
     with pytest.raises(SocWindowError, match=r"SOC window left at t = \d+ s \(step \d+\): SOC \d+\.\d+ % is below "
                                              r"battery.soc_min_pct = 25 %"):
-        simulate(trace, ConstantSetpointAC(), _always_off())
-    res = simulate(trace, ConstantSetpointAC(), _always_off(), soc_window="flag")
+        simulate(trace, _ac(), _always_off(), SC)
+    res = simulate(trace, _ac(), _always_off(), SC, soc_window="flag")
     s = res.summary
     assert not s["feasible"] and not s["soc_window_ok"]
     assert s["soc_window_violation"]["limit"] == "soc_min_pct" and s["soc_min_pct"] < 25.0
     with pytest.raises(ValueError, match="soc_window"):
-        simulate(trace, ConstantSetpointAC(), _always_off(), soc_window="ignore")
+        simulate(trace, _ac(), _always_off(), SC, soc_window="ignore")
 
 
 def test_summary_reports_soc_extremes_and_eq3_domain():
-    from hevptm.formulations.cycles import load_trace
-
-    res = simulate(load_trace("hwfet"), ConstantSetpointAC(), RuleBasedSplit())
+    res = simulate(load_trace("hwfet"), _ac(), _rule(), SC)
     s, ts = res.summary, res.timeseries
     assert s["soc_min_pct"] == pytest.approx(min(ts["soc_pct"].min(), s["soc_end_pct"]))
     assert s["soc_max_pct"] == pytest.approx(max(ts["soc_pct"].max(), s["soc_end_pct"]))
@@ -165,8 +171,6 @@ def test_summary_reports_soc_extremes_and_eq3_domain():
 
 
 def test_fair_ranking_flags_flips_and_skips_infeasible_runs():
-    from hevptm.studies.ranking import marginal_figures, rank_runs
-
     # run B ends 1 % lower: the fixed factor (22.4 kJ x 3.10 per %) charges 69 kJ, the trip's value
     # (90 kJ per %) charges more, and B's apparent lead is gone
     a = {"fuel_mj": 10.00, "soc_start_pct": 60.0, "soc_end_pct": 60.0}

@@ -109,9 +109,23 @@ def test_lane_change_model_moves_vehicles_to_the_shorter_queue_and_is_off_by_def
 
 def test_arrival_windows_list_later_greens():
     pred = q.predict_queue(100.0, 100.0, 15.0, [], RED_THEN_GREEN, P)
+    assert (pred.window_start_s, pred.window_end_s) == (120.0, 170.0)  # no queue: the predicted window is the green
     wins = q.arrival_windows(pred, RED_THEN_GREEN, 1.5, n_later=2)
-    assert wins[0] == (120.0, 170.0)
+    assert wins[0] == (121.5, 170.0)  # arrival one headway after the green's start at the earliest
     assert wins[1:] == [(221.5, 270.0)]  # the SPaT covers one more green
+    # behind a queue the predicted window [t3 + h, green end] is the arrival window (h added once)
+    queued = q.predict_queue(100.0, 300.0, 12.0, [_bsm("a", 5.0, 0.0), _bsm("b", 12.5, 0.0)], RED_THEN_GREEN, P)
+    assert queued.queue_forms and queued.window_start_s == pytest.approx(queued.t3_s + P.sat_headway_s)
+    assert q.arrival_windows(queued, RED_THEN_GREEN, P.sat_headway_s)[0] == (queued.window_start_s, queued.window_end_s)
+
+
+def test_spat_horizon_error_is_its_own_class():
+    # the planner falls back on exactly this error (and on bad planner input), never on any ValueError
+    short = q.SPaT("L", 0, 100.0, "r", 120.0, ((120.0, 170.0),))
+    with pytest.raises(q.SpatHorizonError, match="SPaT horizon"):
+        short.green_at_or_after(200.0)
+    with pytest.raises(q.SpatHorizonError, match="no green ending after"):
+        q.predict_queue(200.0, 100.0, 10.0, [], short, P)
 
 
 def test_queue_prediction_rejects_bad_input():

@@ -15,8 +15,11 @@ import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.studies import io, rundir
 from hevptm.studies.sequential import CASES, run_sequential
+
+SC = load_scenario()
 
 
 def _tree(root: Path) -> dict[str, bytes]:
@@ -38,8 +41,12 @@ def test_fingerprint_is_content_based():
     assert rundir.fingerprint(df) != rundir.fingerprint(changed)
     plant = load_plant()
     assert rundir.fingerprint(plant) == rundir.fingerprint(load_plant())
-    warmer = plant.replace(cabin=plant.cabin.replace(t_amb_c=plant.cabin.t_amb_c + 0.5))
-    assert rundir.fingerprint(plant) != rundir.fingerprint(warmer)
+    sc = load_scenario()
+    assert rundir.fingerprint(sc) == rundir.fingerprint(load_scenario())
+    warmer = sc.updated(t_amb_c=sc.ambient.t_amb_c + 0.5)
+    assert rundir.fingerprint(sc) != rundir.fingerprint(warmer)
+    heavier = plant.replace(vehicle=plant.vehicle.replace(mass_kg=plant.vehicle.mass_kg + 1.0))
+    assert rundir.fingerprint(plant) != rundir.fingerprint(heavier)
     assert rundir.fingerprint(1) != rundir.fingerprint(1.5) != rundir.fingerprint("1.5")
     with pytest.raises(TypeError, match="cannot fingerprint"):
         rundir.fingerprint(object())
@@ -159,15 +166,16 @@ ECO = dict(n_stops=1, stop_s=6, cruise_s=12, accel_mps2=0.8, decel_mps2=0.8)
 STUDY = f"""
 import sys
 from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.studies.sequential import run_sequential
-run_sequential(stop_and_go_trace(**{BASE!r}), stop_and_go_trace(**{ECO!r}), sys.argv[1], progress=False)
+run_sequential(stop_and_go_trace(**{BASE!r}), stop_and_go_trace(**{ECO!r}), sys.argv[1], load_scenario(), progress=False)
 """
 
 
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
     out = tmp_path_factory.mktemp("seq") / "a"
-    s = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), out, progress=False)
+    s = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), out, SC, progress=False)
     return out, s
 
 
@@ -192,7 +200,7 @@ def test_kill_9_then_rerun_gives_the_same_files(uninterrupted, tmp_path):
         proc.wait()
     assert not finished_first, "the study ended before it could be killed"
     assert not (b / "summary.json").exists() and 2 <= len(_units(b)) < len(CASES)
-    run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), b, progress=False)
+    run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), b, SC, progress=False)
     ta, tb = _tree(a), _tree(b)
     assert sorted(ta) == sorted(tb)
     assert [f for f in ta if ta[f] != tb[f]] == []
@@ -202,7 +210,7 @@ def test_kill_9_then_rerun_gives_the_same_files(uninterrupted, tmp_path):
 def test_identical_runs_are_byte_identical_and_a_rerun_loads(uninterrupted, tmp_path, capsys):
     a, s = uninterrupted
     before = _tree(a)
-    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), a, progress=True)
+    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), a, SC, progress=True)
     assert capsys.readouterr().out.count("loaded from") == len(CASES)
     assert s2 == s and _tree(a) == before
 
@@ -211,9 +219,8 @@ def test_another_configuration_recomputes_the_cases(uninterrupted, tmp_path, cap
     a, s = uninterrupted
     c = tmp_path / "c"
     subprocess.run(["cp", "-a", str(a), str(c)], check=True)
-    plant = load_plant()
-    warmer = plant.replace(cabin=plant.cabin.replace(t_amb_c=40.0))
-    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, plant=warmer, progress=True)
+    warmer = SC.updated(t_amb_c=40.0)
+    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, warmer, progress=True)
     out = capsys.readouterr().out
     assert out.count("(the saved one was made by another configuration)") == len(CASES) and "loaded from" not in out
     assert s2 != s
@@ -227,7 +234,7 @@ def test_corrupted_saved_case_is_recomputed(uninterrupted, tmp_path, capsys):
     c = tmp_path / "c"
     subprocess.run(["cp", "-a", str(a), str(c)], check=True)
     (c / "cases" / "speed" / "summary.json").write_text('{"fuel_g": 12')
-    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, progress=True)
+    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, SC, progress=True)
     out = capsys.readouterr().out
     assert f"saved case {c / 'cases' / 'speed' / 'summary.json'} is corrupted" in out
     assert "case speed ..." in out and out.count("loaded from") == len(CASES) - 1

@@ -6,7 +6,10 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.studies.sequential import CASES, run_sequential
+
+SC = load_scenario()
 
 
 @pytest.fixture(scope="module")
@@ -14,7 +17,7 @@ def study(tmp_path_factory):
     out = tmp_path_factory.mktemp("seq")
     base = stop_and_go_trace(n_stops=3, stop_s=30, cruise_s=30)
     eco = stop_and_go_trace(n_stops=2, stop_s=15, cruise_s=45, accel_mps2=0.8, decel_mps2=0.8)
-    s = run_sequential(base, eco, out, progress=False)
+    s = run_sequential(base, eco, out, SC, progress=False)
     return out, base, eco, s
 
 
@@ -43,6 +46,6 @@ def test_stage_increments_have_the_papers_sign(study):
 
 def test_rerun_resumes_without_recomputing(study, capsys):
     out, base, eco, s = study
-    s2 = run_sequential(base, eco, out, progress=True)
+    s2 = run_sequential(base, eco, out, SC, progress=True)
     assert capsys.readouterr().out.count("loaded from") == len(CASES)
     assert s2["energy_saving_pct"] == pytest.approx(s["energy_saving_pct"])

@@ -1,13 +1,18 @@
 """``hevptm solvers``: every row of every stage, scored by the plant replay; failures and bad input."""
 
 import json
+import math
+import time
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import convex
+from hevptm.solvers.mip import MIPResult, baseline_loads
 from hevptm.studies import solvers as sv
 from hevptm.studies.cli import main
 
@@ -154,8 +159,6 @@ def test_cli_runs_inside_a_run_directory(tmp_path, capsys):
 
 
 def test_isolated_calls_return_raise_and_stop():
-    import math
-    import time
 
     assert sv.run_isolated(math.hypot, (3.0, 4.0), label="hypot", progress=False, wall_limit_s=60) == 5.0
     with pytest.raises(ValueError, match="math domain error"):
@@ -177,12 +180,9 @@ def test_physical_battery_runs_what_applies_and_says_what_does_not(short_cycle, 
            "NLP on the block, relaxed mode, rounded + fixed-mode re-solve"]
     assert df.loc[ran, "replay_energy_mj"].notna().all()
     # scored on the physical plant: the rule's replay is the physical baseline, not Eq. (3)'s
-    from hevptm.formulations.cycles import load_trace
-    from hevptm.solvers.mip import baseline_loads
-    from hevptm.studies.plant_options import plant_for
     trace = load_trace(short_cycle)
     for battery in ("physical", "eq3"):
-        e = baseline_loads(trace, plant_for(battery))["result"].summary["energy_equiv_mj"]
+        e = baseline_loads(trace, load_scenario(battery))["result"].summary["energy_equiv_mj"]
         assert (df.loc["rule-based (load leveling)", "replay_energy_mj"] == pytest.approx(e, rel=1e-9)) == \
             (battery == "physical")
     assert abs(summary["checks"]["ecms_vs_dp_pct"]) < 0.5
@@ -198,9 +198,6 @@ def test_battery_option_is_checked(tmp_path, capsys):
 
 
 def _result(**kw):
-    import numpy as np
-
-    from hevptm.solvers.mip import MIPResult
     base = dict(status="feasible", termination="maxTimeLimit", incumbent_j=14.1e6, bound_j=14.0e6, gap=0.00469,
                 solve_time_s=60.0, build_time_s=3.0, p_eng_w=np.zeros(3), u=np.zeros(3), soc_model_pct=np.full(4, 59.9),
                 n_vars=10, n_cons=10, rel_gap=0.005, time_limit_s=60.0, nodes=0)

@@ -17,23 +17,24 @@ from hevptm.solvers import speed_plan as spl
 V_LIM = 20.0
 LIMITS = dict(a_max_mps2=sp.DEFAULT_A_MAX_MPS2, b_max_mps2=sp.DEFAULT_B_MAX_MPS2, j_max_mps3=sp.DEFAULT_J_MAX_MPS3)
 
-# Hand-designed approaches (absolute times, now = 0), one per profile type.
+# Hand-designed approaches (absolute times, now = 0), one per profile type; the window starts at
+# the earliest arrival t3 + h (h = 2 s).
 CASES = {
     # 300 m at 15 m/s -> 20 s, inside [10 + 2, 40]
-    "cruise": dict(v0_mps=15.0, d_stop_m=300.0, green_start_s=10.0, green_end_s=40.0, now_s=0.0,
+    "cruise": dict(v0_mps=15.0, d_stop_m=300.0, window_start_s=12.0, window_end_s=40.0, now_s=0.0,
                    v_limit_mps=V_LIM, h_sat_s=2.0),
     # 300 m at 12 m/s -> 25 s, after the window closes at 22 s
-    "speed_up": dict(v0_mps=12.0, d_stop_m=300.0, green_start_s=0.0, green_end_s=22.0, now_s=0.0,
+    "speed_up": dict(v0_mps=12.0, d_stop_m=300.0, window_start_s=2.0, window_end_s=22.0, now_s=0.0,
                      v_limit_mps=V_LIM, h_sat_s=2.0),
     # 300 m at 18 m/s -> 16.7 s, before the window opens at 18 + 2 s; average 15 m/s >= 14 m/s
-    "slow_down": dict(v0_mps=18.0, d_stop_m=300.0, green_start_s=18.0, green_end_s=50.0, now_s=0.0,
+    "slow_down": dict(v0_mps=18.0, d_stop_m=300.0, window_start_s=20.0, window_end_s=50.0, now_s=0.0,
                       v_limit_mps=V_LIM, h_sat_s=2.0),
     # opens at 42 s: average 7.1 m/s < 0.7 * 20 m/s
-    "stop": dict(v0_mps=15.0, d_stop_m=300.0, green_start_s=40.0, green_end_s=70.0, now_s=0.0,
+    "stop": dict(v0_mps=15.0, d_stop_m=300.0, window_start_s=42.0, window_end_s=70.0, now_s=0.0,
                  v_limit_mps=V_LIM, h_sat_s=2.0),
 }
 # Speed-up from rest (needs the fallback to a middle arrival time).
-FROM_REST = dict(v0_mps=0.0, d_stop_m=100.0, green_start_s=0.0, green_end_s=30.0, now_s=0.0,
+FROM_REST = dict(v0_mps=0.0, d_stop_m=100.0, window_start_s=2.0, window_end_s=30.0, now_s=0.0,
                  v_limit_mps=15.0, h_sat_s=2.0)
 
 
@@ -189,18 +190,18 @@ def test_energy_quadrature_converges(plant):
     (dict(d_stop_m=0.0), "d_stop_m"),
     (dict(v0_mps=25.0), "v0_mps"),
     (dict(v0_mps=-1.0), "v0_mps"),
-    (dict(green_end_s=5.0, green_start_s=10.0), "green_end_s"),
+    (dict(window_end_s=5.0, window_start_s=12.0), "window_end_s"),
     (dict(now_s=float("nan")), "now_s"),
-    (dict(green_start_s=float("inf")), "green_start_s"),
+    (dict(window_start_s=float("inf")), "window_start_s"),
     (dict(h_sat_s=-1.0), "h_sat_s"),
     (dict(v_limit_mps=0.0), "v_limit_mps"),
     (dict(a_max_mps2=0.0), "a_max_mps2"),
     (dict(v0_mps="fast"), "v0_mps"),
 ])
-def test_invalid_inputs_name_the_field(kw, field):
+def test_invalid_inputs_name_the_field(plant, kw, field):
     args = dict(CASES["cruise"], **kw)
-    with pytest.raises(ValueError, match=field) as err:
-        spl.plan_approach(**args)
+    with pytest.raises(sp.ProfileInputError, match=field) as err:
+        spl.plan_approach(**args, plant=plant)
     assert "allowed range" in str(err.value)
 
 
@@ -214,9 +215,9 @@ def test_invalid_model_inputs():
 
 
 @pytest.mark.parametrize("kw", [
-    dict(v0_mps=10.0, green_start_s=0.0, green_end_s=12.0),     # 300 m in 12 s: 25 m/s > limit
-    dict(v0_mps=10.0, green_start_s=-30.0, green_end_s=-1.0),   # window already over
-    dict(v0_mps=10.0, green_start_s=0.0, green_end_s=16.0, a_max_mps2=0.3),  # too weak to make it
+    dict(v0_mps=10.0, window_start_s=2.0, window_end_s=12.0),     # 300 m in 12 s: 25 m/s > limit
+    dict(v0_mps=10.0, window_start_s=-28.0, window_end_s=-1.0),   # window already over
+    dict(v0_mps=10.0, window_start_s=2.0, window_end_s=16.0, a_max_mps2=0.3),  # too weak to make it
 ])
 def test_impossible_window_yields_stop(plant, kw):
     plan = spl.plan_approach(**dict(CASES["cruise"], **kw), plant=plant)
@@ -236,7 +237,7 @@ def test_fit_reports_infeasibility(plant):
 def test_slow_vehicle_passing_on_green_cruises(plant):
     # 10.87 m/s < 14 m/s minimum cruise, but its own arrival (43.6 s) is inside the window and no
     # speed-up can reach 14 m/s with so low an average: it cruises rather than stopping
-    plan = spl.plan_approach(10.87, 474.0, 40.8, 45.9, 0.0, V_LIM, 2.0, plant=plant)
+    plan = spl.plan_approach(10.87, 474.0, 42.8, 45.9, 0.0, V_LIM, 2.0, plant=plant)
     assert plan.profile_type == "cruise" and "below the minimum cruise speed" in plan.message
     assert abs(plan.distance_error_m) <= 1e-9 and plan.t_arr_s == pytest.approx(474.0 / 10.87)
 
@@ -310,7 +311,7 @@ def test_compiled_fit_reused_across_approaches_gives_the_fresh_solution(plant):
 def test_a_later_green_replaces_a_creeping_stop(plant):
     # 480 m at 8 m/s; the predicted window [10, 22] s cannot be made (not even at the limit), the next
     # green [40, 90] s can be by a gentle speed-up: no stop
-    kw = dict(v0_mps=8.0, d_stop_m=480.0, green_start_s=8.0, green_end_s=22.0, now_s=0.0, v_limit_mps=V_LIM,
+    kw = dict(v0_mps=8.0, d_stop_m=480.0, window_start_s=10.0, window_end_s=22.0, now_s=0.0, v_limit_mps=V_LIM,
               h_sat_s=2.0, plant=plant)
     alone = spl.plan_approach(**kw)
     assert alone.profile_type == "stop"
@@ -323,7 +324,7 @@ def test_a_later_green_replaces_a_creeping_stop(plant):
 
 
 def test_a_nearly_stopped_vehicle_holds_instead_of_creeping(plant):
-    plan = spl.plan_approach(0.3, 60.0, 30.0, 60.0, 0.0, V_LIM, 2.0, plant=plant)
+    plan = spl.plan_approach(0.3, 60.0, 32.0, 60.0, 0.0, V_LIM, 2.0, plant=plant)
     assert plan.profile_type == "stop" and "hold at rest" in plan.message
     assert np.all(plan.v_fine_mps == 0.0)
 
@@ -331,7 +332,7 @@ def test_a_nearly_stopped_vehicle_holds_instead_of_creeping(plant):
 def test_a_stop_still_rolling_when_the_window_opens_becomes_a_slow_down(plant):
     # 500 m at 17.88 m/s, window opens at 44 s: average 11.4 m/s < 0.7 * 17.88 = 12.5 m/s, so the paper
     # stops; its stop profile (2 d / v0 = 56 s) would still be rolling at 44 s
-    kw = dict(v0_mps=17.88, d_stop_m=500.0, green_start_s=42.0, green_end_s=90.0, now_s=0.0, v_limit_mps=17.88,
+    kw = dict(v0_mps=17.88, d_stop_m=500.0, window_start_s=44.0, window_end_s=90.0, now_s=0.0, v_limit_mps=17.88,
               h_sat_s=2.0, plant=plant)
     assert spl.plan_approach(**kw).profile_type == "stop"
     plan = spl.plan_approach(**kw, relax_rolling_stops=True)
@@ -341,5 +342,5 @@ def test_a_stop_still_rolling_when_the_window_opens_becomes_a_slow_down(plant):
     # it has covered the distance when the window opens; the stop would still be short of the bar
     assert plan.distance_m == pytest.approx(500.0) and sp.profile_distance(sp.stop_params(17.88, 500.0), 44.0) < 500.0
     # a window that opens after the stop would have come to rest: still a stop
-    late = spl.plan_approach(**dict(kw, green_start_s=70.0), relax_rolling_stops=True)
+    late = spl.plan_approach(**dict(kw, window_start_s=72.0), relax_rolling_stops=True)
     assert late.profile_type == "stop"

@@ -14,10 +14,11 @@ import numpy as np
 import pyomo.environ as pyo
 
 from .. import cabin as cab
-from ..params import CabinParams, ParameterError, load_plant
+from ..params import CabinParams, ParameterError
+from ..scenario import load_scenario
 from . import Horizon, add_horizon, as_indexed, param_var, set_param
 
-__all__ = ["ComfortBand", "add_cabin_block", "default_x0", "STATE_NAMES", "build_cabin_model", "LATEX",
+__all__ = ["ComfortBand", "add_cabin_block", "STATE_NAMES", "build_cabin_model", "LATEX",
            "CABIN_LATEX"]
 
 #: Block state variables and the keys of an initial-state dict.
@@ -29,7 +30,7 @@ class ComfortBand:
     """Hard comfort limits ``T_LL <= T_cab[t] <= T_UL[t]`` on the nodes ``t >= first_node`` [°C].
 
     ``t_ul_c`` is a number or one value per node (e.g. the cool-down ramp of
-    :func:`hevptm.solvers.hmpc.comfort_upper_limit_c`).  Node 0 is the measured initial state and
+    :meth:`hevptm.formulations.params.ComfortParams.upper_limit_c`).  Node 0 is the measured initial state and
     may lie outside the band.
     """
 
@@ -38,14 +39,8 @@ class ComfortBand:
     first_node: int = 1
 
 
-def default_x0(c: CabinParams) -> dict:
-    """Initial cabin state from ``data/cabin.yaml`` [°C]."""
-    return {"t_cab_c": c.t_cab_init_c, "t_int_c": c.t_int_init_c, "t_shell_c": c.t_shell_init_c,
-            "t_evap_c": c.t_evap_init_c}
-
-
-def add_cabin_block(b, horizon: Horizon, cabin: CabinParams, *, eta=None, x0: dict | None = None,
-                    t_amb_c=None, q_solar_w=None, comfort: ComfortBand | None = None,
+def add_cabin_block(b, horizon: Horizon, cabin: CabinParams, *, x0: dict, t_amb_c, q_solar_w, eta=None,
+                    comfort: ComfortBand | None = None,
                     evap_limits: bool = False, inputs=None):
     """Add the 4-state cabin model (Eqs. 1-2) over ``horizon`` to block ``b``.
 
@@ -59,12 +54,12 @@ def add_cabin_block(b, horizon: Horizon, cabin: CabinParams, *, eta=None, x0: di
         ``η_AC`` per step [-].  Numbers (or None = 1, standstill) become parameter variables
         ``b.eta`` (equal bounds, updatable by a persistent solver); a Pyomo component or mapping
         indexed by the steps (e.g. ``η_AC`` of a speed variable) is used as is.
-    x0 : dict, optional
+    x0 : dict
         Initial ``t_cab_c, t_int_c, t_shell_c, t_evap_c`` [°C], fixed by equal bounds at the first
-        node.  Default from ``data/cabin.yaml``.
-    t_amb_c, q_solar_w : number or array, optional
+        node (e.g. ``scenario.initial.cabin``).
+    t_amb_c, q_solar_w : number or array
         Ambient temperature [°C] and solar load [W] per step (parameter variables ``b.t_amb``,
-        ``b.q_sol``); default from ``data/cabin.yaml``.
+        ``b.q_sol``; e.g. ``scenario.ambient``).
     comfort : ComfortBand, optional
         Hard comfort limits as bounds of ``t_cab`` (the joint model); the MPC layers add their own
         soft forms instead.
@@ -82,7 +77,6 @@ def add_cabin_block(b, horizon: Horizon, cabin: CabinParams, *, eta=None, x0: di
     """
     c = cabin
     time, steps, dt = horizon.time, horizon.steps, horizon.dt_s
-    x0 = x0 or default_x0(c)
     missing = [key for _, key in STATE_NAMES if key not in x0]
     if missing:
         raise ParameterError(f"cabin x0: missing state(s) {missing}")
@@ -110,10 +104,8 @@ def add_cabin_block(b, horizon: Horizon, cabin: CabinParams, *, eta=None, x0: di
                 raise ParameterError(f"cabin inputs: {key} needs {len(steps)} values, got shape {vals.shape}")
             for k, val in zip(steps, vals):
                 getattr(b, name)[k].fix(float(val))
-    param_var(b, "t_amb", steps, c.t_amb_c if t_amb_c is None else t_amb_c,
-              "ambient temperature preview T_amb [°C] (parameter: lb == ub)")
-    param_var(b, "q_sol", steps, c.q_solar_w if q_solar_w is None else q_solar_w,
-              "solar load preview Q_sol [W] (parameter: lb == ub)")
+    param_var(b, "t_amb", steps, t_amb_c, "ambient temperature preview T_amb [°C] (parameter: lb == ub)")
+    param_var(b, "q_sol", steps, q_solar_w, "solar load preview Q_sol [W] (parameter: lb == ub)")
     if eta is None:
         eta = param_var(b, "eta", steps, 1.0, "A/C efficiency factor preview eta_AC(V) [-] (parameter: lb == ub)")
     else:
@@ -219,7 +211,7 @@ with
 \end{aligned}
 \]
 The export scenario: $T^{LL} = 22$ \textdegree{}C, $T^{UL}_t = 27$ \textdegree{}C, $x_0$ with $T_{cab,0} = 26.5$ \textdegree{}C and
-$T_{evap,0} = 8$ \textdegree{}C (the other states from \texttt{data/cabin.yaml}), $\eta_{AC}$ of a constant 12 m/s.  No
+$T_{evap,0} = 8$ \textdegree{}C (the other states from \texttt{data/scenario.yaml}), $\eta_{AC}$ of a constant 12 m/s.  No
 scaling is declared (temperatures in \textdegree{}C, powers enter only the objective).
 """ + CABIN_LATEX
 
@@ -228,15 +220,17 @@ def build_cabin_model(n: int = 60, v_mps: float = 12.0, cabin: CabinParams | Non
     """Stand-alone cabin block: least A/C energy [J] that keeps the cabin in a comfort band.
 
     Export scenario: ``n`` seconds at constant speed ``v_mps``, the cabin already cooled
-    (``T_cab`` 26.5 °C, ``T_evap`` 8 °C, the rest from ``data/cabin.yaml``), band 22-27 °C.
+    (``T_cab`` 26.5 °C, ``T_evap`` 8 °C, the rest from ``data/scenario.yaml``), band 22-27 °C.
     """
-    c = cabin or load_plant().cabin
+    sc = load_scenario()
+    c = cabin or sc.plant.cabin
     m = pyo.ConcreteModel(name="cabin_block", doc="cabin/A/C block, least A/C energy in a comfort band")
     horizon = add_horizon(m, n, 1.0)
     m.cabin = pyo.Block()
-    x0 = dict(default_x0(c), t_cab_c=26.5, t_evap_c=8.0)
+    x0 = dict(sc.initial.cabin, t_cab_c=26.5, t_evap_c=8.0)
     add_cabin_block(m.cabin, horizon, c, eta=cab.eta_ac(np.full(n, float(v_mps)), c), x0=x0,
-                    comfort=ComfortBand(22.0, 27.0), evap_limits=True)
+                    t_amb_c=sc.ambient.t_amb_c, q_solar_w=sc.ambient.q_solar_w,
+                    comfort=ComfortBand(sc.comfort.t_ll_c, sc.comfort.t_ul_c), evap_limits=True)
     m.obj = pyo.Objective(expr=sum(m.cabin.p_ac_w[k] for k in m.steps) * horizon.dt_s, doc="A/C energy [J]")
     m.latex = LATEX
     return m

@@ -35,10 +35,11 @@ from .. import cabin as cab
 from .. import powertrain as pt
 from ..battery import battery_model
 from ..cycles import load_trace
-from ..params import ParameterError, PlantParams, load_plant
+from ..params import ParameterError, PlantParams
+from ..scenario import load_scenario
 from ..vehicle import trace_traction
 from . import add_horizon, set_scaling
-from .cabin import CABIN_LATEX, ComfortBand, add_cabin_block, default_x0
+from .cabin import CABIN_LATEX, ComfortBand, add_cabin_block
 from .longitudinal import LONGITUDINAL_EXPRESSIONS_LATEX, LONGITUDINAL_LATEX, DrivingTask, add_longitudinal_block
 from .powersplit import POWER_SCALE, SPLIT_FUNCTIONS_LATEX, add_powersplit_block
 
@@ -334,12 +335,13 @@ def initialize_from(m, plant: PlantParams, warm: dict, scenario: JointScenario) 
 def build_joint_export_model(n: int = 60, plant: PlantParams | None = None) -> pyo.ConcreteModel:
     """The joint model for review, on a small scenario: the first ``n`` seconds of UDDS as the
     task (distance, time, end speeds), a cooled cabin (26.5 °C, band 22-27 °C), Eq. (3) battery."""
-    plant = plant or load_plant()
+    base = load_scenario()
+    plant = plant or base.plant
     v = load_trace("udds").iloc[:n]["v_mps"].to_numpy()
     task = DrivingTask.from_trace(v)
-    c = plant.cabin
-    x0 = dict(default_x0(c), t_cab_c=26.5, t_evap_c=8.0)
-    sc = JointScenario(task, tuple([27.0] * (n + 1)), 22.0, x0, c.t_amb_c, c.q_solar_w, plant.battery.soc_init_pct)
+    x0 = dict(base.initial.cabin, t_cab_c=26.5, t_evap_c=8.0)
+    sc = JointScenario(task, tuple([base.comfort.t_ul_c] * (n + 1)), base.comfort.t_ll_c, x0, base.ambient.t_amb_c,
+                       base.ambient.q_solar_w, base.initial.soc_pct)
     m = build_joint_model(sc, plant, warm={"v_mps": v})
     m.latex = LATEX
     return m

@@ -40,7 +40,8 @@ from .. import ops
 from .. import powertrain as pt
 from ..battery import battery_model
 from ..cycles import stop_and_go_trace
-from ..params import ParameterError, PlantParams, check_range, load_plant
+from ..params import ParameterError, PlantParams, check_range
+from ..scenario import Scenario, load_scenario
 from ..powertrain import InfeasibleDemandError, demand_exceeds_message
 from ..vehicle import trace_traction
 from . import Horizon, add_horizon, set_scaling
@@ -457,33 +458,41 @@ local, not a bound.
 """ + SPLIT_DATA_LATEX + SPLIT_FUNCTIONS_LATEX
 
 
-def export_loads(plant: PlantParams, n_s: int = 120) -> dict:
+def export_loads(scenario: Scenario, n_s: int = 120) -> dict:
     """Loads of the small export scenario [W]: the first ``n_s`` seconds of the synthetic
-    stop-and-go trace (traction from the road-load physics) and the A/C load of the cabin's initial
-    state at mid blower flow and evaporator set-point, divided by ``η_AC`` of the speed."""
+    stop-and-go trace (traction from the road-load physics) and the A/C load of the scenario's
+    initial cabin state and ambient at mid blower flow and evaporator set-point, divided by
+    ``η_AC`` of the speed."""
+    plant = scenario.plant
     trace = stop_and_go_trace().iloc[:n_s]
     v = trace["v_mps"].to_numpy(float)
     tr = trace_traction(v, plant.vehicle, plant.motor)
     c = plant.cabin
     w = 0.5 * (c.w_bl_min_kgps + c.w_bl_max_kgps)
     v_mean = 0.5 * (v + np.append(v[1:], v[-1]))
-    p_ac = cab.ac_power_w(w, c.t_cab_init_c, c.t_amb_c, 0.5 * (c.t_evap_sp_min_c + c.t_evap_sp_max_c), v_mean, c)
+    p_ac = cab.ac_power_w(w, scenario.initial.t_cab_c, scenario.ambient.t_amb_c,
+                          0.5 * (c.t_evap_sp_min_c + c.t_evap_sp_max_c), v_mean, c)
     return {"p_trac_w": tr["p_trac_w"], "p_ac_w": np.asarray(p_ac, float)}
 
 
-def build_powersplit_nlp_model(p_trac_w=None, p_ac_w=None, plant: PlantParams | None = None) -> pyo.ConcreteModel:
+def build_powersplit_nlp_model(p_trac_w=None, p_ac_w=None, plant: PlantParams | None = None,
+                               soc0_pct: float | None = None) -> pyo.ConcreteModel:
     """Stand-alone nonlinear power-split block (relaxed engine mode, exact SOC dynamics) [J].
 
     Without loads, the small export scenario of
     :func:`hevptm.formulations.powersplit_mip.export_loads` (120 s of stop-and-go).
     """
-    plant = plant or load_plant()
-    if p_trac_w is None or p_ac_w is None:
-        loads = export_loads(plant)
+    if p_trac_w is None or p_ac_w is None:  # the export scenario
+        sc = load_scenario()
+        plant = plant or sc.plant
+        loads = export_loads(sc.replace(plant=plant))
         p_trac_w, p_ac_w = loads["p_trac_w"], loads["p_ac_w"]
+        soc0_pct = sc.initial.soc_pct if soc0_pct is None else soc0_pct
+    elif plant is None or soc0_pct is None:
+        raise ParameterError("build_powersplit_nlp_model: given loads, the plant and soc0_pct are required")
     m = pyo.ConcreteModel(name="powersplit_nlp", doc="power-split block, relaxed engine mode, exact SOC dynamics")
     horizon = add_horizon(m, len(np.asarray(p_trac_w)), plant.battery.dt_s)
-    add_powersplit_block(m, horizon, plant, p_trac_w, p_ac_w, soc0_pct=plant.battery.soc_init_pct,
+    add_powersplit_block(m, horizon, plant, p_trac_w, p_ac_w, soc0_pct=soc0_pct,
                          formulation="nonlinear", engine_mode="relaxed")
     m.obj = pyo.Objective(expr=m.obj_j, doc="fuel energy + terminal SOC charge [J]")
     set_scaling(m, m.obj, POWER_SCALE)

@@ -1,0 +1,149 @@
+"""Layout rules, checked on the source's syntax trees (not by searching text):
+
+* dependencies point one way, ``studies → solvers → formulations → data``: ``formulations/``
+  imports nothing from ``solvers/`` or ``studies/``, ``solvers/`` nothing from ``studies/``;
+* imports sit at the top of a module; one inside a function or class carries its reason in a
+  comment on its line;
+* a value enters from ``data/`` once: no controller, solver or study reads the plant or controller
+  files itself — they receive the scenario (:func:`hevptm.formulations.scenario.load_scenario`).
+"""
+
+from __future__ import annotations
+
+import ast
+import io
+import tokenize
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = {"formulations": "hevptm.formulations", "solvers": "hevptm.solvers", "studies": "hevptm.studies"}
+CODE_DIRS = ("formulations", "solvers", "studies", "benchmarks", "tests")
+#: The loaders of the plant and controller files; only the scenario builder calls them.
+DATA_LOADERS = {"load_plant", "load_controllers", "load_ac_mpc", "load_battery_ecm", "load_run_conditions"}
+
+
+def _modules(*dirs):
+    for d in dirs:
+        for path in sorted((ROOT / d).rglob("*.py")):
+            yield path
+
+
+def _module_name(path: Path) -> str | None:
+    rel = path.relative_to(ROOT).with_suffix("")
+    top = rel.parts[0]
+    if top not in PACKAGES:
+        return None
+    parts = [PACKAGES[top], *rel.parts[1:]]
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _imported_modules(path: Path, name: str | None = None) -> list[tuple[int, str]]:
+    """``(line, absolute module name)`` of every import of ``path``, the module ``name`` (default
+    from its place in the tree; relative imports resolved against it)."""
+    tree = ast.parse(path.read_text(), str(path))
+    name = name or _module_name(path) or ""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - (node.level - 1)] if node.level > 1 else base
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            out.append((node.lineno, mod))
+            out += [(node.lineno, f"{mod}.{a.name}") for a in node.names]
+    return out
+
+
+def _violations(src_dir: str, forbidden: tuple[str, ...]) -> list[str]:
+    bad = []
+    for path in _modules(src_dir):
+        for line, mod in _imported_modules(path):
+            if any(mod == f or mod.startswith(f + ".") for f in forbidden):
+                bad.append(f"{path.relative_to(ROOT)}:{line} imports {mod}")
+    return bad
+
+
+def test_formulations_import_nothing_from_solvers_or_studies():
+    assert _violations("formulations", ("hevptm.solvers", "hevptm.studies")) == []
+
+
+def test_solvers_import_nothing_from_studies():
+    assert _violations("solvers", ("hevptm.studies",)) == []
+
+
+def test_the_import_check_sees_relative_and_absolute_imports(tmp_path):
+    """The checker resolves ``from ...solvers import x`` in a sub-package and plain imports alike."""
+    probe = tmp_path / "probe.py"
+    probe.write_text("from ...solvers import dp\nimport hevptm.studies.io\nfrom .. import params\n")
+    found = [m for _, m in _imported_modules(probe, "hevptm.formulations.blocks.probe")]
+    assert "hevptm.solvers.dp" in found and "hevptm.studies.io" in found and "hevptm.formulations.params" in found
+
+
+def _comments_by_line(source: str) -> dict[int, str]:
+    out = {}
+    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+        if tok.type == tokenize.COMMENT:
+            out[tok.start[0]] = tok.string
+    return out
+
+
+def _nested_imports(path: Path) -> list[tuple[int, ast.stmt]]:
+    """Imports inside a function or class body (at any depth); module-level ``if``/``try`` is top."""
+    tree = ast.parse(path.read_text(), str(path))
+    found = []
+
+    def visit(node, inside: bool):
+        for child in ast.iter_child_nodes(node):
+            nested = inside or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda))
+            if isinstance(child, (ast.Import, ast.ImportFrom)) and inside:
+                found.append((child.lineno, child))
+            visit(child, nested)
+
+    visit(tree, False)
+    return found
+
+
+@pytest.mark.parametrize("top", CODE_DIRS)
+def test_imports_at_the_top_unless_a_reason_is_stated(top):
+    bad = []
+    for path in _modules(top):
+        if path.name == "test_layout.py":
+            continue
+        source = path.read_text()
+        comments = _comments_by_line(source)
+        for line, node in _nested_imports(path):
+            end = getattr(node, "end_lineno", line) or line
+            if not any(comments.get(k, "").strip("# ").strip() for k in range(line, end + 1)):
+                bad.append(f"{path.relative_to(ROOT)}:{line}: {ast.unparse(node)}")
+    assert bad == [], "imports inside functions need a comment at the import that says why"
+
+
+def test_nested_import_check_finds_one(tmp_path):
+    p = tmp_path / "m.py"
+    p.write_text("import os\n\ndef f():\n    import json\n    import sys  # only here: a reason\n    return json\n")
+    assert [line for line, _ in _nested_imports(p)] == [4, 5]
+    assert _comments_by_line(p.read_text()) == {5: "# only here: a reason"}
+
+
+def test_no_controller_solver_or_study_reads_the_plant_or_controller_files():
+    """They receive a scenario; :mod:`hevptm.formulations.scenario` is where the files are read."""
+    bad = []
+    for path in _modules("solvers", "studies"):
+        tree = ast.parse(path.read_text(), str(path))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                names = {a.name for a in node.names} & DATA_LOADERS
+                if names:
+                    bad.append(f"{path.relative_to(ROOT)}:{node.lineno} imports {sorted(names)}")
+            elif isinstance(node, ast.Attribute) and node.attr in DATA_LOADERS:
+                bad.append(f"{path.relative_to(ROOT)}:{node.lineno} calls {node.attr}")
+    assert bad == []
