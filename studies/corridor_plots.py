@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .plots import plot_timeseries  # noqa: E402
+from .plots import plot_timeseries, save_figure  # noqa: E402
 
 __all__ = ["plot_savings", "plot_example", "plot_ranges"]
 
@@ -31,9 +31,7 @@ def plot_savings(veh: pd.DataFrame, path: Path) -> Path:
     ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)
 
 
 def plot_example(base_ts: pd.DataFrame, eco_ts: pd.DataFrame, path: Path, title: str = "") -> Path:
@@ -66,6 +64,4 @@ def plot_ranges(table: pd.DataFrame, path: Path) -> Path:
     ax2.legend(fontsize=7)
     fig.suptitle("Stage I: saving against the communication range")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)

@@ -221,7 +221,7 @@ def _isolated_child() -> None:
         data = pickle.dumps(out)
     except Exception:  # noqa: BLE001 - a result or exception that does not pickle
         data = pickle.dumps(("err", RuntimeError(f"{type(out[1]).__name__}: {out[1]}")))
-    Path(result_path).write_bytes(data)
+    Path(result_path).write_bytes(data)  # not a result: the child's reply in the parent's temporary folder
 
 
 def run_isolated(target: Callable, args: tuple = (), kwargs: dict | None = None, *, label: str, progress: bool,
@@ -637,7 +637,7 @@ def _config(opts: Options) -> dict:
 
 def _write_tables(out: Path, rows: list[Row], checks: dict | None = None) -> pd.DataFrame:
     df = pd.DataFrame([r.record() for r in rows], columns=COLUMNS)
-    io.atomic_write_text(out / "table.csv", df.to_csv(index=False, float_format="%.10g"))
+    io.write_csv(out / "table.csv", df, float_format="%.10g")
     io.atomic_write_text(out / "table.md", table_markdown(df, checks or {}))
     return df
 

@@ -5,7 +5,9 @@
 * imports sit at the top of a module; one inside a function or class carries its reason in a
   comment on its line;
 * a value enters from ``data/`` once: no controller, solver or study reads the plant or controller
-  files itself — they receive the scenario (:func:`hevptm.formulations.scenario.load_scenario`).
+  files itself — they receive the scenario (:func:`hevptm.formulations.scenario.load_scenario`);
+* one way to write results: the studies write files only through :mod:`hevptm.studies.io`
+  (atomic, valid JSON) and figures through :func:`hevptm.studies.plots.save_figure`.
 """
 
 from __future__ import annotations
@@ -147,3 +149,57 @@ def test_no_controller_solver_or_study_reads_the_plant_or_controller_files():
             elif isinstance(node, ast.Attribute) and node.attr in DATA_LOADERS:
                 bad.append(f"{path.relative_to(ROOT)}:{node.lineno} calls {node.attr}")
     assert bad == []
+
+
+#: Calls that write a file; in ``studies/`` only :mod:`hevptm.studies.io` and
+#: :func:`hevptm.studies.plots.save_figure` make them (a line that writes something other than a
+#: result says so in a comment starting "not a result").
+WRITERS = {"savefig", "to_csv", "to_json", "to_parquet", "write_text", "write_bytes", "dump"}
+RESULT_WRITERS = {"studies/io.py": None, "studies/plots.py": {"save_figure"}}
+
+
+def _file_writes(path: Path) -> list[tuple[int, str, str]]:
+    """``(line, call, enclosing function)`` of every file-writing call of a module: the methods
+    of :data:`WRITERS` (``to_csv`` only with a target) and ``open`` with a writing mode."""
+    tree = ast.parse(path.read_text(), str(path))
+    found = []
+
+    def visit(node, func: str):
+        for child in ast.iter_child_nodes(node):
+            name = child.name if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)) else func
+            if isinstance(child, ast.Call):
+                f = child.func
+                attr = f.attr if isinstance(f, ast.Attribute) else (f.id if isinstance(f, ast.Name) else "")
+                if attr in WRITERS and not (attr in ("to_csv", "to_json") and not child.args):
+                    found.append((child.lineno, attr, func))
+                elif attr == "open":
+                    modes = [a for a in child.args[1:2]] + [k.value for k in child.keywords if k.arg == "mode"]
+                    if any(isinstance(m, ast.Constant) and set(str(m.value)) & set("wax+") for m in modes):
+                        found.append((child.lineno, "open", func))
+            visit(child, name)
+
+    visit(tree, "")
+    return found
+
+
+def test_studies_write_results_one_way():
+    bad = []
+    for path in _modules("studies"):
+        rel = str(path.relative_to(ROOT))
+        allowed = RESULT_WRITERS.get(rel, set())
+        if rel in RESULT_WRITERS and allowed is None:
+            continue
+        comments = _comments_by_line(path.read_text())
+        for line, call, func in _file_writes(path):
+            if func in allowed or comments.get(line, "").lstrip("# ").startswith("not a result"):
+                continue
+            bad.append(f"{rel}:{line}: {call} in {func or 'module'}")
+    assert bad == [], "write results with hevptm.studies.io (figures with plots.save_figure)"
+
+
+def test_the_write_check_finds_direct_writes(tmp_path):
+    p = tmp_path / "m.py"
+    p.write_text("import json\n\ndef f(df, fig, path):\n    df.to_csv(path)\n    s = df.to_csv()\n"
+                 "    fig.savefig(path)\n    json.dump({}, open(path, 'w'))\n    open(path).read()\n")
+    assert [(line, call) for line, call, _ in _file_writes(p)] == [(4, "to_csv"), (6, "savefig"), (7, "dump"),
+                                                                    (7, "open")]
