@@ -9,13 +9,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from scipy.optimize import nnls
 
 from hevptm.formulations.params import load_plant
 
 ROOT = Path(__file__).resolve().parents[1]
-DOCS = sorted([*ROOT.glob("data/*.yaml"), ROOT / "data" / "README.md", ROOT / "data" / "corridor" / "README.md",
-               ROOT / "README.md"])
+PARAM_FILES = sorted(ROOT.glob("data/**/*.yaml"))
+#: Every file that may point at a file, module or function: data files and their READMEs, the
+#: README, and the code's docstrings and comments (LaTeX's ``\_`` read as ``_``).
+DOCS = sorted({*PARAM_FILES, *ROOT.glob("data/**/*.md"), ROOT / "README.md",
+               *(p for d in ("formulations", "solvers", "studies", "benchmarks") for p in (ROOT / d).rglob("*.py"))})
 PATH_REF = re.compile(r"(?<![\w/.])((?:tests|formulations|solvers|studies|data|benchmarks)/[\w./-]*\w)")
 MODULE_REF = re.compile(r"\b(hevptm(?:\.\w+)+)")
 
@@ -49,9 +53,37 @@ def _resolves(dotted: str) -> bool:
     return False
 
 
+def _entries(node, path=()):
+    """``(path, entry)`` of every parameter of a ``{section: {name: {value, unit, source}}}`` tree
+    (an entry is a mapping with ``value``; anything else that is not a mapping is a bare value)."""
+    if isinstance(node, dict) and "value" in node:
+        yield path, node
+    elif isinstance(node, dict):
+        for key, child in node.items():
+            yield from _entries(child, (*path, str(key)))
+    else:
+        yield path, node
+
+
+@pytest.mark.parametrize("f", PARAM_FILES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_parameter_has_value_unit_and_source(f):
+    entries = list(_entries(yaml.safe_load(f.read_text())))
+    assert entries, f"{f.name} holds no parameters"
+    bad = [".".join(path) for path, e in entries
+           if not isinstance(e, dict) or set(e) != {"value", "unit", "source"}
+           or not str(e["unit"]).strip() or not str(e["source"]).strip()]
+    assert bad == [], f"{f.name}: entries without exactly value, unit and a non-empty source"
+
+
+def test_the_entry_check_finds_a_bare_value_and_a_missing_source():
+    doc = yaml.safe_load("s:\n  a: {value: 1, unit: m, source: x}\n  b: 2\n  c: {value: 3, unit: m, source: ''}\n")
+    found = {".".join(p): e for p, e in _entries(doc)}
+    assert found["s.b"] == 2 and found["s.c"]["source"] == "" and found["s.a"]["unit"] == "m"
+
+
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_no_stale_pointers(doc):
-    text = doc.read_text()
+    text = doc.read_text().replace("\\_", "_")
     missing = [ref for ref in sorted(set(PATH_REF.findall(text)))
                if not (ROOT / ref).exists() and not (doc.parent / ref).exists() and "*" not in ref]
     assert missing == [], f"{doc.name} names files that do not exist"
