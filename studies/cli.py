@@ -33,7 +33,7 @@ from hevptm.formulations.params import ParameterError
 
 from . import io, rundir
 from .cabin import add_cabin_arguments, run_cabin
-from .corridor import add_corridor_arguments, one_vehicle_traces, run_corridor
+from .corridor import CorridorRunFailed, add_corridor_arguments, one_vehicle_traces, run_corridor
 from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
@@ -361,6 +361,8 @@ def describe_error(exc: BaseException) -> tuple[str, int]:
         return f"{exc.strerror or type(exc).__name__}: {where}", 2
     if isinstance(exc, KeyError):
         return _one_line(exc.args[0] if exc.args else exc), 2
+    if isinstance(exc, CorridorRunFailed):  # every batch failed (gridlock): the run failed, the message says what to do
+        return _one_line(exc), 1
     if isinstance(exc, (ValueError, ParameterError)):
         return _one_line(exc), 2
     return (f"{type(exc).__name__}: {_one_line(exc)} (the run failed; set HEVPTM_TRACEBACK=1 to see where)", 1)

@@ -21,7 +21,11 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations import export
+from hevptm.formulations.scenario import load_scenario
+from hevptm.solvers import corridor_network as net
+from hevptm.solvers.sumo import GridlockError
 from hevptm.studies import cli, io, rundir
+from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main
 
 # minimal arguments of every command that writes a directory
@@ -434,6 +438,84 @@ def test_write_json_turns_nan_into_null(tmp_path):
     io.write_json(tmp_path / "x.json", {"a": float("nan"), "b": np.float64("inf"), "c": [np.int64(3), np.nan],
                                         "d": np.array([1.5, np.nan])})
     assert json.loads((tmp_path / "x.json").read_text()) == {"a": None, "b": None, "c": [3, None], "d": [1.5, None]}
+
+
+# --------------------------------------------------------------------------------------------
+# the corridor: gridlock, corrupted saved state, a damaged network cache
+
+CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot")
+
+
+def _fake_batches(gridlocked_seeds: set):
+    """Stands in for the SUMO runs of the corridor study: gridlocks on the given seeds, else each
+    vehicle drives 290 s at 12 m/s."""
+    def fake(sumo_seed, releases, mode, cfg=None, settings=None, progress=False):
+        if sumo_seed in gridlocked_seeds:
+            raise GridlockError(f"70 vehicles wait for insertion at 900.0 s (SUMO seed {sumo_seed})")
+        runs = {}
+        for vid, rel, _ in releases:
+            t = np.round(np.arange(0.0, 290.0, 0.1) + rel, 6)
+            v = np.full(len(t), 12.0)
+            traj = pd.DataFrame(dict(t_s=t, pos_m=12.0 * (t - rel), v_mps=v, v_cmd_mps=v if mode == "eco" else np.nan,
+                                     override=False, lane_id="x_0"))
+            runs[vid] = cs.VehicleRun(vid, mode, traj)
+        return runs, dict(sim_time_s=600.0, wall_s=0.0, plans=0, plan_solve_s=0.0, control_s=0.0)
+
+    return fake
+
+
+def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monkeypatch):
+    """The issue's ``corridor --vehicles 2 --demand-scale 2 --seed 2``: every batch gridlocks."""
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batches({2000, 2200, 2400}))
+    out = tmp_path / "o"
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 1 and "no vehicle finished" in line and "--demand-scale" in line and "--retry-failed" in line
+    # a re-run does not replay the failure silently: it says so again, and how to retry
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    assert code == 1 and "--retry-failed" in _error_line(err, "corridor")
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batches(set()))
+    assert run(capsys, "corridor", *CORRIDOR, "--retry-failed", "--out", out)[0] == 0
+
+
+def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batches(set()))
+    out = tmp_path / "o"
+    assert run(capsys, "corridor", *CORRIDOR, "--out", out)[0] == 0
+    veh = sorted((out / "vehicles").glob("veh_*.json"))[-1]
+    veh.write_text('{"row": {"vehicle_id": "veh_0')
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 2 and str(veh) in line and "corrupted" in line and "delete it" in line
+    (out / "config.json").write_bytes(b"\xff\xfe\x00garbage")
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 2 and str(out / "config.json") in line and "corrupted" in line
+
+
+@pytest.mark.parametrize("command, argv", [("corridor", ("--vehicles", "1")), ("sequential", ())])
+def test_truncated_network_cache_is_named(tmp_path, capsys, monkeypatch, command, argv):
+    cache = tmp_path / "cache"
+    built = net.build_network(cache_dir=cache / "corridor")
+    built.write_bytes(built.read_bytes()[: len(built.read_bytes()) // 2])
+    monkeypatch.setenv("HEVPTM_CACHE_DIR", str(cache))
+    code, _, err = run(capsys, command, *argv, "--out", tmp_path / "o")
+    line = _error_line(err, command)
+    assert code == 2 and str(built) in line and "delete it or the cache folder" in line
+
+
+# --------------------------------------------------------------------------------------------
+# the plant: a long idle with the A/C on stays in the SOC window
+
+
+def test_two_hour_idle_with_the_ac_on_keeps_the_soc_window(tmp_path, capsys):
+    p = _csv(tmp_path, "t_s,v_mps\n" + "".join(f"{t},0\n" for t in range(7200)))
+    code, _, _ = run(capsys, "simulate", "--cycle", p, "--t-amb", "35", "--out", tmp_path / "o")
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    bat = load_scenario().plant.battery
+    assert code == 0 and s["feasible"] is True and s["soc_window_violation"] is None
+    assert bat.soc_min_pct <= s["soc_min_pct"] and s["soc_max_pct"] <= bat.soc_max_pct
+    assert s["fuel_g"] > 0.0  # the engine charged at standstill
 
 
 # --------------------------------------------------------------------------------------------
