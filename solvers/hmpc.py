@@ -43,7 +43,6 @@ from typing import Callable
 
 import numpy as np
 import pandas as pd
-import pyomo.environ as pyo
 import scipy.sparse as sp
 from pyomo.opt import TerminationCondition
 

@@ -17,16 +17,15 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from hevptm.formulations import export
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import corridor_network as net
-from hevptm.solvers.sumo import GridlockError
 from hevptm.studies import cli, io, rundir
 from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main
+from test_corridor import _fake_batch  # the corridor's SUMO runs replaced: gridlock on given seeds
 
 # minimal arguments of every command that writes a directory
 DIR_COMMANDS = {
@@ -446,27 +445,9 @@ def test_write_json_turns_nan_into_null(tmp_path):
 CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot")
 
 
-def _fake_batches(gridlocked_seeds: set):
-    """Stands in for the SUMO runs of the corridor study: gridlocks on the given seeds, else each
-    vehicle drives 290 s at 12 m/s."""
-    def fake(sumo_seed, releases, mode, cfg=None, settings=None, progress=False):
-        if sumo_seed in gridlocked_seeds:
-            raise GridlockError(f"70 vehicles wait for insertion at 900.0 s (SUMO seed {sumo_seed})")
-        runs = {}
-        for vid, rel, _ in releases:
-            t = np.round(np.arange(0.0, 290.0, 0.1) + rel, 6)
-            v = np.full(len(t), 12.0)
-            traj = pd.DataFrame(dict(t_s=t, pos_m=12.0 * (t - rel), v_mps=v, v_cmd_mps=v if mode == "eco" else np.nan,
-                                     override=False, lane_id="x_0"))
-            runs[vid] = cs.VehicleRun(vid, mode, traj)
-        return runs, dict(sim_time_s=600.0, wall_s=0.0, plans=0, plan_solve_s=0.0, control_s=0.0)
-
-    return fake
-
-
 def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monkeypatch):
     """The issue's ``corridor --vehicles 2 --demand-scale 2 --seed 2``: every batch gridlocks."""
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batches({2000, 2200, 2400}))
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch({2000, 2200, 2400})[0])
     out = tmp_path / "o"
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     line = _error_line(err, "corridor")
@@ -474,12 +455,12 @@ def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monk
     # a re-run does not replay the failure silently: it says so again, and how to retry
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     assert code == 1 and "--retry-failed" in _error_line(err, "corridor")
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batches(set()))
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
     assert run(capsys, "corridor", *CORRIDOR, "--retry-failed", "--out", out)[0] == 0
 
 
 def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batches(set()))
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
     out = tmp_path / "o"
     assert run(capsys, "corridor", *CORRIDOR, "--out", out)[0] == 0
     veh = sorted((out / "vehicles").glob("veh_*.json"))[-1]

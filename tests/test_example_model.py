@@ -1,6 +1,5 @@
 """The example model solves with the IPOPT bridge and agrees with the numeric plant."""
 
-import numpy as np
 import pyomo.environ as pyo
 import pytest
 
