@@ -11,10 +11,11 @@ once from ``data/`` and the options given (``--battery``, ``--t-amb``, ``--q-sol
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 
 from hevptm.formulations.cycles import CYCLE_HELP
-from hevptm.formulations.params import BATTERY_MODELS
+from hevptm.formulations.params import BATTERY_MODELS, ParameterError
 from hevptm.formulations.scenario import Scenario, load_scenario
 
 __all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
@@ -87,6 +88,12 @@ def batteries_of(choice: str) -> tuple[str, ...]:
     return tuple(BATTERY_MODELS) if choice == "both" else (choice,)
 
 
+#: The scenario values that options replace: ``{field: (argparse dest, option)}``.
+SCENARIO_OPTIONS = {"t_amb_c": ("t_amb", "--t-amb"), "q_solar_w": ("q_solar", "--q-solar"), "soc_pct": ("soc0", "--soc0"),
+                    "t_sp_c": ("t_sp", "--t-sp"), "t_ul_c": ("t_ul", "--t-ul"),
+                    "cooldown_rate_c_per_s": ("cooldown_rate", "--cooldown-rate")}
+
+
 def scenario_from_args(args, ac_mpc_file=None) -> Scenario:
     """The run's scenario: :func:`~hevptm.formulations.scenario.load_scenario` (with the A/C MPC
     file ``ac_mpc_file``, default ``data/ac_mpc.yaml``) and the options of ``args`` that are given
@@ -95,8 +102,20 @@ def scenario_from_args(args, ac_mpc_file=None) -> Scenario:
     a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
     battery = a.get("battery") or "eq3"
     sc = load_scenario("eq3" if battery == "both" else battery, ac_mpc_file=ac_mpc_file)
-    return sc.updated(t_amb_c=a.get("t_amb"), q_solar_w=a.get("q_solar"), soc_pct=a.get("soc0"), t_sp_c=a.get("t_sp"),
-                      t_ul_c=a.get("t_ul"), cooldown_rate_c_per_s=a.get("cooldown_rate"))
+    given = {field: a.get(key) for field, (key, _) in SCENARIO_OPTIONS.items()}
+    try:
+        return sc.updated(**given)
+    except ParameterError as exc:
+        # name the options behind the refused values (the message names the scenario's fields)
+        named = [f"{opt} {_plain(a[key])}" for field, (key, opt) in SCENARIO_OPTIONS.items()
+                 if given[field] is not None and re.search(rf"\b{field}\b", str(exc))]
+        if not named:
+            raise
+        raise ParameterError(f"{', '.join(named)}: {exc}") from None
+
+
+def _plain(value) -> str:
+    return f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
 
 
 def int_at_least(lo: int):

@@ -403,6 +403,26 @@ def test_negative_exponent_is_a_number(tmp_path, capsys, command, option):
     assert ("deprecated; use --q-solar" in err) == (option == "--solar")
 
 
+@pytest.mark.parametrize("command, argv, message", [
+    ("simulate", ["--t-sp", "40"], "--t-sp 40: comfort.t_sp_c = 40.0 °C is outside the allowed range [16.0, 32.0] °C"),
+    ("simulate", ["--t-sp", "nan"], "--t-sp nan: comfort.t_sp_c = nan °C is outside the allowed range"),
+    ("simulate", ["--soc0", "10"], "--soc0 10: initial_state.soc_pct = 10.0 % is outside the allowed range [25.0, 95.0] %"),
+    ("simulate", ["--t-amb", "80"], "--t-amb 80: ambient.t_amb_c = 80.0 °C is outside the allowed range [-30.0, 55.0] °C"),
+    ("simulate", ["--q-solar", "-5"], "--q-solar -5: ambient.q_solar_w = -5.0 W is outside the allowed range"),
+    ("powersplit", ["--soc0", "99"], "--soc0 99: initial_state.soc_pct = 99.0 % is outside the allowed range"),
+    ("cabin", ["--controller", "hmpc", "--t-ul", "21"], "--t-ul 21: comfort.t_ll_c = 22.0 °C must be below comfort.t_ul_c"),
+    ("cabin", ["--controller", "hmpc", "--t-ul", "35"], "comfort.t_ul_c = 35 °C is outside the allowed range [26, 31] °C "
+                                                        "of the H-MPC"),
+    ("cabin", ["--controller", "constant", "--cooldown-rate", "-1"], "--cooldown-rate -1: comfort.cooldown_rate_c_per_s"),
+    ("cabin", ["--controller", "hmpc", "--h-long", "200", "--h-short", "400"], "ac_mpc.h_short_s must not exceed"),
+    ("joint", ["--soc-window", "30", "40"], "initial_state.soc_pct = 60.0 % is outside the allowed range [30.0, 40.0] %"),
+])
+def test_scenario_option_out_of_range_names_it(tmp_path, capsys, command, argv, message):
+    code, _, err = run(capsys, command, *argv, "--out", tmp_path / "o")
+    assert code == 2 and message in _error_line(err, command)
+    assert not (tmp_path / "o").exists()
+
+
 def test_n_sub_zero_names_the_option(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         main(["powersplit", "--cycle", "udds", "--n-sub", "0", "--out", str(tmp_path / "o")])
