@@ -33,12 +33,12 @@ from hevptm.formulations.params import ParameterError
 
 from . import io, rundir
 from .cabin import add_cabin_arguments, run_cabin
-from .corridor import add_corridor_arguments, one_vehicle_traces, run_corridor
+from .corridor import CorridorRunFailed, add_corridor_arguments, one_vehicle_traces, run_corridor
 from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
 from .sequential import run_sequential
-from .plant_options import add_battery_argument, plant_for
+from .options import add_battery_argument, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 
@@ -141,7 +141,7 @@ def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int):
 
 def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3") -> int:
     base, eco, info = _vehicle_traces(rd, seed, release_s, lane)
-    s = run_sequential(base, eco, rd.path, plant=plant_for(battery), piloting=piloting, info=info)
+    s = run_sequential(base, eco, rd.path, scenario_from_args({"battery": battery}), piloting=piloting, info=info)
     print(f"sequential study -> {rd.path}")
     for case, pct in s["energy_saving_pct"].items():
         print(f"  {case:16s} energy saving {pct:6.2f} %  (paper {PAPER[case]:.1f} %)")
@@ -361,6 +361,8 @@ def describe_error(exc: BaseException) -> tuple[str, int]:
         return f"{exc.strerror or type(exc).__name__}: {where}", 2
     if isinstance(exc, KeyError):
         return _one_line(exc.args[0] if exc.args else exc), 2
+    if isinstance(exc, CorridorRunFailed):  # every batch failed (gridlock): the run failed, the message says what to do
+        return _one_line(exc), 1
     if isinstance(exc, (ValueError, ParameterError)):
         return _one_line(exc), 2
     return (f"{type(exc).__name__}: {_one_line(exc)} (the run failed; set HEVPTM_TRACEBACK=1 to see where)", 1)

@@ -17,11 +17,15 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
+from hevptm.formulations import export
+from hevptm.formulations.scenario import load_scenario
+from hevptm.solvers import corridor_network as net
 from hevptm.studies import cli, io, rundir
+from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main
+from test_corridor import _fake_batch  # the corridor's SUMO runs replaced: gridlock on given seeds
 
 # minimal arguments of every command that writes a directory
 DIR_COMMANDS = {
@@ -152,8 +156,6 @@ def test_export_extension_must_match_the_format(tmp_path, capsys, fmt, name):
 
 
 def test_every_export_format_has_its_extension():
-    from hevptm.formulations import export
-
     assert set(export.FORMATS) == set(cli.EXPORT_SUFFIXES) == set(cli.EXPORT_CONTENT)
 
 
@@ -401,6 +403,26 @@ def test_negative_exponent_is_a_number(tmp_path, capsys, command, option):
     assert ("deprecated; use --q-solar" in err) == (option == "--solar")
 
 
+@pytest.mark.parametrize("command, argv, message", [
+    ("simulate", ["--t-sp", "40"], "--t-sp 40: comfort.t_sp_c = 40.0 °C is outside the allowed range [16.0, 32.0] °C"),
+    ("simulate", ["--t-sp", "nan"], "--t-sp nan: comfort.t_sp_c = nan °C is outside the allowed range"),
+    ("simulate", ["--soc0", "10"], "--soc0 10: initial_state.soc_pct = 10.0 % is outside the allowed range [25.0, 95.0] %"),
+    ("simulate", ["--t-amb", "80"], "--t-amb 80: ambient.t_amb_c = 80.0 °C is outside the allowed range [-30.0, 55.0] °C"),
+    ("simulate", ["--q-solar", "-5"], "--q-solar -5: ambient.q_solar_w = -5.0 W is outside the allowed range"),
+    ("powersplit", ["--soc0", "99"], "--soc0 99: initial_state.soc_pct = 99.0 % is outside the allowed range"),
+    ("cabin", ["--controller", "hmpc", "--t-ul", "21"], "--t-ul 21: comfort.t_ll_c = 22.0 °C must be below comfort.t_ul_c"),
+    ("cabin", ["--controller", "hmpc", "--t-ul", "35"], "comfort.t_ul_c = 35 °C is outside the allowed range [26, 31] °C "
+                                                        "of the H-MPC"),
+    ("cabin", ["--controller", "constant", "--cooldown-rate", "-1"], "--cooldown-rate -1: comfort.cooldown_rate_c_per_s"),
+    ("cabin", ["--controller", "hmpc", "--h-long", "200", "--h-short", "400"], "ac_mpc.h_short_s must not exceed"),
+    ("joint", ["--soc-window", "30", "40"], "initial_state.soc_pct = 60.0 % is outside the allowed range [30.0, 40.0] %"),
+])
+def test_scenario_option_out_of_range_names_it(tmp_path, capsys, command, argv, message):
+    code, _, err = run(capsys, command, *argv, "--out", tmp_path / "o")
+    assert code == 2 and message in _error_line(err, command)
+    assert not (tmp_path / "o").exists()
+
+
 def test_n_sub_zero_names_the_option(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         main(["powersplit", "--cycle", "udds", "--n-sub", "0", "--out", str(tmp_path / "o")])
@@ -435,6 +457,66 @@ def test_write_json_turns_nan_into_null(tmp_path):
     io.write_json(tmp_path / "x.json", {"a": float("nan"), "b": np.float64("inf"), "c": [np.int64(3), np.nan],
                                         "d": np.array([1.5, np.nan])})
     assert json.loads((tmp_path / "x.json").read_text()) == {"a": None, "b": None, "c": [3, None], "d": [1.5, None]}
+
+
+# --------------------------------------------------------------------------------------------
+# the corridor: gridlock, corrupted saved state, a damaged network cache
+
+CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot")
+
+
+def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monkeypatch):
+    """The issue's ``corridor --vehicles 2 --demand-scale 2 --seed 2``: every batch gridlocks."""
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch({2000, 2200, 2400})[0])
+    out = tmp_path / "o"
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 1 and "no vehicle finished" in line and "--demand-scale" in line and "--retry-failed" in line
+    # a re-run does not replay the failure silently: it says so again, and how to retry
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    assert code == 1 and "--retry-failed" in _error_line(err, "corridor")
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
+    assert run(capsys, "corridor", *CORRIDOR, "--retry-failed", "--out", out)[0] == 0
+
+
+def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
+    out = tmp_path / "o"
+    assert run(capsys, "corridor", *CORRIDOR, "--out", out)[0] == 0
+    veh = sorted((out / "vehicles").glob("veh_*.json"))[-1]
+    veh.write_text('{"row": {"vehicle_id": "veh_0')
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 2 and str(veh) in line and "corrupted" in line and "delete it" in line
+    (out / "config.json").write_bytes(b"\xff\xfe\x00garbage")
+    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    line = _error_line(err, "corridor")
+    assert code == 2 and str(out / "config.json") in line and "corrupted" in line
+
+
+@pytest.mark.parametrize("command, argv", [("corridor", ("--vehicles", "1")), ("sequential", ())])
+def test_truncated_network_cache_is_named(tmp_path, capsys, monkeypatch, command, argv):
+    cache = tmp_path / "cache"
+    built = net.build_network(cache_dir=cache / "corridor")
+    built.write_bytes(built.read_bytes()[: len(built.read_bytes()) // 2])
+    monkeypatch.setenv("HEVPTM_CACHE_DIR", str(cache))
+    code, _, err = run(capsys, command, *argv, "--out", tmp_path / "o")
+    line = _error_line(err, command)
+    assert code == 2 and str(built) in line and "delete it or the cache folder" in line
+
+
+# --------------------------------------------------------------------------------------------
+# the plant: a long idle with the A/C on stays in the SOC window
+
+
+def test_two_hour_idle_with_the_ac_on_keeps_the_soc_window(tmp_path, capsys):
+    p = _csv(tmp_path, "t_s,v_mps\n" + "".join(f"{t},0\n" for t in range(7200)))
+    code, _, _ = run(capsys, "simulate", "--cycle", p, "--t-amb", "35", "--out", tmp_path / "o")
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    bat = load_scenario().plant.battery
+    assert code == 0 and s["feasible"] is True and s["soc_window_violation"] is None
+    assert bat.soc_min_pct <= s["soc_min_pct"] and s["soc_max_pct"] <= bat.soc_max_pct
+    assert s["fuel_g"] > 0.0  # the engine charged at standstill
 
 
 # --------------------------------------------------------------------------------------------
