@@ -1,27 +1,36 @@
 """Stage I study: eco-driving vehicles and their twins on the SUMO corridor, scored on the plant.
 
-``hevptm corridor --vehicles N --seed S --out DIR [--comm-range R ...] [--twin-driver {ideal,human} ...]``
+``hevptm corridor --vehicles N --seed S --out DIR [--design {isolated,batched}] [--comm-range R ...]
+[--twin-driver {ideal,human} ...] [--workers N | --scheduler ADDRESS]``
 
-Each of the ``N`` eco vehicles is released at a random time and lane into the corridor's
-background traffic and has a **twin**: the same release time and lane in a separate run with the
-same SUMO seed, driven by SUMO's own driver (no eco-driving).  The eco vehicles are driven by
-:class:`hevptm.solvers.ecodrive.EcoDriver` over the whole trip: an Eq. (4) approach plan from
-entry into communication range to each stop bar (queue prediction, green window, planner), gentle
-Eq. (4) departures after every stop bar and stop, and cruise at the speed limit in between.  Both
-trajectories (0.1 s) are resampled to 1 s, written to ``traces/``, read back and scored by the
-plant simulator (:func:`hevptm.solvers.simulate.simulate` with ``ConstantSetpointAC()`` at 26 °C
-and ``RuleBasedSplit()``): the score is computed from exactly the saved file.
+Each of the ``N`` study vehicles is released at a random time and lane into the corridor's
+background traffic.  Its saving compares two SUMO runs with the same seed: its **baseline** run
+(SUMO's own driver — the *twin*) and its **eco** run (the eco-driving controller,
+:class:`hevptm.solvers.ecodrive.EcoDriver`: an Eq. (4) approach plan from entry into communication
+range to each stop bar, gentle Eq. (4) departures, cruise at the speed limit in between).  Both
+trajectories (0.1 s) are resampled to 1 s, written to ``traces/`` and scored by the plant
+simulator (:func:`hevptm.solvers.simulate.simulate` with ``ConstantSetpointAC()`` at 26 °C and
+``RuleBasedSplit()``, on the ``--battery`` model): the score is computed from exactly the saved
+file's bytes.
 
-Layers (each a plain function of its inputs, so it can run as a task):
+Designs (``--design``)
+----------------------
+Vehicles are simulated in *batches* of ``batch_size`` that share a SUMO seed: release times
+``warmup_s + j * spacing_s + U(0, jitter_s)`` (slot ``j``), at least one 100-s signal cycle apart;
+lanes at random; batch ``b`` uses SUMO seed ``seed * 1000 + b``.
 
-* :func:`simulate_batch` — one SUMO run carrying a batch of eco vehicles or their twins;
-* :func:`vehicle_record` — one vehicle's pair of traces resampled, saved and scored;
-* :func:`run_corridor` — configuration, batches, retries, resume, summary, report and figures.
+``isolated`` (default) — the counterfactual: the batch's **baseline run** carries all its vehicles
+driven by SUMO (one run, shared by the batch); vehicle ``i``'s **eco run** is that same run with
+only vehicle ``i`` switched to the controller (the other study vehicles drive as SUMO drives them,
+in both runs), simulated until ``i`` leaves the corridor.  The two runs differ only in ``i``'s
+controller, so its saving is its own.  A batch of ``B`` vehicles costs ``B + 1`` runs.  With the
+null controller (``--controller sumo``: the "eco" vehicle keeps SUMO's driver) the eco run *is*
+the baseline run and every saving is exactly 0.000 % (a test).
 
-The settings come from ``data/``: the study defaults and the twins' drivers from
-``data/corridor/study.yaml``, the controller and driving limits from
-``data/corridor/ecodrive.yaml``, the queue model from ``data/corridor/queue_model.yaml``
-(:func:`load_settings`).
+``batched`` — one eco run carries all the batch's eco vehicles, one run their twins (2 runs per
+batch).  Cheaper, but the eco vehicles change the traffic for each other: a vehicle whose planner
+never acted can still score several percent against its twin (README: both designs on 50
+vehicles).
 
 Twins' drivers (``--twin-driver``)
 ----------------------------------
@@ -36,41 +45,50 @@ cover nearly the whole link.  Shorter ranges leave part of each link without sig
 the vehicle then cruises at the speed limit and departs gently (it is never handed to SUMO's
 maximum-acceleration launch).  A range shorter than the stopping distance at the speed limit is
 refused.  Several ranges (and twin drivers) given at once run one study each, in
-``DIR/<driver>_<range>m/``, and write the comparison ``ranges.csv``, ``ranges.md`` and
-``fig_ranges.png`` in ``DIR``.
+``DIR/<driver>_<range>m/``, on one engine, and write the comparison ``ranges.csv``, ``ranges.md``
+and ``fig_ranges.png`` in ``DIR`` (``hevptm sweep`` generalizes this to any grid and seeds).
 
-Batching, retries and resume
-----------------------------
-libsumo runs one simulation per process, and a corridor run costs the same few seconds whether it
-carries one eco vehicle or five, so vehicles are simulated in batches of ``batch_size``: one eco
-run carries the batch's eco vehicles, one run with the same SUMO seed its twins.  Within a batch
-the release times are ``warmup_s + j * spacing_s + U(0, jitter_s)`` (slot ``j``), at least one
-100-s signal cycle apart; lanes are drawn at random.  Batch ``b`` uses SUMO seed
-``seed * 1000 + b``.  A batch whose SUMO run gridlocks (or overruns its time budget) is tried
-again with seed ``seed * 1000 + b + 200 k`` (attempt ``k``, up to ``max_attempts``); the seed a
-vehicle was simulated with is in ``vehicles.csv``.  A batch that fails every attempt is recorded
-in ``failed_batches.json`` and in the summary; a re-run says so and skips it unless
-``--retry-failed`` is given.  When no vehicle finishes, the run fails with a one-line message.
+Tasks, retries, resume
+----------------------
+Every SUMO run and every vehicle's scoring is a task on the engine (:mod:`hevptm.studies.engine`:
+this process, a ``LocalCluster`` of ``--workers`` processes, or ``--scheduler``); identical runs
+(the same baseline run wanted by several studies, e.g. ranges of a sweep) run once.  Results do
+not depend on where tasks run: a parallel run writes the same files as a serial one.
 
-Resume granularity is the batch: when both runs of a batch have finished, each of its vehicles is
-saved (``vehicles/veh_XXX.json`` and its two traces) and the tables are rewritten; a re-run with
-the same arguments skips batches whose vehicles are all saved.  A run whose arguments differ from
-``config.json`` in ``DIR`` is refused (use a new ``--out``); a corrupted saved file is named.
+A run that gridlocks (or overruns its time budget) is tried again with seed
+``seed * 1000 + b + 200 k`` (attempt ``k``, up to ``max_attempts``), for the vehicles it
+concerns (isolated: a failed eco run retries that vehicle, a failed baseline run its batch); the
+seed a vehicle was simulated with is in ``vehicles.csv``.  A vehicle that fails every attempt is
+recorded as failed (``vehicles/veh_XXX.json``, the summary's ``failed_vehicles``); a re-run
+reuses that outcome unless ``--retry-failed`` is given.  When a study has no finished vehicle,
+the run fails with a one-line message.
+
+Each vehicle is a *unit* of the run directory (:mod:`hevptm.studies.rundir`): its record
+``vehicles/veh_XXX.json`` and two traces are saved when it is scored, keyed by everything that
+determines it (the study's configuration, its batch's releases, the settings, the data files,
+the code version).  A re-run reuses a vehicle only if its key matches and recomputes it
+otherwise; the tables are rebuilt from the saved records, and files of vehicles no longer in the
+study are removed, so a killed and re-run study ends with the same files as an uninterrupted one.
 
 Outputs in ``DIR``
 ------------------
 ``vehicles.csv`` (one row per vehicle), ``crossings.csv`` (one row per vehicle, run and stop bar),
 ``overrides.csv`` (override episodes), ``plans.csv`` (every plan made), ``queue_predictions.csv``
 (the prediction at the entry into range of every approach, with its error:
-:func:`hevptm.formulations.queue.prediction_errors`), ``summary.json``, ``report.md``,
-``traces/veh_XXX_{eco,baseline}.csv`` (1 s) and the figures ``fig6_savings.png`` (as the
-paper's Fig. 6) and ``fig7_example.png`` (speed, SOC, engine speed of an example vehicle, as
-Fig. 7).
+:func:`hevptm.formulations.queue.prediction_errors`), ``summary.json`` (mean saving with its 95 %
+bootstrap interval, :mod:`hevptm.studies.uncertainty`), ``report.md``,
+``traces/veh_XXX_{eco,baseline}.csv`` (1 s), the figures ``fig6_savings.png`` (as the paper's
+Fig. 6) and ``fig7_example.png`` (speed, SOC, engine speed of an example vehicle, as Fig. 7),
+and ``timings.json`` (wall-clock times and task costs: the only file that differs between two
+identical runs).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import dataclasses
+import io as _text_io
 import json
 import math
 import time
@@ -79,10 +97,10 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy import stats
 
 from hevptm.formulations.cycles import resample_trace
 from hevptm.formulations.params import (
+    BATTERY_MODELS,
     ParameterError,
     PlantParams,
     _build,
@@ -114,8 +132,11 @@ from hevptm.solvers.ecodrive import PLAN_COLUMNS, EcoDriveParams, EcoDriver, loa
 from hevptm.solvers.simulate import simulate
 from hevptm.solvers.sumo import CorridorSimulation, DriverParams, GridlockError, SimulationTimeLimitError
 
+from . import engine as engines
+from . import io, progress, rundir
 from .corridor_plots import plot_example, plot_ranges, plot_savings
-from .io import atomic_write_text, markdown_table, write_csv, write_json
+from .plant_options import add_battery_argument, plant_for
+from .uncertainty import bootstrap_mean_ci
 
 __all__ = [
     "CorridorConfig",
@@ -124,17 +145,26 @@ __all__ = [
     "SavedStateError",
     "ScoringParams",
     "VehicleRun",
+    "Study",
+    "FleetResult",
     "load_settings",
     "check_inputs",
     "add_corridor_arguments",
     "run_corridor",
+    "run_studies",
     "release_schedule",
+    "simulate_run",
     "simulate_batch",
+    "baseline_run",
+    "eco_run",
+    "score_vehicle",
     "vehicle_record",
     "one_vehicle_traces",
     "score_trace",
     "count_stops",
     "trace_1s",
+    "trace_csv",
+    "saving_summary",
     "RUN_COUNTER",
 ]
 
@@ -143,10 +173,15 @@ PAPER = {"mean_saving_pct": 13.1, "max_saving_pct": 29.8, "n_negative": 2, "vehi
 #: Defaults of the study and the twins' drivers (inside the ``hevptm.data`` package).
 STUDY_FILE = "corridor/study.yaml"
 TWIN_DRIVERS = ("ideal", "human")
+#: Study designs (see the module docstring) and controllers of the "eco" vehicle.
+DESIGNS = ("isolated", "batched")
+CONTROLLERS = ("ecodrive", "sumo")
 #: Seed offset between two attempts of a batch (more than the number of batches).
 ATTEMPT_SEED_STRIDE = 200
 #: Simulated corridor runs started by this process (mode, sumo_seed); tests use it to check resume.
 RUN_COUNTER: list[tuple[str, int]] = []
+#: Failures of a SUMO run that another seed may avoid (retried); anything else stops the run.
+RUN_ERRORS = (GridlockError, SimulationTimeLimitError)
 
 VEHICLE_COLUMNS = [
     "vehicle_id", "batch", "sumo_seed", "attempt", "release_s", "lane", "depart_s",
@@ -162,10 +197,14 @@ CROSSING_COLUMNS = ["vehicle_id", "run", "tls_id", "lane_id", "link_index", "t_c
                     "signal_state", "profile_type", "window_start_s", "window_end_s", "planned_arrival_s", "control"]
 OVERRIDE_COLUMNS = ["vehicle_id", "t_start_s", "t_end_s", "duration_s", "max_deficit_mps", "tls_id"]
 PREDICTION_RECORD_COLUMNS = PREDICTION_COLUMNS + ERROR_COLUMNS
+#: Columns of ``plans.csv``: the plans without their wall-clock solve time (in ``timings.json``).
+SAVED_PLAN_COLUMNS = [c for c in PLAN_COLUMNS if not io.is_timing_key(c)]
+#: Files of one study (besides ``vehicles/`` and ``traces/``).
+TABLE_FILES = ("vehicles.csv", "crossings.csv", "overrides.csv", "plans.csv", "queue_predictions.csv")
 
 
 class CorridorRunFailed(TrafficError):
-    """No vehicle of the study finished (every batch failed); the message says why and what to do.
+    """No vehicle of a study finished (every attempt failed); the message says why and what to do.
 
     A :class:`~hevptm.solvers.corridor_network.TrafficError`, so a ``ValueError``: the command
     line prints its one line (a command line that tells failed runs apart can catch this class).
@@ -195,7 +234,7 @@ class CorridorConfig:
     Attributes
     ----------
     n_vehicles : int
-        Eco vehicles (each with a twin) [-], in [1, 200].
+        Eco vehicles (each with a twin) [-], in [1, 200] (more: several seeds, e.g. a sweep).
     seed : int
         Study seed [-], in [0, 1e6]: draws release times and lanes; batch ``b`` runs SUMO with
         seed ``seed * 1000 + b`` (:meth:`sumo_seed`).
@@ -219,7 +258,17 @@ class CorridorConfig:
     twin_driver : str
         ``"ideal"`` or ``"human"``: the twins' SUMO driver (``study.yaml``).
     max_attempts : int
-        SUMO runs of a batch at most before it counts as failed [-], in [1, 5].
+        SUMO seeds tried for a vehicle at most before it counts as failed [-], in [1, 5].
+    design : str
+        ``"isolated"`` (default): a vehicle's eco run is its batch's baseline run with only that
+        vehicle switched to the controller; ``"batched"``: one eco run carries the whole batch
+        (the eco vehicles change the traffic for each other).  See the module docstring.
+    controller : str
+        ``"ecodrive"`` (default): :class:`~hevptm.solvers.ecodrive.EcoDriver`; ``"sumo"``: the
+        null controller — the "eco" vehicle keeps the twin's SUMO driver, so every saving of
+        the isolated design is exactly 0 (a check of the design).
+    battery : str
+        The plant's battery model for scoring: ``"eq3"`` (default) or ``"physical"``.
     """
 
     n_vehicles: int
@@ -234,6 +283,9 @@ class CorridorConfig:
     trip_budget_s: float
     twin_driver: str
     max_attempts: int
+    design: str
+    controller: str
+    battery: str
 
     def __post_init__(self):
         for name, (lo, hi) in _INT_FIELDS.items():
@@ -249,8 +301,10 @@ class CorridorConfig:
             object.__setattr__(self, name, float(val))
         if self.direction not in ("eb", "wb"):
             raise ParameterError(f"direction must be 'eb' or 'wb', got {self.direction!r}")
-        if self.twin_driver not in TWIN_DRIVERS:
-            raise ParameterError(f"twin_driver must be one of {', '.join(TWIN_DRIVERS)}, got {self.twin_driver!r}")
+        for name, allowed in (("twin_driver", TWIN_DRIVERS), ("design", DESIGNS), ("controller", CONTROLLERS),
+                              ("battery", tuple(BATTERY_MODELS))):
+            if getattr(self, name) not in allowed:
+                raise ParameterError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
 
     @classmethod
     def defaults(cls, path: str | Path | None = None, **overrides) -> "CorridorConfig":
@@ -266,6 +320,10 @@ class CorridorConfig:
         kw = {n: section[n]["value"] for n in names}
         kw.update(overrides)
         return cls(**kw)
+
+    def replace(self, **changes) -> "CorridorConfig":
+        """A copy with ``changes`` (validated)."""
+        return dataclasses.replace(self, **changes)
 
     def sumo_seed(self, batch: int, attempt: int = 0) -> int:
         """SUMO seed of batch ``batch`` at attempt ``attempt`` (0 first) [-]."""
@@ -316,6 +374,10 @@ class CorridorSettings:
     scoring: ScoringParams
     speed_limit_mps: float
     files: CorridorFiles | None = field(default=None)  # None: the default corridor
+
+    def with_ecodrive(self, **changes) -> "CorridorSettings":
+        """These settings with controller options changed (``EcoDriveParams`` fields, validated)."""
+        return dataclasses.replace(self, ecodrive=self.ecodrive.replace(**changes)) if changes else self
 
 
 def _driver(section, where: str) -> DriverParams:
@@ -418,64 +480,76 @@ class VehicleRun:
     predictions: list = field(default_factory=list)
 
 
-def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode: str,
-                   cfg: CorridorConfig | None = None, settings: CorridorSettings | None = None,
-                   progress: bool = False) -> tuple[dict[str, VehicleRun], dict]:
-    """Run one corridor simulation with a batch of eco vehicles (``mode="eco"``) or their twins.
+def simulate_run(sumo_seed: int, releases, eco_ids=(), cfg: CorridorConfig | None = None,
+                 settings: CorridorSettings | None = None) -> tuple[dict[str, VehicleRun], dict]:
+    """One corridor simulation of a batch: ``eco_ids`` under the controller, the others SUMO-driven.
+
+    Every vehicle of ``releases`` is released, in the order given, exactly as in the batch's
+    baseline run (same SUMO seed, ids, times, lanes; twins with ``cfg.twin_driver``'s driver);
+    the vehicles of ``eco_ids`` are the only difference: they are driven by
+    :class:`~hevptm.solvers.ecodrive.EcoDriver` (``cfg.controller == "ecodrive"``) or keep the
+    twin's SUMO driver (``"sumo"``, the null controller).
 
     Parameters
     ----------
     sumo_seed : int
         SUMO seed [-], >= 0.
-    releases : list of (vehicle_id, release_s, lane)
-        Release times [s] and entry lanes (0, 1).
-    mode : {"eco", "baseline"}
-        ``"eco"``: vehicles are driven by :class:`~hevptm.solvers.ecodrive.EcoDriver`;
-        ``"baseline"``: SUMO drives them (the twins, with ``cfg.twin_driver``'s driver).
+    releases : sequence of (vehicle_id, release_s, lane)
+        The batch: release times [s] and entry lanes (0, 1).
+    eco_ids : sequence of str
+        Vehicles under the controller; empty: the baseline run.
     cfg : CorridorConfig, optional
-        Direction, communication range, demand scale, trip budget, twin driver.
+        Direction, communication range, demand scale, trip budget, twin driver, controller.
     settings : CorridorSettings, optional
         Default :func:`load_settings`.
 
     Returns
     -------
     (runs, stats)
-        ``{vehicle_id: VehicleRun}`` and ``{sim_time_s, wall_s, plans, plan_solve_s, control_s}``.
+        ``{vehicle_id: VehicleRun}`` of the ``eco_ids`` (mode ``"eco"``; the run ends when they
+        have all left the corridor) or, for the baseline run, of every vehicle (mode
+        ``"baseline"``; the run ends when all have left); ``stats`` is ``{sim_time_s, wall_s,
+        plans, plan_solve_s, control_s}``.
 
     Raises
     ------
     hevptm.solvers.sumo.GridlockError, SimulationTimeLimitError
         The run jammed, or a vehicle did not finish within ``trip_budget_s`` of the last release.
     """
-    if mode not in ("eco", "baseline"):
-        raise ValueError(f"mode must be 'eco' or 'baseline', got {mode!r}")
+    releases = [(str(v), float(r), int(lane)) for v, r, lane in releases]
     if not releases:
         raise ValueError("releases must name at least one vehicle")
+    ids = [r[0] for r in releases]
+    eco = [str(v) for v in eco_ids]
+    unknown = sorted(set(eco) - set(ids))
+    if unknown:
+        raise ValueError(f"eco_ids {unknown} are not released in this run (released: {ids})")
     cfg = cfg or CorridorConfig.defaults(n_vehicles=max(1, len(releases)))
     settings = settings or load_settings(direction=cfg.direction)
     t_wall = time.perf_counter()
     cap = max(r[1] for r in releases) + cfg.trip_budget_s
-    RUN_COUNTER.append((mode, int(sumo_seed)))
-    ids = [r[0] for r in releases]
+    RUN_COUNTER.append(("eco" if eco else "baseline", int(sumo_seed)))
+    twin = settings.twin_drivers[cfg.twin_driver]
+    driven = set(eco) if cfg.controller == "ecodrive" else set()
+    watch = eco or ids
     with CorridorSimulation(seed=int(sumo_seed), max_time_s=cap, demand_scale=cfg.demand_scale,
                             files=settings.files, watch_directions=(cfg.direction,)) as sim:
-        twin = settings.twin_drivers[cfg.twin_driver] if mode == "baseline" else None
         for vid, rel, lane in releases:
-            sim.release_eco(vid, float(rel), lane=int(lane), direction=cfg.direction, driver=twin)
+            sim.release_eco(vid, rel, lane=lane, direction=cfg.direction, driver=None if vid in driven else twin)
         driver = (EcoDriver(sim, cfg.comm_range_m, settings.ecodrive, settings.queue, settings.limits, settings.plant)
-                  if mode == "eco" else None)
+                  if driven else None)
         first = min(r[1] for r in releases)
         sim.run_until(math.floor(first / sim.step_s) * sim.step_s)
-        while not all(sim.has_arrived(v) for v in ids):
+        while not all(sim.has_arrived(v) for v in watch):
             sim.step()
             if driver is not None:
                 for vid in sim.eco_ids():
-                    driver.update(vid, sim.eco_state(vid))
-            if progress and int(sim.time_s * 10) % 3000 == 0:
-                print(f"  {mode} seed {sumo_seed}: t = {sim.time_s:.0f} s", flush=True)
+                    if vid in driven:
+                        driver.update(vid, sim.eco_state(vid))
         crossings = sim.crossings()
         runs = {}
-        for vid in ids:
+        for vid in watch:
+            mode = "eco" if eco else "baseline"
             info = driver.crossing_info.get(vid, {}) if driver else {}
             rows = []
             for c in crossings[crossings["vehicle_id"] == vid].to_dict("records"):
@@ -485,7 +559,7 @@ def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode:
                              "window_start_s": extra.get("window_start_s", math.nan),
                              "window_end_s": extra.get("window_end_s", math.nan),
                              "planned_arrival_s": extra.get("planned_arrival_s", math.nan),
-                             "control": extra.get("control", "sumo" if driver is None else "")})
+                             "control": extra.get("control", "sumo" if vid not in driven else "")})
             preds = []
             if driver is not None and driver.predictions.get(vid):
                 preds = prediction_errors(pd.DataFrame(driver.predictions[vid], columns=PREDICTION_COLUMNS),
@@ -496,6 +570,40 @@ def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode:
                      plans=driver.n_plans if driver else 0, plan_solve_s=driver.solve_time_s if driver else 0.0,
                      control_s=driver.control_s if driver else 0.0)
     return runs, stats
+
+
+def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode: str,
+                   cfg: CorridorConfig | None = None, settings: CorridorSettings | None = None,
+                   progress: bool = False) -> tuple[dict[str, VehicleRun], dict]:
+    """One run of the **batched** design: all of ``releases`` under the controller (``mode="eco"``)
+    or all SUMO-driven (``mode="baseline"``, the twins); :func:`simulate_run` with ``eco_ids``
+    all or none.  ``progress`` is accepted for compatibility and ignored."""
+    if mode not in ("eco", "baseline"):
+        raise ValueError(f"mode must be 'eco' or 'baseline', got {mode!r}")
+    return simulate_run(sumo_seed, releases, [r[0] for r in releases] if mode == "eco" else (), cfg, settings)
+
+
+# tasks (module-level functions, so they can run on a Dask worker)
+
+
+def baseline_run(sumo_seed: int, releases, cfg: CorridorConfig, settings: CorridorSettings):
+    """Task: the baseline run of a batch (every vehicle SUMO-driven); see :func:`simulate_run`."""
+    return simulate_run(sumo_seed, releases, (), cfg, settings)
+
+
+def eco_run(sumo_seed: int, releases, eco_ids, cfg: CorridorConfig, settings: CorridorSettings):
+    """Task: an eco run of a batch (``eco_ids`` under the controller); see :func:`simulate_run`."""
+    return simulate_run(sumo_seed, releases, eco_ids, cfg, settings)
+
+
+def score_vehicle(meta: dict, eco_result, base_result, scoring: ScoringParams, plant: PlantParams | None = None) -> dict:
+    """Task: one vehicle's record from the results of its eco and baseline runs (see
+    :func:`vehicle_record`); the traces come back as CSV text (``trace_csv``) for the caller
+    to save, byte for byte what was scored."""
+    vid = meta["vehicle_id"]
+    rec = vehicle_record(meta, eco_result[0][vid], base_result[0][vid], None, scoring, plant, as_saved=True)
+    rec.pop("traces")
+    return rec
 
 
 # --------------------------------------------------------------------------------------------
@@ -545,14 +653,19 @@ def trace_1s(traj: pd.DataFrame) -> pd.DataFrame:
     return tr
 
 
-def score_trace(trace: pd.DataFrame) -> dict:
+def trace_csv(trace: pd.DataFrame) -> str:
+    """The CSV text a 1-s trace is saved as (6 significant digits, :func:`hevptm.studies.io.csv_text`)."""
+    return io.csv_text(trace)
+
+
+def score_trace(trace: pd.DataFrame, plant: PlantParams | None = None) -> dict:
     """Score a 1-s speed trace with the plant simulator (Stage I setting of the paper §V).
 
     Runs :func:`hevptm.solvers.simulate.simulate` with ``ConstantSetpointAC()`` (26 °C) and
-    ``RuleBasedSplit()``; returns the simulator's summary (``energy_equiv_mj`` [MJ],
-    ``fuel_g`` [g], ``soc_end_pct`` [%], ...).
+    ``RuleBasedSplit()`` on ``plant`` (default :func:`load_plant`, Eq. 3 battery); returns the
+    simulator's summary (``energy_equiv_mj`` [MJ], ``fuel_g`` [g], ``soc_end_pct`` [%], ...).
     """
-    res = simulate(trace[["t_s", "v_mps"]], ConstantSetpointAC(), RuleBasedSplit())
+    res = simulate(trace[["t_s", "v_mps"]], ConstantSetpointAC(), RuleBasedSplit(), plant)
     return res.summary
 
 
@@ -574,8 +687,8 @@ def _override_episodes(vid: str, traj: pd.DataFrame, crossings: list) -> list[di
 
 
 def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path | None,
-                   scoring: ScoringParams) -> dict:
-    """Resample, save, read back and score one vehicle's pair of traces; the per-vehicle record.
+                   scoring: ScoringParams, plant: PlantParams | None = None, as_saved: bool | None = None) -> dict:
+    """Resample, save (or render), read back and score one vehicle's pair of traces; its record.
 
     Parameters
     ----------
@@ -585,25 +698,33 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
     eco, base : VehicleRun
         The eco run and the twin's.
     out_dir : path or None
-        Where ``traces/`` go (None: not saved; scored from memory).
+        Where ``traces/`` go (None: not saved here — the CSV text is returned to be saved).
     scoring : ScoringParams
+    plant : PlantParams, optional
+        The scoring plant (default :func:`load_plant`).
+    as_saved : bool, optional
+        Score the traces as parsed back from their CSV text (default: when ``out_dir`` is
+        given); otherwise the in-memory 1-s traces are scored and returned.
 
     Returns
     -------
     dict
-        ``row`` (:data:`VEHICLE_COLUMNS`), ``crossings``, ``overrides``, ``plans``,
-        ``predictions`` and ``traces`` (``{"eco", "baseline"}`` 1-s frames).
+        ``row`` (:data:`VEHICLE_COLUMNS`), ``crossings``, ``overrides``, ``plans`` (without
+        their wall-clock solve times), ``predictions``, ``plan_solve_s`` (IPOPT time of the
+        vehicle's plans [s], a timing), ``traces`` (``{"eco", "baseline"}`` 1-s frames, the ones
+        scored) and ``trace_csv`` (the CSV text of the traces).
     """
     vid = meta["vehicle_id"]
-    traces = {}
+    as_saved = out_dir is not None if as_saved is None else bool(as_saved)
+    traces, texts = {}, {}
     for run in (base, eco):
         tr = trace_1s(run.trajectory)
+        text = trace_csv(tr)
         if out_dir is not None:
-            path = Path(out_dir) / "traces" / f"{vid}_{run.mode}.csv"
-            write_csv(path, tr)
-            tr = pd.read_csv(path)  # score exactly what is saved
-        traces[run.mode] = tr
-    sb, se = score_trace(traces["baseline"]), score_trace(traces["eco"])
+            io.atomic_write_text(Path(out_dir) / "traces" / f"{vid}_{run.mode}.csv", text)
+        traces[run.mode] = pd.read_csv(_text_io.StringIO(text)) if as_saved else tr  # score what is saved
+        texts[run.mode] = text
+    sb, se = score_trace(traces["baseline"], plant), score_trace(traces["eco"], plant)
     tt_b = len(base.trajectory) * 0.1
     tt_e = len(eco.trajectory) * 0.1
     overrides = _override_episodes(vid, eco.trajectory, eco.crossings)
@@ -627,17 +748,19 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
         eco_red_crossings=sum(c["signal_state"] == "r" for c in eco.crossings),
         baseline_red_crossings=sum(c["signal_state"] == "r" for c in base.crossings),
     )
-    return dict(row=row, crossings=base.crossings + eco.crossings, overrides=overrides, plans=eco.plans,
-                predictions=eco.predictions, traces=traces)
+    plans = [{k: v for k, v in p.items() if not io.is_timing_key(k)} for p in eco.plans]
+    return dict(row=row, crossings=base.crossings + eco.crossings, overrides=overrides, plans=plans,
+                predictions=eco.predictions, plan_solve_s=float(sum(p.get("solve_time_s", 0.0) for p in eco.plans)),
+                traces=traces, trace_csv=texts)
 
 
 def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = "eb",
                        comm_range_m: float | None = None, demand_scale: float | None = None,
-                       twin_driver: str | None = None):
+                       twin_driver: str | None = None, engine: engines.Engine | None = None):
     """One eco vehicle and its twin, alone in the background traffic, at 1 s.
 
-    Runs two corridor simulations with SUMO seed ``seed`` (eco, then twin) and resamples both
-    trajectories to 1 s.
+    Runs two corridor simulations with SUMO seed ``seed`` (eco and twin; two tasks on ``engine``
+    if given, else one after the other here) and resamples both trajectories to 1 s.
 
     Parameters
     ----------
@@ -652,6 +775,8 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
     comm_range_m, demand_scale, twin_driver : optional
         Planning range [m], background demand multiplier [-] and the twin's driver; default the
         study's (``study.yaml``).
+    engine : Engine, optional
+        Where the two runs go (:mod:`hevptm.studies.engine`).
 
     Returns
     -------
@@ -674,146 +799,434 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
     settings = load_settings(direction=cfg.direction)
     check_inputs(cfg, settings)
     rel = [("veh", float(release_s), int(lane))]
-    eco, _ = simulate_batch(int(seed), rel, "eco", cfg, settings)
-    base, _ = simulate_batch(int(seed), rel, "baseline", cfg, settings)
+    if engine is None:
+        eco, base = eco_run(int(seed), rel, ("veh",), cfg, settings), baseline_run(int(seed), rel, cfg, settings)
+    else:
+        te = engine.submit(eco_run, int(seed), rel, ("veh",), cfg, settings, key=f"eco-veh-{seed}", meta={"kind": "eco"})
+        tb = engine.submit(baseline_run, int(seed), rel, cfg, settings, key=f"baseline-veh-{seed}",
+                           meta={"kind": "baseline"})
+        done = {t.key: t.result() for t in engine.as_completed()}
+        eco, base = done[te.key], done[tb.key]
     meta = dict(vehicle_id="veh", batch=0, sumo_seed=int(seed), release_s=float(release_s), lane=int(lane))
-    rec = vehicle_record(meta, eco["veh"], base["veh"], None, settings.scoring)
+    rec = vehicle_record(meta, eco[0]["veh"], base[0]["veh"], None, settings.scoring)
     info = dict(rec["row"], crossings=rec["crossings"], overrides=rec["overrides"], plans=rec["plans"],
                 predictions=rec["predictions"])
     return rec["traces"]["baseline"], rec["traces"]["eco"], info
 
 
 # --------------------------------------------------------------------------------------------
-# Study
+# The fleet: every study's vehicles as tasks on one engine
 # --------------------------------------------------------------------------------------------
 
 
-def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    """Add the ``hevptm corridor`` options (``--out`` is added by the CLI)."""
-    d = CorridorConfig.defaults()
-    parser.add_argument("--vehicles", type=int, default=d.n_vehicles,
-                        help=f"eco vehicles, 1-200 (default {d.n_vehicles})")
-    parser.add_argument("--seed", type=int, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
-    parser.add_argument("--batch-size", type=int, default=d.batch_size,
-                        help=f"eco vehicles per pair of SUMO runs (default {d.batch_size})")
-    parser.add_argument("--spacing", type=float, default=d.spacing_s,
-                        help=f"release spacing within a batch [s] (default {d.spacing_s:g})")
-    parser.add_argument("--jitter", type=float, default=d.jitter_s,
-                        help=f"random release offset [s] (default {d.jitter_s:g})")
-    parser.add_argument("--warmup", type=float, default=d.warmup_s,
-                        help=f"background warm-up [s] (default {d.warmup_s:g})")
-    parser.add_argument("--comm-range", type=float, nargs="+", default=[d.comm_range_m], metavar="M",
-                        help=f"communication (planning) range [m] (default {d.comm_range_m:g}); several values "
-                             "run one study each and compare them")
-    parser.add_argument("--demand-scale", type=float, default=d.demand_scale,
-                        help=f"background demand multiplier (default {d.demand_scale:g})")
-    parser.add_argument("--direction", choices=("eb", "wb"), default=d.direction,
-                        help=f"eco direction (default {d.direction})")
-    parser.add_argument("--twin-driver", choices=TWIN_DRIVERS, nargs="+", default=[d.twin_driver],
-                        help=f"the twins' SUMO driver: ideal (no imperfection) or human (imperfection and reaction "
-                             f"time, data/corridor/study.yaml) (default {d.twin_driver}); both: one study each")
-    parser.add_argument("--retry-failed", action="store_true",
-                        help="simulate again the batches that failed (gridlock) in an earlier run in --out")
-    parser.add_argument("--no-plot", action="store_true", help="skip the figures")
-    return parser
+@dataclass(frozen=True)
+class Study:
+    """One corridor study of a run: its configuration, its settings and where its files go.
+
+    Attributes
+    ----------
+    name : str
+        Its folder inside the run directory (``""``: the run directory itself), e.g.
+        ``"ideal_500m"`` or ``"scenarios/comm_range_m-200_seed-0"``.
+    cfg : CorridorConfig
+    settings : CorridorSettings
+    """
+
+    name: str
+    cfg: CorridorConfig
+    settings: CorridorSettings
+
+    def folder(self, root: Path) -> Path:
+        """The study's folder under the run directory ``root``."""
+        return Path(root) / self.name if self.name else Path(root)
+
+    def unit(self, vid: str) -> str:
+        """The unit name of vehicle ``vid`` (its record ``<unit>.json``)."""
+        return f"{self.name}/vehicles/{vid}" if self.name else f"vehicles/{vid}"
 
 
-_KEYMAP = dict(vehicles="n_vehicles", batch_size="batch_size", spacing="spacing_s", jitter="jitter_s",
-               warmup="warmup_s", comm_range="comm_range_m", demand_scale="demand_scale", seed="seed",
-               direction="direction", twin_driver="twin_driver")
+@dataclass
+class FleetResult:
+    """What :func:`run_studies` did.
+
+    Attributes
+    ----------
+    records : dict
+        ``{study name: {vehicle_id: record}}`` — the saved records as read back (a failed vehicle's
+        record has ``failed: true`` and its ``attempts``).
+    reused : int
+        Vehicles loaded from saved units.
+    runs : dict
+        SUMO runs simulated by kind (``baseline``, ``eco``), attempts that failed included.
+    failed_runs : int
+        SUMO runs that gridlocked or overran (retried with other seeds where attempts remain).
+    run_stats : list of dict
+        ``{kind, sim_time_s, wall_s, plans, plan_solve_s, control_s}`` of every finished run.
+    plan_solve_s : float
+        IPOPT time of the scored vehicles' plans [s].
+    costs : pandas.DataFrame
+        :meth:`~hevptm.studies.engine.Engine.costs` of the engine (empty when nothing ran).
+    engine : str
+        The engine's description (``""`` when nothing ran).
+    """
+
+    records: dict
+    reused: int = 0
+    runs: dict = field(default_factory=lambda: {"baseline": 0, "eco": 0})
+    failed_runs: int = 0
+    run_stats: list = field(default_factory=list)
+    plan_solve_s: float = 0.0
+    costs: pd.DataFrame | None = None
+    engine: str = ""
+    workers: int = 0
 
 
-def _as_list(v) -> list:
-    return list(v) if isinstance(v, (list, tuple)) else [v]
+class _Vehicle:
+    """Book-keeping of one vehicle to compute (in the process that holds the run directory)."""
+
+    def __init__(self, study: Study, meta: dict, releases: tuple, unit: str, key: str):
+        self.study, self.meta, self.releases, self.unit, self.key = study, meta, releases, unit, key
+        self.vid = meta["vehicle_id"]
+        self.attempt = 0
+        self.errors: list[dict] = []
+        self.eco = self.base = None
+        self.seed = None
 
 
-def _configs(args) -> tuple[list[CorridorConfig], bool, bool]:
-    """The study configurations of ``args`` (one per range and twin driver), ``no_plot``, ``retry_failed``."""
-    a = vars(args) if isinstance(args, argparse.Namespace) else dict(args)
-    names = {f.name for f in fields(CorridorConfig)}
-    unknown = set(a) - set(_KEYMAP) - names - {"no_plot", "retry_failed", "out", "func", "command"}
-    kw = {_KEYMAP[k]: v for k, v in a.items() if k in _KEYMAP and v is not None}
-    kw.update({k: v for k, v in a.items() if k in names and v is not None})
-    if unknown and not isinstance(args, argparse.Namespace):
-        raise ParameterError(f"unknown corridor setting(s) {sorted(unknown)}")
-    ranges = _as_list(kw.pop("comm_range_m", [None]))
-    drivers = _as_list(kw.pop("twin_driver", [None]))
-    if len(set(ranges)) != len(ranges) or len(set(drivers)) != len(drivers):
-        raise ParameterError("comm_range_m and twin_driver must not repeat a value")
-    cfgs = []
-    for drv in drivers:
-        for r in ranges:
-            extra = {k: v for k, v in (("comm_range_m", r), ("twin_driver", drv)) if v is not None}
-            cfgs.append(CorridorConfig.defaults(**kw, **extra))
-    return cfgs, bool(a.get("no_plot", False)), bool(a.get("retry_failed", False))
+def _fp(*parts) -> str:
+    return rundir.fingerprint(*parts)[:20]
 
 
-def _read_json(path: Path, what: str, fix: str):
-    """JSON content of ``path``; :class:`SavedStateError` naming the file if it cannot be read."""
+def _baseline_inputs(cfg: CorridorConfig, settings: CorridorSettings) -> tuple:
+    """What a baseline run depends on besides its seed and releases (not the controller's settings)."""
+    return (cfg.direction, cfg.demand_scale, cfg.trip_budget_s, cfg.twin_driver, settings.twin_drivers,
+            settings.files)
+
+
+def _eco_inputs(cfg: CorridorConfig, settings: CorridorSettings) -> tuple:
+    """What an eco run depends on besides its seed, releases and eco vehicles."""
+    return (_baseline_inputs(cfg, settings), cfg.comm_range_m, cfg.controller, settings.ecodrive, settings.queue,
+            settings.limits, settings.plant)
+
+
+def _vehicle_inputs(study: Study, releases: tuple) -> tuple:
+    """Everything a vehicle's record depends on (its unit key, with the data and code versions)."""
+    cfg = {k: v for k, v in asdict(study.cfg).items() if k != "n_vehicles"}
+    return ("corridor vehicle", cfg, [list(r) for r in releases], study.settings)
+
+
+def _read_record(path: Path):
+    """A saved vehicle record, or None (with a message naming the file) if it cannot be read."""
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise SavedStateError(f"{path} ({what}) is corrupted ({type(exc).__name__}: {exc}); {fix}") from None
-    except IsADirectoryError:
-        raise SavedStateError(f"{path} ({what}) is a directory, expected a file; {fix}") from None
+        rec = io.read_json(path, "saved vehicle")
+    except FileNotFoundError:
+        return None
+    except io.ResultFileError as exc:
+        progress.say(f"  corridor: {exc.args[0].split(';')[0]}; the vehicle is simulated again")
+        return None
+    if not isinstance(rec, dict) or not ("row" in rec or rec.get("failed")):
+        progress.say(f"  corridor: saved vehicle {path} is not a vehicle record; the vehicle is simulated again")
+        return None
+    return rec
 
 
-def _load_records(out: Path, ids) -> dict[str, dict]:
-    recs = {}
-    for vid in ids:
-        p = out / "vehicles" / f"{vid}.json"
-        if p.exists():
-            rec = _read_json(p, "a saved vehicle", "delete it and run again: its batch is simulated again")
-            if not isinstance(rec, dict) or "row" not in rec:
-                raise SavedStateError(f"{p} (a saved vehicle) is not a vehicle record; delete it and run again: "
-                                      "its batch is simulated again")
-            recs[vid] = rec
-    return recs
+class _Fleet:
+    """The dynamic task loop of :func:`run_studies` (see there)."""
+
+    def __init__(self, rd: rundir.RunDir, studies: list[Study], make_engine, retry_failed: bool, quiet: bool):
+        self.rd, self.studies, self.make_engine = rd, studies, make_engine
+        self.retry_failed, self.quiet = retry_failed, quiet
+        self.result = FleetResult(records={st.name: {} for st in studies})
+        self._waiters: dict[int, list[_Vehicle]] = {}
+        self._refs: dict[int, list] = {}
+        self._status: dict[int, BaseException | None] = {}
+        self._shared: dict[int, object] = {}
+        self._plants: dict[tuple, PlantParams] = {}
+        self._fps: dict[tuple, str] = {}
+        self.eng: engines.Engine | None = None
+        self.pb = None
+        self.n_todo = 0
+
+    # -- planning ------------------------------------------------------------------------------
+    def _todo(self) -> list[_Vehicle]:
+        todo = []
+        for st in self.studies:
+            sched = release_schedule(st.cfg)
+            for _, rows in sched.groupby("batch", sort=True):
+                rel = tuple((str(r.vehicle_id), float(r.release_s), int(r.lane)) for r in rows.itertuples())
+                for meta in rows.to_dict("records"):
+                    unit = st.unit(meta["vehicle_id"])
+                    v = _Vehicle(st, meta, rel, unit, self.rd.unit_key(unit, *_vehicle_inputs(st, rel)))
+                    rec = self._load(v)
+                    if rec is not None:
+                        self.result.records[st.name][v.vid] = rec
+                        self.result.reused += 1
+                    else:
+                        todo.append(v)
+        return todo
+
+    def _load(self, v: _Vehicle):
+        if not self.rd.unit_done(v.unit, v.key):
+            return None
+        folder = v.study.folder(self.rd.path)
+        rec = _read_record(folder / "vehicles" / f"{v.vid}.json")
+        if rec is None:
+            return None
+        if rec.get("failed"):
+            return None if self.retry_failed else rec
+        if not all((folder / "traces" / f"{v.vid}_{m}.csv").is_file() for m in ("eco", "baseline")):
+            progress.say(f"  corridor: the traces of {v.unit} are missing; the vehicle is simulated again")
+            return None
+        return rec
+
+    # -- submitting ------------------------------------------------------------------------------
+    def _share(self, settings: CorridorSettings):
+        h = self._shared.get(id(settings))
+        if h is None:
+            h = self._shared[id(settings)] = self.eng.share(settings)
+        return h
+
+    def _key(self, what: str, st: Study) -> str:
+        k = (what, id(st.cfg), id(st.settings))
+        if k not in self._fps:
+            inputs = _baseline_inputs(st.cfg, st.settings) if what == "baseline" else _eco_inputs(st.cfg, st.settings)
+            self._fps[k] = _fp(what, inputs)
+        return self._fps[k]
+
+    def _run_task(self, kind: str, key: str, fn, args, v: _Vehicle):
+        task = self.eng.submit(fn, *args, key=key, meta={"kind": kind})
+        if id(task) not in self._refs:
+            self._refs[id(task)] = [task, 0]
+            self.pb.total += 1
+            self.pb.refresh()
+        self._refs[id(task)][1] += 1
+        self._waiters.setdefault(id(task), []).append(v)
+        return task
+
+    def _need(self, v: _Vehicle) -> None:
+        st, cfg = v.study, v.study.cfg
+        v.seed = cfg.sumo_seed(v.meta["batch"], v.attempt)
+        sh = self._share(st.settings)
+        rel = v.releases
+        v.base = self._run_task("baseline", f"baseline-{_fp(self._key('baseline', st), v.seed, rel)}", baseline_run,
+                                (v.seed, rel, cfg, sh), v)
+        if cfg.design == "isolated":
+            v.eco = self._run_task("eco", f"eco-{_fp(self._key('eco', st), v.seed, rel, v.vid)}", eco_run,
+                                   (v.seed, rel, (v.vid,), cfg, sh), v)
+        else:
+            v.eco = self._run_task("eco", f"ecobatch-{_fp(self._key('eco', st), v.seed, rel)}", eco_run,
+                                   (v.seed, rel, tuple(r[0] for r in rel), cfg, sh), v)
+
+    def _unref(self, task) -> None:
+        ref = self._refs.get(id(task))
+        if ref is None:
+            return
+        ref[1] -= 1
+        if ref[1] <= 0:
+            del self._refs[id(task)]
+            self._status.pop(id(task), None)
+            self.eng.release(task)
+
+    def _plant(self, st: Study) -> PlantParams:
+        k = (id(st.settings), st.cfg.battery)
+        if k not in self._plants:
+            self._plants[k] = plant_for(st.cfg.battery, st.settings.plant)
+        return self._plants[k]
+
+    # -- consuming -------------------------------------------------------------------------------
+    def _finished(self, task) -> None:
+        kind = task.meta["kind"]
+        if kind == "score":
+            v = task.meta["vehicle"]
+            self._save(v, task.result())  # an unexpected failure of scoring stops the run
+            self._unref(v.eco)
+            self._unref(v.base)
+            return
+        exc = task.exception()
+        if exc is not None and not isinstance(exc, RUN_ERRORS):
+            raise exc
+        self._status[id(task)] = exc
+        self.result.runs[kind] += 1
+        if exc is None:
+            self.result.run_stats.append(dict(kind=kind, **task.result()[1]))
+        else:
+            self.result.failed_runs += 1
+        for v in self._waiters.pop(id(task), []):
+            self._check(v)
+
+    def _check(self, v: _Vehicle) -> None:
+        if id(v.eco) not in self._status or id(v.base) not in self._status:
+            return
+        errors = [(name, self._status[id(t)]) for name, t in (("eco", v.eco), ("baseline", v.base))
+                  if self._status[id(t)] is not None]
+        if not errors:
+            meta = dict(v.meta, sumo_seed=v.seed, attempt=v.attempt)
+            self.eng.submit(score_vehicle, meta, v.eco, v.base, v.study.settings.scoring, self._plant(v.study),
+                            key=f"score-{_fp(v.unit, v.key)}-{v.attempt}", meta={"kind": "score", "vehicle": v},
+                            priority=1)
+            self.pb.total += 1
+            self.pb.refresh()
+            return
+        text = "; ".join(f"{name} run: {type(e).__name__}: {e}" for name, e in errors)
+        v.errors.append(dict(sumo_seed=v.seed, attempt=v.attempt, error=text))
+        self._unref(v.eco)
+        self._unref(v.base)
+        more = v.attempt + 1 < v.study.cfg.max_attempts
+        progress.say(f"  corridor: {v.unit} (SUMO seed {v.seed}): {text}"
+                     + (f"; trying SUMO seed {v.study.cfg.sumo_seed(v.meta['batch'], v.attempt + 1)}" if more else
+                        f"; FAILED after {v.study.cfg.max_attempts} attempt(s)"), quiet=self.quiet)
+        if more:
+            v.attempt += 1
+            self._need(v)
+        else:
+            self._save_failed(v)
+
+    def _save(self, v: _Vehicle, rec: dict) -> None:
+        folder = v.study.folder(self.rd.path)
+        for mode in ("baseline", "eco"):
+            io.atomic_write_text(folder / "traces" / f"{v.vid}_{mode}.csv", rec["trace_csv"][mode])
+        self.result.plan_solve_s += rec.get("plan_solve_s", 0.0)
+        saved = {k: rec[k] for k in ("row", "crossings", "overrides", "plans", "predictions")}
+        path = io.write_json(folder / "vehicles" / f"{v.vid}.json", saved)
+        self.rd.finish_unit(v.unit, v.key)
+        self.result.records[v.study.name][v.vid] = io.read_json(path)  # the same as a resumed run reads
+        self.n_done += 1
+        progress.say(f"  corridor: {v.unit} (SUMO seed {v.seed}): saving {rec['row']['saving_pct']:+.1f} %; "
+                     f"{self.n_done}/{self.n_todo} computed", quiet=self.quiet)
+
+    def _save_failed(self, v: _Vehicle) -> None:
+        folder = v.study.folder(self.rd.path)
+        path = io.write_json(folder / "vehicles" / f"{v.vid}.json",
+                             dict(vehicle_id=v.vid, failed=True, attempts=v.errors))
+        self.rd.finish_unit(v.unit, v.key)
+        self.result.records[v.study.name][v.vid] = io.read_json(path)
+        self.n_done += 1
+
+    def run(self) -> FleetResult:
+        todo = self._todo()
+        self.n_todo, self.n_done = len(todo), 0
+        n_all = sum(len(r) for r in self.result.records.values()) + len(todo)
+        progress.say(f"corridor: {n_all} vehicle(s) in {len(self.studies)} study(ies); {self.result.reused} "
+                     f"already done in {self.rd.path}", quiet=self.quiet)
+        if not todo:
+            return self.result
+        for v in todo:
+            self.rd.start_unit(v.unit)
+        with self.make_engine() as eng, progress.bar(total=0, desc="corridor tasks", quiet=self.quiet) as pb:
+            self.eng, self.pb = eng, pb
+            progress.say(f"corridor: {len(todo)} vehicle(s) to simulate on {eng.description}", quiet=self.quiet)
+            for v in todo:
+                self._need(v)
+            for task in eng.as_completed():
+                self._finished(task)
+                pb.update()
+            self.result.costs = eng.costs()
+            self.result.engine, self.result.workers = eng.description, eng.n_workers
+        return self.result
 
 
-def _write_tables(out: Path, recs: dict[str, dict]) -> pd.DataFrame:
-    order = sorted(recs)
-    veh = pd.DataFrame([recs[v]["row"] for v in order], columns=VEHICLE_COLUMNS)
-    write_csv(out / "vehicles.csv", veh)
+def run_studies(rd: rundir.RunDir, studies: list[Study], engine=None, *, retry_failed: bool = False,
+                quiet: bool = False) -> FleetResult:
+    """Compute (or reuse) every vehicle of ``studies`` as tasks on one engine; save each as it is scored.
+
+    For each vehicle not saved with its present key: its batch's baseline run and its eco run
+    (isolated design: the batch with only this vehicle under the controller; batched: the
+    batch's eco run) are submitted as tasks — identical runs wanted by several vehicles or
+    studies (the baseline run of a batch, the batched eco run) run once — and when both have
+    finished, its scoring.  A failed run (gridlock, time budget) moves the vehicles it concerns
+    to the next SUMO seed; a vehicle out of attempts is saved as failed.  Only this process
+    writes the run directory: the records and traces come back from the tasks.
+
+    Parameters
+    ----------
+    rd : RunDir
+        The open run directory (this process holds its lock).
+    studies : list of Study
+        Distinct ``name``\\ s.
+    engine : Engine or callable, optional
+        An open :class:`~hevptm.studies.engine.Engine`, or a callable returning a context
+        manager that yields one (opened only if something is to be computed); default serial.
+    retry_failed : bool
+        Compute again the vehicles saved as failed.
+    quiet : bool
+        No progress bar and no progress lines.
+    """
+    if len({st.name for st in studies}) != len(studies):
+        raise ValueError("studies must have distinct names")
+    if engine is None:
+        make = engines.Engine
+    elif isinstance(engine, engines.Engine):
+        def make():
+            return contextlib.nullcontext(engine)
+    else:
+        make = engine
+    return _Fleet(rd, studies, make, retry_failed, quiet).run()
+
+
+# --------------------------------------------------------------------------------------------
+# A study's tables, summary, report and figures
+# --------------------------------------------------------------------------------------------
+
+
+def _ok(recs: dict) -> dict:
+    return {v: r for v, r in sorted(recs.items()) if not r.get("failed")}
+
+
+def vehicle_table(recs: dict) -> pd.DataFrame:
+    """``vehicles.csv`` of a study's records (finished vehicles, in id order)."""
+    ok = _ok(recs)
+    return pd.DataFrame([r["row"] for r in ok.values()], columns=VEHICLE_COLUMNS)
+
+
+def _write_tables(out: Path, recs: dict[str, dict]) -> tuple[pd.DataFrame, list[Path]]:
+    ok = _ok(recs)
+    veh = vehicle_table(recs)
+    files = [io.write_csv(out / "vehicles.csv", veh)]
     for name, key, cols in (("crossings.csv", "crossings", CROSSING_COLUMNS),
                             ("overrides.csv", "overrides", OVERRIDE_COLUMNS),
-                            ("plans.csv", "plans", PLAN_COLUMNS),
+                            ("plans.csv", "plans", SAVED_PLAN_COLUMNS),
                             ("queue_predictions.csv", "predictions", PREDICTION_RECORD_COLUMNS)):
-        rows = [r for v in order for r in recs[v][key]]
-        write_csv(out / name, pd.DataFrame(rows, columns=cols))
-    return veh
+        rows = [r for v in ok.values() for r in v[key]]
+        files.append(io.write_csv(out / name, pd.DataFrame(rows, columns=cols)))
+    return veh, files
 
 
-def _ci95(s: pd.Series) -> float:
-    """Half-width of the 95 % confidence interval of the mean (Student t) [same unit as ``s``]."""
-    n = len(s)
-    if n < 2:
-        return math.nan
-    return float(stats.t.ppf(0.975, n - 1) * s.std(ddof=1) / math.sqrt(n))
+def saving_summary(savings, groups=None) -> dict:
+    """Mean saving and its 95 % bootstrap interval (over vehicles, and seeds when ``groups`` are
+    given: :func:`~hevptm.studies.uncertainty.bootstrap_mean_ci`), and the vehicles worse."""
+    s = np.asarray(savings, dtype=float)
+    mean, lo, hi = bootstrap_mean_ci(s, groups)
+    return {"mean_saving_pct": mean, "mean_saving_ci95_lo_pct": lo, "mean_saving_ci95_hi_pct": hi,
+            "n_negative": int((s < 0).sum())}
 
 
-def _summary(cfg: CorridorConfig, veh: pd.DataFrame, recs: dict, failed: dict) -> dict:
-    crossings = pd.DataFrame([r for v in recs.values() for r in v["crossings"]], columns=CROSSING_COLUMNS)
-    preds = pd.DataFrame([r for v in recs.values() for r in v["predictions"]], columns=PREDICTION_RECORD_COLUMNS)
+def _summary(cfg: CorridorConfig, veh: pd.DataFrame, recs: dict) -> dict:
+    ok = _ok(recs)
+    crossings = pd.DataFrame([r for v in ok.values() for r in v["crossings"]], columns=CROSSING_COLUMNS)
+    preds = pd.DataFrame([r for v in ok.values() for r in v["predictions"]], columns=PREDICTION_RECORD_COLUMNS)
     eco_x, base_x = crossings[crossings["run"] == "eco"], crossings[crossings["run"] == "baseline"]
     s = veh["saving_pct"]
     q = queue_error_summary(preds) if len(preds) else {}
     profiles = eco_x["profile_type"].replace("", "none").fillna("none").value_counts().to_dict()
     controls = eco_x["control"].replace("", "none").fillna("none").value_counts().to_dict()
+    failed = {v: r["attempts"] for v, r in sorted(recs.items()) if r.get("failed")}
     return {
+        "design": cfg.design,
+        "controller": cfg.controller,
+        "battery": cfg.battery,
         "vehicles": int(len(veh)),
-        "mean_saving_pct": float(s.mean()),
-        "mean_saving_ci95_pct": _ci95(s),
+        **saving_summary(s),
         "max_saving_pct": float(s.max()),
         "min_saving_pct": float(s.min()),
         "median_saving_pct": float(s.median()),
-        "n_negative": int((s < 0).sum()),
+        "max_abs_saving_pct": float(s.abs().max()),
         "mean_fuel_saving_pct": float(veh["fuel_saving_pct"].mean()),
         "mean_travel_time_change_pct": float(veh["travel_time_change_pct"].mean()),
         "mean_stops_baseline": float(veh["baseline_stops"].mean()),
         "mean_stops_eco": float(veh["eco_stops"].mean()),
         "vehicles_fewer_stops": int((veh["eco_stops"] < veh["baseline_stops"]).sum()),
         "vehicles_more_stops": int((veh["eco_stops"] > veh["baseline_stops"]).sum()),
+        "vehicles_retried": int((veh["attempt"] > 0).sum()),
         "eco_crossings": int(len(eco_x)),
         "eco_red_crossings": int((eco_x["signal_state"] == "r").sum()),
         "eco_yellow_crossings": int((eco_x["signal_state"] == "y").sum()),
@@ -830,10 +1243,15 @@ def _summary(cfg: CorridorConfig, veh: pd.DataFrame, recs: dict, failed: dict) -
         "queue_cross_mae_s": q.get("cross_mae_s", math.nan),
         "queue_cross_p95_s": q.get("cross_p95_s", math.nan),
         "queue_front_match_rate": q.get("front_match_rate", math.nan),
-        "failed_batches": {str(k): v for k, v in failed.items()},
+        "failed_vehicles": failed,
         "paper": PAPER,
         "config": asdict(cfg),
     }
+
+
+def _interval(s: dict) -> str:
+    lo, hi = s["mean_saving_ci95_lo_pct"], s["mean_saving_ci95_hi_pct"]
+    return "n/a" if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(hi)) else f"[{lo:.1f}, {hi:.1f}]"
 
 
 def _report(summary: dict, veh: pd.DataFrame) -> str:
@@ -847,198 +1265,260 @@ def _report(summary: dict, veh: pd.DataFrame) -> str:
     ])
     cols = ["vehicle_id", "release_s", "lane", "baseline_energy_mj", "eco_energy_mj", "saving_pct",
             "baseline_travel_time_s", "eco_travel_time_s", "baseline_stops", "eco_stops", "overrides", "profiles"]
-    failed = summary["failed_batches"]
-    note = (f"\n**Failed batches** (not in the figures): "
-            + "; ".join(f"batch {b}: {v['attempts'][-1]['error']}" for b, v in failed.items()) + "\n"
-            if failed else "")
-    return ("# Corridor study (Stage I)\n\n" + markdown_table(cmp) +
-            f"\nMean saving {summary['mean_saving_pct']:.1f} ± {summary['mean_saving_ci95_pct']:.1f} % (95 % CI); "
-            f"stops per vehicle: twin {summary['mean_stops_baseline']:.2f}, eco {summary['mean_stops_eco']:.2f}; "
-            f"eco crossings on red: {summary['eco_red_crossings']} of {summary['eco_crossings']}; "
-            f"mean travel-time change {summary['mean_travel_time_change_pct']:+.1f} %.\n" + note + "\n"
-            + markdown_table(veh[cols]))
+    failed = summary["failed_vehicles"]
+    note = (f"\n**Failed vehicles** (not in the figures): "
+            + "; ".join(f"{v}: {a[-1]['error']}" for v, a in failed.items()) + "\n" if failed else "")
+    design = ("isolated (each vehicle's eco run differs from its baseline run only in its own controller)"
+              if summary["design"] == "isolated" else
+              "batched (one eco run per batch: the eco vehicles change the traffic for each other)")
+    return ("# Corridor study (Stage I)\n\n"
+            f"Design: {design}; controller: {summary['controller']}; battery: {summary['battery']}.\n\n"
+            + io.markdown_table(cmp) +
+            f"\nMean saving {summary['mean_saving_pct']:.1f} %, 95 % interval {_interval(summary)} % "
+            f"(bootstrap over the vehicles); stops per vehicle: twin {summary['mean_stops_baseline']:.2f}, "
+            f"eco {summary['mean_stops_eco']:.2f}; eco crossings on red: {summary['eco_red_crossings']} of "
+            f"{summary['eco_crossings']}; mean travel-time change {summary['mean_travel_time_change_pct']:+.1f} %.\n"
+            + note + "\n" + io.markdown_table(veh[cols]))
 
 
-def run_corridor(args, out_dir) -> dict:
+def _write_study(rd: rundir.RunDir, st: Study, recs: dict, no_plot: bool, plant: PlantParams) -> tuple[dict, list]:
+    """Tables, summary, report and figures of one study from its records; returns the summary and
+    the files written."""
+    out = st.folder(rd.path)
+    ok = _ok(recs)
+    files = [out / "vehicles" / f"{v}.json" for v in sorted(recs)]
+    files += [out / "traces" / f"{v}_{m}.csv" for v in ok for m in ("eco", "baseline")]
+    if not ok:
+        first = next(iter(recs.values()))["attempts"][-1]["error"] if recs else "no vehicle ran"
+        raise CorridorRunFailed(
+            f"corridor: no vehicle finished{' in ' + st.name if st.name else ''}: every attempt failed (e.g. "
+            f"{first}); lower --demand-scale or change --seed; the failures are recorded in "
+            f"{out / 'vehicles'} (--retry-failed tries them again)")
+    veh, tables = _write_tables(out, recs)
+    files += tables
+    summary = _summary(st.cfg, veh, recs)
+    if not no_plot:
+        files.append(plot_savings(veh, out / "fig6_savings.png"))
+        ex = veh.iloc[int((veh["saving_pct"] - summary["mean_saving_pct"]).abs().argmin())]
+        vid = ex["vehicle_id"]
+        ts = {m: simulate(pd.read_csv(out / "traces" / f"{vid}_{m}.csv")[["t_s", "v_mps"]], ConstantSetpointAC(),
+                          RuleBasedSplit(), plant).timeseries for m in ("baseline", "eco")}
+        files.append(plot_example(ts["baseline"], ts["eco"], out / "fig7_example.png",
+                                  title=f"{vid} (saving {ex['saving_pct']:.1f} %, closest to the mean): "
+                                        "twin vs eco-driving"))
+        summary["example_vehicle"] = vid
+    files.append(io.write_json(out / "summary.json", summary))
+    files.append(io.atomic_write_text(out / "report.md", _report(summary, veh)))
+    return summary, files
+
+
+def fleet_timings(fleet: FleetResult, wall_s: float) -> dict:
+    """``timings.json`` of a fleet run: wall time, engine, task costs by kind, SUMO run statistics."""
+    costs = fleet.costs if fleet.costs is not None else pd.DataFrame(columns=["kind", "wall_s", "ok"])
+    by_kind = {}
+    for kind, g in costs.groupby("kind"):
+        w = g["wall_s"].dropna()
+        by_kind[str(kind)] = dict(tasks=int(len(g)), failed=int((~g["ok"].astype(bool)).sum()),
+                                  total_wall_s=float(w.sum()), mean_wall_s=float(w.mean()) if len(w) else None)
+    runs = pd.DataFrame(fleet.run_stats)
+    return dict(wall_s=wall_s, engine=fleet.engine or "nothing to compute", workers=fleet.workers,
+                vehicles_reused=fleet.reused, sumo_runs=fleet.runs, failed_sumo_runs=fleet.failed_runs,
+                tasks=by_kind, task_wall_s=float(costs["wall_s"].dropna().sum()) if len(costs) else 0.0,
+                simulated_s=float(runs["sim_time_s"].sum()) if len(runs) else 0.0,
+                plan_solve_s=fleet.plan_solve_s)
+
+
+# --------------------------------------------------------------------------------------------
+# Study
+# --------------------------------------------------------------------------------------------
+
+
+def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add the ``hevptm corridor`` options (``--out`` is added by the CLI)."""
+    d = CorridorConfig.defaults()
+    parser.add_argument("--vehicles", type=int, default=d.n_vehicles,
+                        help=f"study vehicles, 1-200 (default {d.n_vehicles})")
+    parser.add_argument("--seed", type=int, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
+    parser.add_argument("--design", choices=DESIGNS, default=d.design,
+                        help=f"isolated: each vehicle's eco run differs from its baseline run only in its own "
+                             f"controller; batched: one eco run per batch (cheaper, the eco vehicles interact) "
+                             f"(default {d.design})")
+    parser.add_argument("--controller", choices=CONTROLLERS, default=d.controller,
+                        help=f"ecodrive: the eco-driving controller; sumo: the null controller (SUMO's own driver, "
+                             f"every isolated saving is 0) (default {d.controller})")
+    parser.add_argument("--batch-size", type=int, default=d.batch_size,
+                        help=f"vehicles per batch (one SUMO seed and one baseline run) (default {d.batch_size})")
+    parser.add_argument("--spacing", type=float, default=d.spacing_s,
+                        help=f"release spacing within a batch [s] (default {d.spacing_s:g})")
+    parser.add_argument("--jitter", type=float, default=d.jitter_s,
+                        help=f"random release offset [s] (default {d.jitter_s:g})")
+    parser.add_argument("--warmup", type=float, default=d.warmup_s,
+                        help=f"background warm-up [s] (default {d.warmup_s:g})")
+    parser.add_argument("--comm-range", type=float, nargs="+", default=[d.comm_range_m], metavar="M",
+                        help=f"communication (planning) range [m] (default {d.comm_range_m:g}); several values "
+                             "run one study each and compare them")
+    parser.add_argument("--demand-scale", type=float, default=d.demand_scale,
+                        help=f"background demand multiplier (default {d.demand_scale:g})")
+    parser.add_argument("--direction", choices=("eb", "wb"), default=d.direction,
+                        help=f"eco direction (default {d.direction})")
+    parser.add_argument("--twin-driver", choices=TWIN_DRIVERS, nargs="+", default=[d.twin_driver],
+                        help=f"the twins' SUMO driver: ideal (no imperfection) or human (imperfection and reaction "
+                             f"time, data/corridor/study.yaml) (default {d.twin_driver}); both: one study each")
+    add_battery_argument(parser)
+    parser.add_argument("--retry-failed", action="store_true",
+                        help="simulate again the vehicles that failed (gridlock) in an earlier run in --out")
+    parser.add_argument("--no-plot", action="store_true", help="skip the figures")
+    engines.add_engine_arguments(parser)
+    return parser
+
+
+_KEYMAP = dict(vehicles="n_vehicles", batch_size="batch_size", spacing="spacing_s", jitter="jitter_s",
+               warmup="warmup_s", comm_range="comm_range_m", demand_scale="demand_scale", seed="seed",
+               direction="direction", twin_driver="twin_driver", design="design", controller="controller",
+               battery="battery")
+#: Keys of ``args`` that are not study settings.
+_RUN_KEYS = {"no_plot", "retry_failed", "out", "func", "command", "workers", "scheduler", "quiet"}
+
+
+def _as_list(v) -> list:
+    return list(v) if isinstance(v, (list, tuple)) else [v]
+
+
+def _configs(args) -> tuple[list[CorridorConfig], dict]:
+    """The study configurations of ``args`` (one per range and twin driver) and the run options
+    (``no_plot``, ``retry_failed``, ``quiet``)."""
+    a = vars(args) if isinstance(args, argparse.Namespace) else dict(args)
+    names = {f.name for f in fields(CorridorConfig)}
+    unknown = set(a) - set(_KEYMAP) - names - _RUN_KEYS
+    kw = {_KEYMAP[k]: v for k, v in a.items() if k in _KEYMAP and v is not None}
+    kw.update({k: v for k, v in a.items() if k in names and v is not None})
+    if unknown and not isinstance(args, argparse.Namespace):
+        raise ParameterError(f"unknown corridor setting(s) {sorted(unknown)}")
+    ranges = _as_list(kw.pop("comm_range_m", [None]))
+    drivers = _as_list(kw.pop("twin_driver", [None]))
+    if len(set(ranges)) != len(ranges) or len(set(drivers)) != len(drivers):
+        raise ParameterError("comm_range_m and twin_driver must not repeat a value")
+    cfgs = []
+    for drv in drivers:
+        for r in ranges:
+            extra = {k: v for k, v in (("comm_range_m", r), ("twin_driver", drv)) if v is not None}
+            cfgs.append(CorridorConfig.defaults(**kw, **extra))
+    opts = dict(no_plot=bool(a.get("no_plot", False)), retry_failed=bool(a.get("retry_failed", False)),
+                quiet=bool(a.get("quiet", False)))
+    return cfgs, opts
+
+
+def engine_factory(args, default_workers: int | None = 1):
+    """A callable that opens the engine of ``args`` (``workers``/``scheduler``) when called.
+
+    In the command line ``--workers`` defaults to all cores; a dict without ``workers`` (the
+    Python API) runs serially unless ``default_workers`` says otherwise.
+    """
+    a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
+    workers = a["workers"] if "workers" in a else default_workers
+    if workers is not None:
+        engines._check_workers(workers)  # refused before anything is computed
+    return lambda: engines.open_engine(workers, a.get("scheduler"))
+
+
+def run_corridor(args, out_dir, engine: engines.Engine | None = None) -> dict:
     """Run (or resume) the corridor study; returns the summary written to ``summary.json``.
 
     Parameters
     ----------
     args : argparse.Namespace or dict
-        From :func:`add_corridor_arguments` (``vehicles, seed, batch_size, spacing, jitter,
-        warmup, comm_range, demand_scale, direction, twin_driver, retry_failed, no_plot``) or a
-        dict of those keys (or of :class:`CorridorConfig` field names).  ``comm_range`` and
-        ``twin_driver`` may be lists: one study per combination, compared in ``ranges.md``.
+        From :func:`add_corridor_arguments` (``vehicles, seed, design, controller, batch_size,
+        spacing, jitter, warmup, comm_range, demand_scale, direction, twin_driver, battery,
+        retry_failed, no_plot, workers, scheduler, quiet``) or a dict of those keys (or of
+        :class:`CorridorConfig` field names).  ``comm_range`` and ``twin_driver`` may be lists:
+        one study per combination, compared in ``ranges.md``.  Without ``workers`` the tasks
+        run in this process (the command line's default is all cores).
     out_dir : path
-        Output folder (see the module docstring).
+        Output folder (a run directory; see the module docstring).
+    engine : Engine, optional
+        An open engine to use instead of the one ``args`` describe.
 
     Returns
     -------
     dict
-        One study: ``summary.json``'s content plus ``batches_simulated``, ``vehicles_resumed``
+        One study: ``summary.json``'s content plus ``runs_simulated``, ``vehicles_resumed``
         and ``wall_s`` of this call.  Several: ``{"studies": [summary, ...], "table": [row, ...],
         "wall_s": ...}``.
 
     Raises
     ------
     ParameterError
-        Out-of-range arguments (names the field and range), a communication range shorter than
-        the stopping distance, or ``out_dir`` holds a run with different arguments.
-    SavedStateError
-        A saved file in ``out_dir`` is corrupted (names it).
+        Out-of-range arguments (names the field and range) or a communication range shorter than
+        the stopping distance.
     CorridorRunFailed
-        No vehicle finished (every batch failed).
+        A study has no finished vehicle (every attempt failed).
     """
-    cfgs, no_plot, retry_failed = _configs(args)
+    t_wall = time.perf_counter()
+    cfgs, opts = _configs(args)
+    make = (lambda: contextlib.nullcontext(engine)) if engine is not None else engine_factory(args)
     settings = load_settings(direction=cfgs[0].direction)
     for cfg in cfgs:
         check_inputs(cfg, settings)
     out = Path(out_dir)
-    if len(cfgs) == 1:
-        return _run_study(cfgs[0], out, settings, no_plot, retry_failed)
-    t_wall = time.perf_counter()
-    summaries, rows = [], []
-    for cfg in cfgs:
-        sub = out / f"{cfg.twin_driver}_{cfg.comm_range_m:g}m"
-        print(f"corridor: range {cfg.comm_range_m:g} m, {cfg.twin_driver} twins -> {sub}", flush=True)
-        s = _run_study(cfg, sub, settings, no_plot, retry_failed)
-        summaries.append(s)
-        rows.append(_range_row(s))
-    table = pd.DataFrame(rows)
-    write_csv(out / "ranges.csv", table)
-    atomic_write_text(out / "ranges.md", _ranges_markdown(table))
-    if not no_plot:
-        plot_ranges(table, out / "fig_ranges.png")
-    print(_ranges_markdown(table), flush=True)
-    return dict(studies=summaries, table=table.to_dict("records"), wall_s=time.perf_counter() - t_wall)
+    multi = len(cfgs) > 1
+    studies = [Study(f"{c.twin_driver}_{c.comm_range_m:g}m" if multi else "", c, settings) for c in cfgs]
+    config = dict(studies=[asdict(c) for c in cfgs], no_plot=opts["no_plot"])
+    with rundir.open_run(out, "corridor", config=config) as rd:
+        fleet = run_studies(rd, studies, make, retry_failed=opts["retry_failed"], quiet=opts["quiet"])
+        summaries, files = [], []
+        for st in studies:
+            s, f = _write_study(rd, st, fleet.records[st.name], opts["no_plot"], plant_for(st.cfg.battery, settings.plant))
+            summaries.append(s)
+            files += f
+            _say_summary(s, st.name, opts["quiet"])
+        wall = time.perf_counter() - t_wall
+        if multi:
+            table = pd.DataFrame([_range_row(s) for s in summaries])
+            files.append(io.write_csv(out / "ranges.csv", table))
+            files.append(io.atomic_write_text(out / "ranges.md", _ranges_markdown(table)))
+            if not opts["no_plot"]:
+                files.append(plot_ranges(table, out / "fig_ranges.png"))
+            progress.say(_ranges_markdown(table), quiet=opts["quiet"])
+        files.append(io.write_json(out / io.TIMINGS_FILE, fleet_timings(fleet, wall)))
+        rd.prune(files, units={st.unit(v) for st in studies for v in fleet.records[st.name]})
+    n_runs = sum(fleet.runs.values())
+    if multi:
+        return dict(studies=summaries, table=table.to_dict("records"), wall_s=wall, runs_simulated=n_runs,
+                    vehicles_resumed=fleet.reused)
+    return dict(summaries[0], runs_simulated=n_runs, vehicles_resumed=fleet.reused, wall_s=wall)
+
+
+def _say_summary(s: dict, name: str, quiet: bool) -> None:
+    progress.say(f"corridor{' ' + name if name else ''}: {s['vehicles']} vehicles ({s['design']}), saving mean "
+                 f"{s['mean_saving_pct']:.1f} % (95 % interval {_interval(s)}), median {s['median_saving_pct']:.1f} %, "
+                 f"min {s['min_saving_pct']:.1f} %, {s['n_negative']} worse; stops {s['mean_stops_baseline']:.2f} -> "
+                 f"{s['mean_stops_eco']:.2f} ({s['vehicles_more_stops']} vehicle(s) more); eco red crossings "
+                 f"{s['eco_red_crossings']}" + (f"; {len(s['failed_vehicles'])} vehicle(s) FAILED"
+                                               if s["failed_vehicles"] else ""), quiet=quiet)
 
 
 def _range_row(s: dict) -> dict:
     c = s["config"]
     return dict(twin_driver=c["twin_driver"], comm_range_m=c["comm_range_m"], vehicles=s["vehicles"],
-                mean_saving_pct=s["mean_saving_pct"], mean_saving_ci95_pct=s["mean_saving_ci95_pct"],
+                mean_saving_pct=s["mean_saving_pct"], mean_saving_ci95_lo_pct=s["mean_saving_ci95_lo_pct"],
+                mean_saving_ci95_hi_pct=s["mean_saving_ci95_hi_pct"],
                 median_saving_pct=s["median_saving_pct"], min_saving_pct=s["min_saving_pct"],
                 n_negative=s["n_negative"], stops_twin=s["mean_stops_baseline"], stops_eco=s["mean_stops_eco"],
                 vehicles_more_stops=s["vehicles_more_stops"], eco_red_crossings=s["eco_red_crossings"],
-                travel_time_change_pct=s["mean_travel_time_change_pct"], failed_batches=len(s["failed_batches"]))
+                travel_time_change_pct=s["mean_travel_time_change_pct"], failed_vehicles=len(s["failed_vehicles"]))
 
 
 def _ranges_markdown(table: pd.DataFrame) -> str:
     t = table.copy()
-    t["mean_saving_pct"] = [f"{m:.1f} ± {c:.1f}" for m, c in zip(t["mean_saving_pct"], t["mean_saving_ci95_pct"])]
-    t = t.drop(columns=["mean_saving_ci95_pct"]).rename(columns={
-        "twin_driver": "twins", "comm_range_m": "range [m]", "mean_saving_pct": "mean saving [%] (95 % CI)",
+    t["mean_saving_pct"] = [f"{m:.1f} [{lo:.1f}, {hi:.1f}]" for m, lo, hi in
+                            zip(t["mean_saving_pct"], t["mean_saving_ci95_lo_pct"], t["mean_saving_ci95_hi_pct"])]
+    t = t.drop(columns=["mean_saving_ci95_lo_pct", "mean_saving_ci95_hi_pct"]).rename(columns={
+        "twin_driver": "twins", "comm_range_m": "range [m]", "mean_saving_pct": "mean saving [%] (95 % interval)",
         "median_saving_pct": "median [%]", "min_saving_pct": "min [%]", "n_negative": "worse",
         "stops_twin": "stops twin", "stops_eco": "stops eco", "vehicles_more_stops": "more stops",
         "eco_red_crossings": "red crossings", "travel_time_change_pct": "travel time [%]",
-        "failed_batches": "failed batches"})
-    return markdown_table(t, floatfmt=".3g")
-
-
-def _run_study(cfg: CorridorConfig, out: Path, settings: CorridorSettings, no_plot: bool, retry_failed: bool) -> dict:
-    t_wall = time.perf_counter()
-    cfg_path = out / "config.json"
-    fresh = "use another --out, or delete the folder to start afresh"
-    if cfg_path.exists():
-        old = _read_json(cfg_path, "the configuration of an earlier run", fresh)
-        new = json.loads(json.dumps(asdict(cfg)))
-        if old != new:
-            if not isinstance(old, dict):
-                raise SavedStateError(f"{cfg_path} (the configuration of an earlier run) is not a configuration; "
-                                      f"{fresh}")
-            diff = {k: (old.get(k), v) for k, v in new.items() if old.get(k) != v}
-            raise ParameterError(f"out_dir {out} holds a corridor run with different arguments {diff} "
-                                 "(old, new); use another --out")
-    out.mkdir(parents=True, exist_ok=True)
-    write_json(cfg_path, asdict(cfg))
-    sched = release_schedule(cfg)
-    recs = _load_records(out, sched["vehicle_id"])
-    failed_path = out / "failed_batches.json"
-    failed = _read_json(failed_path, "the batches that failed earlier", "delete it to try them again") \
-        if failed_path.exists() else {}
-    if not isinstance(failed, dict):
-        raise SavedStateError(f"{failed_path} (the batches that failed earlier) is not a record of batches; "
-                              "delete it to try them again")
-    n_batches = int(sched["batch"].max()) + 1
-    resumed, simulated = len(recs), 0
-    print(f"corridor: {cfg.n_vehicles} eco vehicles + {cfg.twin_driver} twins in {n_batches} batch(es) of "
-          f"<= {cfg.batch_size}, seed {cfg.seed}, range {cfg.comm_range_m:g} m; {resumed} vehicle(s) already done "
-          f"in {out}", flush=True)
-    for b in range(n_batches):
-        rows = sched[sched["batch"] == b]
-        if all(v in recs for v in rows["vehicle_id"]):
-            continue
-        if str(b) in failed:
-            if not retry_failed:
-                print(f"  batch {b + 1}/{n_batches}: failed in an earlier run "
-                      f"({failed[str(b)]['attempts'][-1]['error']}); skipped — --retry-failed tries it again",
-                      flush=True)
-                continue
-            del failed[str(b)]
-            write_json(failed_path, failed)
-        rel = list(zip(rows["vehicle_id"], rows["release_s"], rows["lane"]))
-        t_b = time.perf_counter()
-        attempts = []
-        for k in range(cfg.max_attempts):
-            seed_b = cfg.sumo_seed(b, k)
-            try:
-                eco, st_e = simulate_batch(seed_b, rel, "eco", cfg, settings)
-                base, _ = simulate_batch(seed_b, rel, "baseline", cfg, settings)
-                break
-            except (GridlockError, SimulationTimeLimitError) as exc:
-                attempts.append(dict(sumo_seed=seed_b, error=f"{type(exc).__name__}: {exc}"))
-                more = k + 1 < cfg.max_attempts
-                print(f"  batch {b + 1}/{n_batches} (SUMO seed {seed_b}): {type(exc).__name__}: {exc}"
-                      + (f"; trying SUMO seed {cfg.sumo_seed(b, k + 1)}" if more else ""), flush=True)
-        else:
-            failed[str(b)] = dict(vehicles=list(rows["vehicle_id"]), attempts=attempts)
-            write_json(failed_path, failed)
-            print(f"  batch {b + 1}/{n_batches}: FAILED after {cfg.max_attempts} attempt(s); recorded in "
-                  f"{failed_path}", flush=True)
-            continue
-        simulated += 1
-        for meta in rows.to_dict("records"):
-            vid = meta["vehicle_id"]
-            meta = dict(meta, sumo_seed=seed_b, attempt=k)
-            rec = vehicle_record(meta, eco[vid], base[vid], out, settings.scoring)
-            rec.pop("traces")
-            path = out / "vehicles" / f"{vid}.json"
-            write_json(path, rec)
-            recs[vid] = json.loads(path.read_text())  # the same as a resumed run reads
-        veh = _write_tables(out, recs)
-        done = veh[veh["vehicle_id"].isin(rows["vehicle_id"])]
-        print(f"  batch {b + 1}/{n_batches} (SUMO seed {seed_b}): {len(done)} vehicle(s), saving "
-              + ", ".join(f"{s:+.1f}" for s in done["saving_pct"]) + " %; "
-              f"{st_e['sim_time_s']:.0f} s simulated twice in {time.perf_counter() - t_b:.1f} s wall "
-              f"({st_e['plans']} plans, {st_e['plan_solve_s']:.1f} s IPOPT); "
-              f"{len(recs)}/{cfg.n_vehicles} done", flush=True)
-    if not recs:
-        write_json(out / "summary.json", dict(vehicles=0, failed_batches=failed, config=asdict(cfg)))
-        first = next(iter(failed.values()))["attempts"][-1]["error"] if failed else "no batch ran"
-        raise CorridorRunFailed(
-            f"corridor: no vehicle finished: all {n_batches} batch(es) failed (e.g. {first}); lower --demand-scale "
-            f"or change --seed; the failures are recorded in {failed_path} (--retry-failed tries them again)")
-    veh = _write_tables(out, recs)
-    summary = _summary(cfg, veh, recs, failed)
-    if not no_plot:
-        plot_savings(veh, out / "fig6_savings.png")
-        ex = veh.iloc[int((veh["saving_pct"] - summary["mean_saving_pct"]).abs().argmin())]
-        vid = ex["vehicle_id"]
-        ts = {m: simulate(pd.read_csv(out / "traces" / f"{vid}_{m}.csv")[["t_s", "v_mps"]], ConstantSetpointAC(),
-                          RuleBasedSplit()).timeseries for m in ("baseline", "eco")}
-        plot_example(ts["baseline"], ts["eco"], out / "fig7_example.png",
-                     title=f"{vid} (saving {ex['saving_pct']:.1f} %, closest to the mean): twin vs eco-driving")
-        summary["example_vehicle"] = vid
-    write_json(out / "summary.json", summary)
-    atomic_write_text(out / "report.md", _report(summary, veh))
-    wall = time.perf_counter() - t_wall
-    print(f"corridor: {summary['vehicles']} vehicles, saving mean {summary['mean_saving_pct']:.1f} % "
-          f"(± {summary['mean_saving_ci95_pct']:.1f}), median {summary['median_saving_pct']:.1f} %, "
-          f"min {summary['min_saving_pct']:.1f} %, {summary['n_negative']} worse; stops "
-          f"{summary['mean_stops_baseline']:.2f} -> {summary['mean_stops_eco']:.2f} "
-          f"({summary['vehicles_more_stops']} vehicle(s) more); eco red crossings {summary['eco_red_crossings']}"
-          + (f"; {len(failed)} batch(es) FAILED" if failed else "") + f"; {wall:.0f} s wall", flush=True)
-    return dict(summary, batches_simulated=simulated, vehicles_resumed=resumed, wall_s=wall)
+        "failed_vehicles": "failed vehicles"})
+    return io.markdown_table(t, floatfmt=".3g")
 
 
 if __name__ == "__main__":  # pragma: no cover

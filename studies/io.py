@@ -114,9 +114,14 @@ def write_json(path: Path, obj) -> Path:
     return atomic_write_text(path, dumps_json(obj))
 
 
+def csv_text(df: pd.DataFrame, float_format: str | None = "%.6g") -> str:
+    """``df`` as the CSV text :func:`write_csv` writes (no index; 6 significant digits by default)."""
+    return df.to_csv(index=False, float_format=float_format)
+
+
 def write_csv(path: Path, df: pd.DataFrame, float_format: str | None = "%.6g") -> Path:
     """Write ``df`` as CSV without its index (6 significant digits by default), atomically."""
-    return atomic_write_text(path, df.to_csv(index=False, float_format=float_format))
+    return atomic_write_text(path, csv_text(df, float_format))
 
 
 def is_timing_key(name: str) -> bool:

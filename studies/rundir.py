@@ -303,6 +303,7 @@ class RunDir:
         self._lock_fd: int | None = None
         self._marker: dict = {}
         self._units: dict[str, str] = {}
+        self._versions: tuple[str, str] | None = None
 
     # -- opening and closing ------------------------------------------------------------------
 
@@ -448,8 +449,10 @@ class RunDir:
 
     def unit_key(self, name: str, *parts) -> str:
         """The key of unit ``name``: its inputs ``parts`` (see :func:`fingerprint`), the contents of
-        the data files and the code version."""
-        return fingerprint("unit", name, list(parts), data_version(), code_version())
+        the data files and the code version (both read once per run)."""
+        if self._versions is None:
+            self._versions = (data_version(), code_version())
+        return fingerprint("unit", name, list(parts), *self._versions)
 
     def unit_done(self, name: str, key: str) -> bool:
         """True if unit ``name`` was finished with this ``key`` (so its saved files can be reused)."""
@@ -469,6 +472,48 @@ class RunDir:
         """Record unit ``name`` as finished with ``key``; call after its files are written."""
         self._units[name] = key
         io.write_json(self.meta / "units.json", dict(sorted(self._units.items())))
+
+    def prune(self, keep: Iterable, units: Iterable[str] | None = None) -> list[str]:
+        """Make the directory hold exactly this run's files: remove every result file not in ``keep``.
+
+        For resumable runs whose configuration can shrink (fewer vehicles, other scenarios): what an
+        earlier or killed run left and this run neither wrote nor reused goes, so the directory
+        ends as an uninterrupted run of this configuration leaves it.  Call at the end of a
+        successful run, from the process that holds the lock.
+
+        Parameters
+        ----------
+        keep : iterable of paths
+            Files of this run (absolute, or relative to :attr:`path`).
+        units : iterable of str, optional
+            The units of this run; recorded units not among them are forgotten.
+
+        Returns
+        -------
+        list of str
+            The removed files (relative to :attr:`path`).
+        """
+        root = self.path.resolve()
+        kept = set()
+        for f in keep:
+            f = Path(f)
+            kept.add((f.resolve().relative_to(root) if f.is_absolute() else f).as_posix())
+        removed = [rel for rel in self._result_files() if rel not in kept]
+        for rel in removed:
+            (self.path / rel).unlink(missing_ok=True)
+        for d in sorted({(self.path / rel).parent for rel in removed}, key=lambda p: len(p.parts), reverse=True):
+            for sub in (d, *d.parents):
+                if sub == self.path or not sub.is_dir() or any(sub.iterdir()):
+                    break
+                sub.rmdir()
+        if units is not None:
+            units = set(units)
+            stale = [n for n in self._units if n not in units]
+            if stale:
+                for n in stale:
+                    del self._units[n]
+                io.write_json(self.meta / "units.json", dict(sorted(self._units.items())))
+        return removed
 
 
 @contextmanager

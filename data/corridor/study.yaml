@@ -12,7 +12,10 @@ study:
   direction:      {value: eb, unit: "-", source: "Paper §II: the PM peak direction (eastbound here)"}
   trip_budget_s:  {value: 1500.0, unit: s, source: "chosen: simulated time allowed after the last release of a run (a trip takes about 300 s)"}
   twin_driver:    {value: ideal, unit: "-", source: "chosen: twins drive the eco vehicle type without imperfection (see twin_human for the alternative)"}
-  max_attempts:   {value: 3, unit: "-", source: "chosen: SUMO runs of a batch at most (the first and two with other seeds) before it counts as failed"}
+  max_attempts:   {value: 3, unit: "-", source: "chosen: SUMO seeds tried for a vehicle at most (the first and two others) before it counts as failed"}
+  design:         {value: isolated, unit: "-", source: "chosen: a vehicle's eco run is its batch's baseline run with only that vehicle switched to eco-driving (batched: one eco run per batch, the eco vehicles change the traffic for each other)"}
+  controller:     {value: ecodrive, unit: "-", source: "chosen: the eco-driving controller (sumo: the null controller, SUMO's own driver; every saving of the isolated design is then 0)"}
+  battery:        {value: eq3, unit: "-", source: "Paper Eq. (3): the plant's battery model for scoring (physical: data/battery_ecm.yaml)"}
 # The twins' SUMO driver (hevptm.solvers.sumo.DriverParams).
 twin_ideal:
   sigma:          {value: 0.0, unit: "-", source: "corridor.rou.xml vType eco: sigma 0 (no driver imperfection)"}
