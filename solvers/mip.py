@@ -235,12 +235,31 @@ def _highs_reported_gap(opt) -> float | None:
     return g / 100.0 if np.isfinite(g) else None
 
 
-def _solve_with_start(opt, m, cfg: dict, values: dict):
-    """The persistent call with a start point (see the module notes); returns HiGHS's results."""
+def _watch(h, progress, every_s: float = 0.5) -> None:
+    """Subscribe ``progress(time_s=, gap=, nodes=)`` to HiGHS's MIP interrupt callback (at most every
+    ``every_s`` of solver time; the gap is :func:`mip_gap` of the callback's bounds)."""
+    last = [-every_s]
+
+    def on_event(e):
+        d = e.data_out
+        if d.running_time - last[0] >= every_s:
+            last[0] = d.running_time
+            progress(time_s=float(d.running_time), gap=mip_gap(d.mip_primal_bound, d.mip_dual_bound),
+                     nodes=int(d.mip_node_count))
+
+    h.cbMipInterrupt += on_event
+
+
+def _solve_with_start(opt, m, cfg: dict, values: dict | None, progress=None):
+    """The persistent call with a start point (see the module notes) and/or a progress callback;
+    returns HiGHS's results."""
     opt._active_config = opt.config(value=cfg, preserve_implicit=True)
     try:
         opt.set_instance(m)
-        _set_warm_start(opt, m, values)
+        if values is not None:
+            _set_warm_start(opt, m, values)
+        if progress is not None:
+            _watch(opt._solver_model, progress)
         return opt._solve()
     finally:
         opt._active_config = opt.config
@@ -261,7 +280,7 @@ def correct_schedule(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: 
 def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: float | None = None, *,
               relax: bool = False, rel_gap: float = 0.005, time_limit_s: float = 60.0, warm_start_p_eng_w=None,
               correct: bool | None = None, threads: int | None = None, tee: bool = False,
-              solver_options: dict | None = None, **formulation) -> MIPResult:
+              solver_options: dict | None = None, progress=None, **formulation) -> MIPResult:
     """Build and solve the power-split MILP (or LP relaxation) with HiGHS.
 
     Parameters
@@ -283,6 +302,10 @@ def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
         HiGHS threads.
     solver_options : dict, optional
         Further HiGHS options (e.g. ``{"objective_target": ...}``).
+    progress : callable, optional
+        Called during the branch and bound as ``progress(time_s=, gap=, nodes=)`` (HiGHS's MIP
+        callback, at most every 0.5 s) and once at the end with ``done=True``; e.g.
+        :class:`hevptm.studies.progress.MIPProgress` (a bar with the time limit as ETA).
     **formulation
         Passed to :func:`hevptm.formulations.blocks.powersplit.add_powersplit_block` (``fuel``,
         ``n_fuel_cuts``, ``n_soc_cuts``, ``terminal``, ``soc_tol_pct``, ``soc_final_pct``,
@@ -327,7 +350,7 @@ def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
     if warm_start_p_eng_w is not None and not relax:
         try:
             values = warm_start_values(m, p_trac_w, p_ac_w, warm_start_p_eng_w, plant, soc0)
-            res = _solve_with_start(opt, m, cfg, values)
+            res = _solve_with_start(opt, m, cfg, values, progress)
             warm = "used"
         except (AttributeError, TypeError, RuntimeError) as exc:   # the interface's private API moved
             warm = f"not used: {type(exc).__name__}: {exc}"
@@ -335,6 +358,11 @@ def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
             res = None
     elif warm_start_p_eng_w is not None:
         warm = "not used: the relaxation takes no start point"
+    if res is None and progress is not None:
+        try:
+            res = _solve_with_start(opt, m, cfg, None, progress)
+        except (AttributeError, TypeError):  # the interface's private API moved: solve without the callback
+            opt = _highs()
     if res is None:
         res = opt.solve(m, **cfg)
     solve_s = time.perf_counter() - t1
@@ -365,6 +393,8 @@ def solve_mip(p_trac_w, p_ac_w, plant: PlantParams | None = None, soc0_pct: floa
         soc_model_pct=np.array([pyo.value(m.soc[k]) for k in range(n + 1)]), n_vars=m.nvariables(),
         n_cons=m.nconstraints(), info=info, rel_gap=float(rel_gap), time_limit_s=float(time_limit_s), nodes=nodes,
         p_eng_milp_w=p_eng)
+    if progress is not None:
+        progress(time_s=solve_s, gap=gap, nodes=nodes, done=True)
     if correct:
         _apply_correction(out, p_trac_w, p_ac_w, plant, soc0, formulation, time_limit_s)
     return out

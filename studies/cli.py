@@ -31,6 +31,7 @@ from pathlib import Path
 from hevptm.formulations import export, registry
 from hevptm.formulations.params import ParameterError
 
+from . import engine as engines
 from . import io, rundir
 from .cabin import add_cabin_arguments, run_cabin
 from .corridor import add_corridor_arguments, one_vehicle_traces, run_corridor
@@ -41,6 +42,7 @@ from .sequential import run_sequential
 from .plant_options import add_battery_argument, plant_for
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
+from .sweep import add_sweep_arguments, check_spec, run_sweep
 
 DEMO_SEED = 1          # SUMO seed of the demo vehicle's corridor run
 DEMO_RELEASE_S = 600.0  # its release time [s], after the background traffic has built up
@@ -53,6 +55,8 @@ EXPORT_CONTENT = {"nl": "AMPL NL", "lp": "CPLEX LP", "gms": "GAMS", "mps": "MPS"
 # failures of the environment rather than of the input: the run failed (exit code 1)
 _RUN_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EIO, errno.ENOMEM}
 _INTERNAL = ("func", "output", "resumable", "check", "rundir", "out", "command")
+# where and how visibly a run computes does not change its results (a parallel run writes the same files)
+_NOT_CONFIG = ("workers", "scheduler", "quiet")
 
 
 class Parser(argparse.ArgumentParser):
@@ -101,8 +105,14 @@ def _cmd_powersplit(args) -> int:
 def _cmd_corridor(args) -> int:
     s = run_corridor(args, args.out)
     print(f"corridor study -> {args.rundir.path}")
-    _print_summary(s, ("vehicles", "mean_saving_pct", "max_saving_pct", "min_saving_pct", "n_negative",
-                       "mean_travel_time_change_pct"))
+    _print_summary(s, ("design", "vehicles", "mean_saving_pct", "mean_saving_ci95_lo_pct", "mean_saving_ci95_hi_pct",
+                       "max_saving_pct", "min_saving_pct", "n_negative", "mean_travel_time_change_pct"))
+    return 0
+
+
+def _cmd_sweep(args) -> int:
+    s = run_sweep(args, args.out)
+    print(f"sweep ({len(s['scenarios'])} scenarios, {s['results_rows']} vehicle rows) -> {args.rundir.path}")
     return 0
 
 
@@ -112,7 +122,7 @@ def _load_traces(out: Path):
             io.read_json(out / "vehicle.json", "saved vehicle record"))
 
 
-def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int):
+def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine | None = None):
     """The corridor vehicle's two traces, a unit of the run: reused when seed, release, lane, data
     and code are unchanged (recomputed if the saved files are missing or corrupted).  Always
     returned as read back from the files, so a fresh and a resumed run continue from the same
@@ -131,7 +141,7 @@ def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int):
     print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
           flush=True)
     rd.start_unit("traces")
-    base, eco, info = one_vehicle_traces(seed, release_s, lane)
+    base, eco, info = one_vehicle_traces(seed, release_s, lane, engine=eng)
     io.write_csv(out / "trace_baseline.csv", base, float_format=None)
     io.write_csv(out / "trace_eco.csv", eco, float_format=None)
     io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})
@@ -139,9 +149,13 @@ def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int):
     return _load_traces(out)
 
 
-def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3") -> int:
-    base, eco, info = _vehicle_traces(rd, seed, release_s, lane)
-    s = run_sequential(base, eco, rd.path, plant=plant_for(battery), piloting=piloting, info=info)
+def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3",
+                args=None) -> int:
+    quiet = bool(getattr(args, "quiet", False))
+    with engines.from_args(args if args is not None else {}, default_workers=1) as eng:  # started when needed
+        base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng)
+        s = run_sequential(base, eco, rd.path, plant=plant_for(battery), piloting=piloting, info=info,
+                           progress=not quiet, engine=eng)
     print(f"sequential study -> {rd.path}")
     for case, pct in s["energy_saving_pct"].items():
         print(f"  {case:16s} energy saving {pct:6.2f} %  (paper {PAPER[case]:.1f} %)")
@@ -149,7 +163,7 @@ def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, pilot
 
 
 def _cmd_sequential(args) -> int:
-    return _sequential(args.rundir, args.seed, args.release, args.lane, args.piloting, args.battery)
+    return _sequential(args.rundir, args.seed, args.release, args.lane, args.piloting, args.battery, args)
 
 
 def _cmd_joint(args) -> int:
@@ -198,7 +212,7 @@ def _cmd_demo(args) -> int:
     _print_summary(s)
     config = {"seed": DEMO_SEED, "release": DEMO_RELEASE_S, "lane": 0, "piloting": "nlp"}
     with rundir.open_run(out / "sequential", "sequential", config=config) as rd:
-        return _sequential(rd, DEMO_SEED, DEMO_RELEASE_S, 0, "nlp")
+        return _sequential(rd, DEMO_SEED, DEMO_RELEASE_S, 0, "nlp", args=args)
 
 
 # --------------------------------------------------------------------------------------------
@@ -241,6 +255,7 @@ def _add_sequential_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--lane", type=int, choices=(0, 1), default=0, help="entry lane (default 0)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
     add_battery_argument(p)
+    engines.add_engine_arguments(p)
 
 
 def _add_export_arguments(p: argparse.ArgumentParser) -> None:
@@ -271,9 +286,19 @@ def build_parser() -> argparse.ArgumentParser:
                             "continuous relaxation; replay on the plant; --compare runs all.")
     add_command(sub, "corridor", _cmd_corridor, add_corridor_arguments, resumable=True,
                 help="Stage I: eco-driving vehicles and baseline twins on the SUMO corridor",
-                description="Release eco vehicles into SUMO background traffic on the six-signal corridor, each "
-                            "with a baseline twin; score both on the plant; write vehicles.csv, crossings.csv, "
-                            "summary.json, traces and plots. Resumes a stopped run.")
+                description="Release study vehicles into SUMO background traffic on the six-signal corridor; score "
+                            "each vehicle's eco run against its baseline run (isolated design: the two runs differ "
+                            "only in that vehicle's controller) on the plant; SUMO runs and scoring are Dask tasks "
+                            "(--workers, --scheduler); write vehicles.csv, crossings.csv, summary.json (mean saving "
+                            "with its 95 % bootstrap interval), traces and plots. Resumes a stopped run.")
+    add_command(sub, "sweep", _cmd_sweep, add_sweep_arguments, resumable=True, check=check_spec,
+                help="a grid of corridor studies (ranges, demand, seeds, controller options) as Dask tasks",
+                description="Expand a sweep spec (YAML: fixed settings and a grid) into corridor studies, run every "
+                            "SUMO run and scoring as a task (--workers N: a LocalCluster, default all cores; "
+                            "--scheduler: an existing cluster); write results.parquet/.csv (one row per vehicle x "
+                            "scenario x seed), summary.csv/.md with the mean saving and its 95 % bootstrap "
+                            "interval over seeds and vehicles, and a figure per swept parameter. Resumes a "
+                            "stopped run unit by unit.")
     add_command(sub, "sequential", _cmd_sequential, _add_sequential_arguments, resumable=True,
                 help="the main study: stages I, II, III in sequence for one corridor vehicle",
                 description="Drive one eco vehicle and its twin through the corridor, then score baseline, "
@@ -295,7 +320,8 @@ def build_parser() -> argparse.ArgumentParser:
                             "(.md); the file's extension must match --format.")
     add_command(sub, "models", _cmd_models, output=None, help="list the models that can be exported",
                 description="List the registered algebraic models.")
-    add_command(sub, "demo", _cmd_demo, resumable=True, help="run the main study on the built-in data",
+    add_command(sub, "demo", _cmd_demo, engines.add_engine_arguments, resumable=True,
+                help="run the main study on the built-in data",
                 description="Run the baseline on UDDS (OUT/udds_baseline) and the main study (OUT/sequential) "
                             "on the built-in data; a re-run reuses what is still valid.")
     return parser
@@ -331,7 +357,7 @@ def _run(args) -> int:
         args.out = rundir.check_output_file(args.out)
     if args.output != "dir":
         return args.func(args)
-    config = {k: v for k, v in vars(args).items() if k not in _INTERNAL}
+    config = {k: v for k, v in vars(args).items() if k not in _INTERNAL + _NOT_CONFIG}
     staged = not args.resumable
     with rundir.open_run(args.out, args.command, config=config, files=_input_files(config), staged=staged) as rd:
         args.rundir, args.out = rd, rd.work

@@ -69,8 +69,8 @@ import pandas as pd
 
 from . import progress, rundir
 
-__all__ = ["EngineError", "Engine", "Task", "Unit", "open_engine", "from_args", "add_engine_arguments",
-           "default_workers", "run_units"]
+__all__ = ["EngineError", "Engine", "DaskEngine", "LazyEngine", "Task", "Unit", "open_engine", "from_args",
+           "add_engine_arguments", "default_workers", "run_units"]
 
 #: Upper bound of ``--workers`` on one machine.
 MAX_LOCAL_WORKERS = 256
@@ -331,6 +331,61 @@ class DaskEngine(Engine):
                 self.cluster.close()
 
 
+class LazyEngine(Engine):
+    """An engine opened on first use (:func:`open_engine` with ``lazy=True``): a run whose units are
+    all saved starts no cluster."""
+
+    def __init__(self, factory: Callable[[], Any]):
+        super().__init__()
+        self._factory = factory
+        self._cm = None
+        self._eng: Engine | None = None
+
+    def _real(self) -> Engine:
+        if self._eng is None:
+            self._cm = self._factory()
+            self._eng = self._cm.__enter__()
+        return self._eng
+
+    @property
+    def started(self) -> bool:
+        """Whether the engine was opened."""
+        return self._eng is not None
+
+    @property
+    def description(self) -> str:  # noqa: D401 - property
+        return self._eng.description if self._eng is not None else "not started (nothing to compute)"
+
+    @property
+    def n_workers(self) -> int:  # noqa: D401 - property
+        return self._eng.n_workers if self._eng is not None else 0
+
+    def submit(self, fn: Callable, *args, key: str | None = None, meta: dict | None = None, priority: int = 0,
+               **kwargs) -> Task:
+        return self._real().submit(fn, *args, key=key, meta=meta, priority=priority, **kwargs)
+
+    def share(self, obj):
+        return self._real().share(obj)
+
+    def pending(self) -> int:
+        return self._eng.pending() if self._eng is not None else 0
+
+    def as_completed(self) -> Iterator[Task]:
+        return self._eng.as_completed() if self._eng is not None else iter(())
+
+    def release(self, task: Task) -> None:
+        if self._eng is not None:
+            self._eng.release(task)
+
+    def costs(self) -> pd.DataFrame:
+        return self._eng.costs() if self._eng is not None else super().costs()
+
+    def close(self) -> None:
+        if self._cm is not None:
+            cm, self._cm, self._eng = self._cm, None, None
+            cm.__exit__(None, None, None)
+
+
 # --------------------------------------------------------------------------------------------
 # opening
 
@@ -368,7 +423,7 @@ def _connect(address: str) -> "distributed.Client":
 
 
 @contextmanager
-def open_engine(workers: int | None = None, scheduler: str | None = None) -> Iterator[Engine]:
+def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: bool = False) -> Iterator[Engine]:
     """The engine for ``workers`` / ``scheduler`` (see the module docstring); closed on exit.
 
     Parameters
@@ -379,11 +434,23 @@ def open_engine(workers: int | None = None, scheduler: str | None = None) -> Ite
     scheduler : str, optional
         Address of an existing Dask scheduler, or the path of its scheduler file.
 
+    lazy : bool
+        Start the cluster (or connect) only when the first task is submitted.
+
     Raises
     ------
     EngineError
         ``workers`` out of range, or the cluster cannot be reached or runs other code.
     """
+    if workers is not None and not scheduler:
+        _check_workers(workers)
+    if lazy:
+        eng = LazyEngine(lambda: open_engine(workers, scheduler))
+        try:
+            yield eng
+        finally:
+            eng.close()
+        return
     if scheduler:
         client = _connect(str(scheduler))
         eng: Engine = DaskEngine(client, None, f"Dask scheduler {client.scheduler.address}")
@@ -415,10 +482,16 @@ def add_engine_arguments(parser: argparse.ArgumentParser, quiet: bool = True) ->
     return parser
 
 
-def from_args(args) -> "contextmanager[Engine]":
-    """:func:`open_engine` for parsed ``--workers`` / ``--scheduler`` (a Namespace or a dict)."""
+def from_args(args, default_workers: int | None = None, lazy: bool = True):
+    """:func:`open_engine` (lazy by default) for parsed ``--workers`` / ``--scheduler``.
+
+    ``args`` is a Namespace (the command line: ``--workers`` absent means all cores) or a dict;
+    a dict without ``workers`` uses ``default_workers`` (None: all cores; the studies' Python
+    functions pass 1, serial).
+    """
     a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
-    return open_engine(a.get("workers"), a.get("scheduler"))
+    workers = a["workers"] if "workers" in a else default_workers
+    return open_engine(workers, a.get("scheduler"), lazy=lazy)
 
 
 # --------------------------------------------------------------------------------------------
@@ -456,6 +529,7 @@ class Unit:
 
 def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Callable[[str, Any], None],
               load: Callable[[str], Any], *, desc: str = "units", quiet: bool = False,
+              on_start: Callable[[str, bool], None] | None = None,
               on_done: Callable[[str, Any, bool], None] | None = None) -> dict[str, Any]:
     """Reuse the units whose key matches, compute the others as tasks, save each as it finishes.
 
@@ -473,6 +547,9 @@ def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Cal
         unreadable (it is then recomputed).  Every result handed on — to ``needs`` and in the
         returned dict — is what ``load`` read, so a resumed run continues from the same numbers
         as an uninterrupted one.
+    on_start : callable, optional
+        ``on_start(name, stale)`` when a unit is submitted (``stale``: a saved one was made by
+        another configuration).
     on_done : callable, optional
         ``on_done(name, result, reused)`` after each unit (messages).
 
@@ -487,6 +564,8 @@ def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Cal
     with progress.bar(total=len(units), desc=desc, quiet=quiet, unit="unit") as pb:
         def launch(u: Unit) -> None:
             args, kwargs = (u.prepare(done) if u.prepare is not None else (u.args, u.kwargs))
+            if on_start:
+                on_start(u.name, rd.unit_recorded(u.name) and not rd.unit_done(u.name, u.key))
             rd.start_unit(u.name)
             eng.submit(u.fn, *args, key=u.name.replace("/", ":"), meta={"unit": u.name}, **kwargs)
 

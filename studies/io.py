@@ -15,6 +15,7 @@
 
 from __future__ import annotations
 
+import io as _io
 import json
 import math
 import os
@@ -122,6 +123,13 @@ def csv_text(df: pd.DataFrame, float_format: str | None = "%.6g") -> str:
 def write_csv(path: Path, df: pd.DataFrame, float_format: str | None = "%.6g") -> Path:
     """Write ``df`` as CSV without its index (6 significant digits by default), atomically."""
     return atomic_write_text(path, csv_text(df, float_format))
+
+
+def write_parquet(path: Path, df: pd.DataFrame) -> Path:
+    """Write ``df`` as Parquet (pyarrow, no index), atomically; the same frame gives the same bytes."""
+    buf = _io.BytesIO()
+    df.to_parquet(buf, index=False, engine="pyarrow")
+    return atomic_write_bytes(path, buf.getvalue())
 
 
 def is_timing_key(name: str) -> bool:

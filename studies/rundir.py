@@ -257,10 +257,18 @@ def data_dir() -> Path:
     return _package_dir("hevptm.data")
 
 
+#: Folders of ``data/`` that hold inputs named on the command line (sweep specs), not study data: a
+#: run that uses one counts its content through its arguments, so they stay out of the data version.
+INPUT_DATA_DIRS = ("sweeps",)
+
+
 def data_version() -> str:
     """Hash of the contents of the data files (``data/*.yaml``, cycles, corridor inputs); documentation
-    (``*.md``) and Python files do not count.  Computed afresh on every call."""
-    return _tree_digest(data_dir(), lambda p: p.suffix not in (".md", ".py", ".pyc"))
+    (``*.md``), Python files and the example inputs of :data:`INPUT_DATA_DIRS` do not count.  Computed
+    afresh on every call."""
+    root = data_dir()
+    return _tree_digest(root, lambda p: p.suffix not in (".md", ".py", ".pyc")
+                        and p.relative_to(root).parts[0] not in INPUT_DATA_DIRS)
 
 
 def config_key(command: str, config: Mapping | None = None, files: Iterable[Path] = ()) -> str:

@@ -18,10 +18,16 @@ finished case is saved under ``cases/<name>/`` (``summary.json`` last, wall-cloc
 ``timings.json``) as a unit of the run directory (:mod:`hevptm.studies.rundir`): a re-run reuses a
 case only if its key — the two traces, the plant, the piloting layer, the DP options, the data
 files and the code version — matches, and recomputes it otherwise.
+
+The cases are tasks on an engine (:mod:`hevptm.studies.engine`, :func:`~hevptm.studies.engine.run_units`):
+``baseline``, ``speed`` and ``speed_cooling`` are independent and run in parallel on a cluster;
+``sequential`` starts from the saved (and reloaded) ``speed_cooling`` case, so a resumed run and
+an uninterrupted one continue from the same numbers.
 """
 
 from __future__ import annotations
 
+import contextlib
 import time
 from pathlib import Path
 
@@ -35,7 +41,8 @@ from hevptm.solvers.dp import solve_dp
 from hevptm.solvers.hmpc import HMPCController
 from hevptm.solvers.simulate import SimResult, simulate
 
-from . import io, plots, rundir
+from . import engine as engines
+from . import io, plots, progress, rundir
 from .ranking import marginal_figures, rank_runs
 
 CASES = ("baseline", "speed", "speed_cooling", "sequential")
@@ -98,36 +105,53 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, p
 
 def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_dir: Path,
                    plant: PlantParams | None = None, piloting: str = "nlp", dp_kwargs: dict | None = None,
-                   info: dict | None = None, progress: bool = True) -> dict:
-    """Run the four cases, resuming from saved ones; write the table, plots and ``summary.json``."""
+                   info: dict | None = None, progress: bool = True, engine: engines.Engine | None = None) -> dict:
+    """Run the four cases, resuming from saved ones; write the table, plots and ``summary.json``.
+
+    ``engine`` runs the cases (default: in this process, one after the other); ``progress``
+    shows a bar and a line per case.
+    """
     plant = plant or load_plant()
     with rundir.open_run(out_dir, "sequential", config={"piloting": piloting, "dp_kwargs": dp_kwargs or {}}) as rd:
-        return _run_cases(rd, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info, progress)
+        with contextlib.nullcontext(engine) if engine is not None else engines.Engine() as eng:
+            return _run_cases(rd, eng, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info, progress)
 
 
-def _run_cases(rd: rundir.RunDir, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info, progress) -> dict:
+def _save_case(out: Path, name: str, res: SimResult) -> None:
+    summary = dict(res.summary)
+    io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
+
+
+def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace, plant, piloting, dp_kwargs, info,
+               show: bool) -> dict:
     out = rd.path
-    done: dict[str, SimResult] = {}
+    quiet = not show
+    units = []
     for name in CASES:
-        d = out / "cases" / name
         unit = f"cases/{name}"
         # every case is keyed by all the inputs (coarse, so it stays right whatever run_case uses)
         key = rd.unit_key(unit, baseline_trace, eco_trace, plant, piloting, dp_kwargs or {})
-        res = _load_case(d) if rd.unit_done(unit, key) else None
-        if res is None:
-            if progress:
-                stale = rd.unit_recorded(unit) and not rd.unit_done(unit, key)
-                print(f"  sequential: case {name} ..." + (" (the saved one was made by another configuration)"
-                                                         if stale else ""), flush=True)
-            rd.start_unit(unit)
-            res = run_case(name, baseline_trace, eco_trace, plant, done, piloting, dp_kwargs)
-            summary = dict(res.summary)
-            io.write_result(d, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
-            rd.finish_unit(unit, key)
-            res = _load_case(d)  # continue from what was saved, exactly as a resumed run does
-        elif progress:
-            print(f"  sequential: case {name} loaded from {d}", flush=True)
-        done[name] = res
+        if name == "sequential":
+            units.append(engines.Unit(unit, key, run_case, needs=("cases/speed_cooling",),
+                                      prepare=lambda done, n=name: ((n, baseline_trace, eco_trace, plant,
+                                                                     {"speed_cooling": done["cases/speed_cooling"]},
+                                                                     piloting, dp_kwargs), {})))
+        else:
+            units.append(engines.Unit(unit, key, run_case, (name, baseline_trace, eco_trace, plant, {}, piloting,
+                                                             dp_kwargs)))
+
+    def started(unit: str, stale: bool) -> None:
+        progress.say(f"  sequential: case {unit.split('/')[-1]} ..." +
+                     (" (the saved one was made by another configuration)" if stale else ""), quiet=quiet)
+
+    def finished(unit: str, res, reused: bool) -> None:
+        if reused:
+            progress.say(f"  sequential: case {unit.split('/')[-1]} loaded from {out / unit}", quiet=quiet)
+
+    loaded = engines.run_units(rd, eng, units, save=lambda unit, res: _save_case(out, unit, res),
+                               load=lambda unit: _load_case(out / unit), desc="sequential cases", quiet=quiet,
+                               on_start=started, on_done=finished)
+    done: dict[str, SimResult] = {name: loaded[f"cases/{name}"] for name in CASES}
     base = done["baseline"].summary
     rows = []
     for name in CASES:

@@ -1,10 +1,13 @@
-"""Corridor study (Stage I): a 2-vehicle run, its files, resume, red lights, scoring, failures, bad input."""
+"""Corridor study (Stage I): a 2-vehicle isolated run, its files, resume, red lights, scoring, failures,
+bad input, and the same study on a Dask cluster (an external scheduler) written byte for byte alike."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -13,8 +16,15 @@ import pytest
 from hevptm.formulations.params import ParameterError
 from hevptm.solvers.sumo import GridlockError
 from hevptm.studies import corridor as cs
+from hevptm.studies import io
 
-SMALL = dict(vehicles=2, seed=4, batch_size=2, spacing=100.0, jitter=30.0)
+SMALL = dict(vehicles=2, seed=4, batch_size=2, spacing=100.0, jitter=30.0, warmup=150.0)
+
+
+def _tree(root: Path) -> dict[str, bytes]:
+    """Every file under ``root`` but the wall-clock timings and the lock."""
+    return {p.relative_to(root).as_posix(): p.read_bytes() for p in sorted(root.rglob("*"))
+            if p.is_file() and p.name != io.TIMINGS_FILE and p.relative_to(root).as_posix() != ".hevptm/lock"}
 
 
 @pytest.fixture(scope="module")
@@ -29,9 +39,10 @@ def study(tmp_path_factory):
 
 def test_two_vehicle_run_writes_all_files(study):
     out, s = study["out"], study["summary"]
-    assert study["runs"] == 2  # one eco run and one twin run for the single batch
+    # isolated design: one baseline run of the batch and one eco run per vehicle
+    assert study["runs"] == 3 and s["runs_simulated"] == 3 and s["design"] == "isolated"
     for name in ("vehicles.csv", "crossings.csv", "overrides.csv", "plans.csv", "queue_predictions.csv",
-                 "summary.json", "report.md", "config.json", "fig6_savings.png", "fig7_example.png"):
+                 "summary.json", "report.md", "timings.json", "fig6_savings.png", "fig7_example.png"):
         assert (out / name).is_file(), name
     veh = pd.read_csv(out / "vehicles.csv")
     assert list(veh["vehicle_id"]) == ["veh_000", "veh_001"]
@@ -47,11 +58,16 @@ def test_two_vehicle_run_writes_all_files(study):
             # the trace covers the whole route (3.4-3.5 km)
             assert 3300.0 < tr["pos_m"].iloc[-1] < 3600.0
     on_disk = json.loads((out / "summary.json").read_text())
-    for key in ("vehicles", "mean_saving_pct", "mean_saving_ci95_pct", "max_saving_pct", "min_saving_pct",
-                "median_saving_pct", "n_negative", "mean_travel_time_change_pct", "queue_t3_mae_s", "queue_t3_p95_s",
-                "vehicles_more_stops", "failed_batches"):
+    for key in ("vehicles", "mean_saving_pct", "mean_saving_ci95_lo_pct", "mean_saving_ci95_hi_pct", "max_saving_pct",
+                "min_saving_pct", "median_saving_pct", "n_negative", "mean_travel_time_change_pct", "queue_t3_mae_s",
+                "queue_t3_p95_s", "vehicles_more_stops", "failed_vehicles"):
         assert key in on_disk, key
-    assert on_disk["vehicles"] == 2 and on_disk["failed_batches"] == {}
+    assert on_disk["vehicles"] == 2 and on_disk["failed_vehicles"] == {}
+    assert on_disk["mean_saving_ci95_lo_pct"] <= on_disk["mean_saving_pct"] <= on_disk["mean_saving_ci95_hi_pct"]
+    # wall-clock times are kept out of the result files
+    assert "solve_time_s" not in pd.read_csv(out / "plans.csv").columns
+    assert "wall_s" not in on_disk and json.loads((out / "timings.json").read_text())["sumo_runs"] == \
+        {"baseline": 1, "eco": 2}
     assert on_disk["mean_saving_pct"] == pytest.approx(veh["saving_pct"].mean(), abs=1e-4)  # CSV: 6 digits
     assert on_disk["n_negative"] == int((veh["saving_pct"] < 0).sum())
     # the eco vehicles planned at the entry into range of each of the six lights
@@ -105,17 +121,26 @@ def test_resume_runs_no_new_simulation(study):
     t0 = time.perf_counter()
     again = cs.run_corridor(SMALL, study["out"])
     assert len(cs.RUN_COUNTER) == n0
-    assert again["batches_simulated"] == 0 and again["vehicles_resumed"] == 2
+    assert again["runs_simulated"] == 0 and again["vehicles_resumed"] == 2
     assert time.perf_counter() - t0 < 0.5 * study["first_s"]
     assert again["mean_saving_pct"] == pytest.approx(study["summary"]["mean_saving_pct"])
     assert (study["out"] / "vehicles.csv").read_text() == before
 
 
-def test_other_arguments_in_same_out_dir_refused(study):
-    with pytest.raises(ParameterError, match="different arguments"):
-        cs.run_corridor(dict(SMALL, seed=5), study["out"])
-    with pytest.raises(ParameterError, match="different arguments.*twin_driver"):
-        cs.run_corridor(dict(SMALL, twin_driver="human"), study["out"])
+def test_another_configuration_recomputes_its_vehicles_only(study, tmp_path):
+    """Units are keyed by configuration: a changed setting recomputes the vehicles it concerns, and the
+    directory ends with exactly the files of the new study."""
+    out = tmp_path / "copy"
+    shutil.copytree(study["out"], out)
+    n0 = len(cs.RUN_COUNTER)
+    s = cs.run_corridor(dict(SMALL, vehicles=1, batch_size=1, no_plot=True), out)  # another batch: recomputed
+    assert s["runs_simulated"] == 2 and s["vehicles_resumed"] == 0 and len(cs.RUN_COUNTER) == n0 + 2
+    assert sorted(p.name for p in (out / "vehicles").iterdir()) == ["veh_000.json"]
+    assert sorted(p.name for p in (out / "traces").iterdir()) == ["veh_000_baseline.csv", "veh_000_eco.csv"]
+    assert not (out / "fig6_savings.png").exists()  # --no-plot: the old figures are gone
+    assert list(pd.read_csv(out / "vehicles.csv")["vehicle_id"]) == ["veh_000"]
+    units = json.loads((out / ".hevptm" / "units.json").read_text())
+    assert list(units) == ["vehicles/veh_000"]
 
 
 def test_override_and_stop_counts_consistent(study):
@@ -136,18 +161,17 @@ def test_count_stops_hysteresis():
     assert cs.count_stops([12.0, 13.0, 11.0], 0.5, 2.0) == 0
 
 
-def test_corrupted_saved_files_are_named(study, tmp_path):
-    import shutil
-
+def test_corrupted_saved_vehicle_is_named_and_recomputed(study, tmp_path, capsys):
     out = tmp_path / "copy"
     shutil.copytree(study["out"], out)
     (out / "vehicles" / "veh_001.json").write_text('{"row": {"vehicle_id": "veh_0')
-    with pytest.raises(cs.SavedStateError, match="veh_001.json.*corrupted.*delete it and run again"):
-        cs.run_corridor(SMALL, out)
-    (out / "config.json").write_bytes(b"\xff\xfe\x00garbage")
-    with pytest.raises(cs.SavedStateError, match="config.json.*corrupted"):
-        cs.run_corridor(SMALL, out)
-    assert issubclass(cs.SavedStateError, ValueError)
+    capsys.readouterr()
+    n0 = len(cs.RUN_COUNTER)
+    s = cs.run_corridor(SMALL, out)
+    msg = capsys.readouterr().out
+    assert f"saved vehicle {out / 'vehicles' / 'veh_001.json'} is corrupted" in msg
+    assert s["vehicles_resumed"] == 1 and len(cs.RUN_COUNTER) == n0 + 2  # its batch's baseline run and its eco run
+    assert _tree(out) == _tree(study["out"])  # recomputed to the same bytes
 
 
 @pytest.mark.parametrize("kw, field", [
@@ -179,10 +203,13 @@ def test_argparse_wiring(tmp_path):
     p = argparse.ArgumentParser()
     cs.add_corridor_arguments(p)
     ns = p.parse_args(["--vehicles", "3", "--seed", "7", "--batch-size", "2"])
-    cfgs, no_plot, retry = cs._configs(ns)
+    cfgs, opts = cs._configs(ns)
     cfg = cfgs[0]
-    assert (len(cfgs), cfg.n_vehicles, cfg.seed, cfg.batch_size, no_plot, retry) == (1, 3, 7, 2, False, False)
-    assert (cfg.twin_driver, cfg.comm_range_m) == ("ideal", 500.0)  # data/corridor/study.yaml
+    assert (len(cfgs), cfg.n_vehicles, cfg.seed, cfg.batch_size, opts["no_plot"], opts["retry_failed"]) == \
+        (1, 3, 7, 2, False, False)
+    assert (cfg.twin_driver, cfg.comm_range_m, cfg.design, cfg.controller, cfg.battery) == \
+        ("ideal", 500.0, "isolated", "ecodrive", "eq3")  # data/corridor/study.yaml
+    assert ns.workers is None and ns.scheduler is None  # the command line's default: all cores
     sched = cs.release_schedule(cfg)
     assert list(sched["batch"]) == [0, 0, 1]
     assert sched.loc[1, "release_s"] - sched.loc[0, "release_s"] >= cfg.spacing_s - cfg.jitter_s
@@ -191,8 +218,11 @@ def test_argparse_wiring(tmp_path):
     with pytest.raises(ParameterError, match="n_vehicles"):
         cs._configs(p.parse_args(["--vehicles", "-3"]))
     # a sweep: one configuration per range and twin driver
-    ns = p.parse_args(["--comm-range", "200", "800", "--twin-driver", "ideal", "human", "--retry-failed"])
-    cfgs, _, retry = cs._configs(ns)
+    ns = p.parse_args(["--comm-range", "200", "800", "--twin-driver", "ideal", "human", "--retry-failed",
+                       "--design", "batched", "--battery", "physical"])
+    cfgs, opts = cs._configs(ns)
+    retry = opts["retry_failed"]
+    assert {(c.design, c.battery) for c in cfgs} == {("batched", "physical")}
     assert [(c.twin_driver, c.comm_range_m) for c in cfgs] == [("ideal", 200.0), ("ideal", 800.0),
                                                                ("human", 200.0), ("human", 800.0)]
     assert retry
@@ -214,22 +244,27 @@ def test_one_vehicle_traces_pair():
         cs.one_vehicle_traces(seed=11, release_s=310.0, lane=2)
 
 
-# -- gridlocked batches: retried with other seeds, recorded, not replayed silently -------------------
+# -- the designs' runs, gridlocked runs: retried with other seeds, recorded, not replayed silently ------
 
 
-def _fake_batch(gridlocked_seeds):
-    """A stand-in for one SUMO run: gridlocks on the given seeds, else drives each vehicle at 12 m/s."""
+def _fake_run(gridlocked=frozenset()):
+    """A stand-in for one SUMO run: gridlocks on the given seeds (or ``(mode, seed)`` pairs), else drives
+    each vehicle at 12 m/s (eco vehicles at 11 m/s)."""
     calls = []
 
-    def fake(sumo_seed, releases, mode, cfg=None, settings=None, progress=False):
-        calls.append((mode, sumo_seed))
-        if sumo_seed in gridlocked_seeds:
+    def fake(sumo_seed, releases, eco_ids=(), cfg=None, settings=None):
+        mode = "eco" if eco_ids else "baseline"
+        calls.append((mode, sumo_seed, tuple(eco_ids), tuple(r[0] for r in releases)))
+        if sumo_seed in gridlocked or (mode, sumo_seed) in gridlocked:
             raise GridlockError(f"70 vehicles wait for insertion at 900.0 s (SUMO seed {sumo_seed})")
         runs = {}
         for vid, rel, _ in releases:
+            if eco_ids and vid not in eco_ids:
+                continue
+            v0 = 11.0 if mode == "eco" else 12.0
             t = np.round(np.arange(0.0, 290.0, 0.1) + rel, 6)
-            v = np.full(len(t), 12.0)
-            traj = pd.DataFrame(dict(t_s=t, pos_m=12.0 * (t - rel), v_mps=v, v_cmd_mps=v if mode == "eco" else np.nan,
+            v = np.full(len(t), v0)
+            traj = pd.DataFrame(dict(t_s=t, pos_m=v0 * (t - rel), v_mps=v, v_cmd_mps=v if mode == "eco" else np.nan,
                                      override=False, lane_id="x_0"))
             runs[vid] = cs.VehicleRun(vid, mode, traj)
         return runs, dict(sim_time_s=600.0, wall_s=0.0, plans=0, plan_solve_s=0.0, control_s=0.0)
@@ -237,43 +272,82 @@ def _fake_batch(gridlocked_seeds):
     return fake, calls
 
 
-def test_gridlocked_batch_is_retried_with_another_seed(tmp_path, monkeypatch):
-    fake, calls = _fake_batch({2000})
-    monkeypatch.setattr(cs, "simulate_batch", fake)
+def test_isolated_design_switches_one_vehicle_per_eco_run_and_shares_the_baseline(tmp_path, monkeypatch):
+    fake, calls = _fake_run()
+    monkeypatch.setattr(cs, "simulate_run", fake)
+    cs.run_corridor(dict(vehicles=5, batch_size=3, seed=2, no_plot=True, quiet=True), tmp_path / "iso")
+    batches = [("veh_000", "veh_001", "veh_002"), ("veh_003", "veh_004")]
+    base = [c for c in calls if c[0] == "baseline"]
+    eco = [c for c in calls if c[0] == "eco"]
+    assert [(c[1], c[3]) for c in base] == [(2000, batches[0]), (2001, batches[1])]  # one per batch
+    # every eco run is its batch's baseline run (same seed, same releases) with one vehicle switched
+    assert [(c[1], c[2], c[3]) for c in eco] == [(2000 + (i >= 3), (f"veh_{i:03d}",), batches[i >= 3])
+                                                 for i in range(5)]
+    veh = pd.read_csv(tmp_path / "iso" / "vehicles.csv")
+    assert (veh["saving_pct"] > 0).all()  # the stand-in's eco vehicles drive slower
+    calls.clear()
+    cs.run_corridor(dict(vehicles=5, batch_size=3, seed=2, design="batched", no_plot=True, quiet=True),
+                    tmp_path / "batched")
+    assert [(c[0], c[2]) for c in calls] == [("baseline", ()), ("eco", batches[0]), ("baseline", ()),
+                                             ("eco", batches[1])]
+
+
+def test_gridlocked_run_is_retried_with_another_seed(tmp_path, monkeypatch):
+    fake, calls = _fake_run({2000})
+    monkeypatch.setattr(cs, "simulate_run", fake)
     s = cs.run_corridor(dict(vehicles=2, seed=2, demand_scale=2.0, no_plot=True), tmp_path / "out")
-    assert calls[0] == ("eco", 2000) and calls[1:] == [("eco", 2200), ("baseline", 2200)]
+    assert [c[:2] for c in calls] == [("baseline", 2000), ("eco", 2000), ("eco", 2000),
+                                      ("baseline", 2200), ("eco", 2200), ("eco", 2200)]
     veh = pd.read_csv(tmp_path / "out" / "vehicles.csv")
     assert list(veh["sumo_seed"]) == [2200, 2200] and list(veh["attempt"]) == [1, 1]
-    assert s["failed_batches"] == {}
+    assert s["failed_vehicles"] == {} and s["vehicles_retried"] == 2
 
 
-def test_batch_failing_every_attempt_is_reported_and_not_replayed_silently(tmp_path, monkeypatch, capsys):
+def test_a_failed_eco_run_retries_that_vehicle_only(tmp_path, monkeypatch):
+    fake, calls = _fake_run()
+    orig = fake
+
+    def flaky(sumo_seed, releases, eco_ids=(), cfg=None, settings=None):
+        if tuple(eco_ids) == ("veh_001",) and sumo_seed == 2000:
+            calls.append(("eco", sumo_seed, tuple(eco_ids), ()))
+            raise GridlockError("eco vehicle 'veh_001' advanced less than 1 m")
+        return orig(sumo_seed, releases, eco_ids, cfg, settings)
+
+    monkeypatch.setattr(cs, "simulate_run", flaky)
+    cs.run_corridor(dict(vehicles=2, seed=2, no_plot=True, quiet=True), tmp_path / "out")
+    veh = pd.read_csv(tmp_path / "out" / "vehicles.csv")
+    assert list(veh["sumo_seed"]) == [2000, 2200] and list(veh["attempt"]) == [0, 1]
+    assert [c[:3] for c in calls[3:]] == [("baseline", 2200, ()), ("eco", 2200, ("veh_001",))]
+
+
+def test_vehicle_failing_every_attempt_is_reported_and_not_replayed_silently(tmp_path, monkeypatch, capsys):
     # two batches: batch 0 gridlocks on every seed, batch 1 runs
-    fake, calls = _fake_batch({2000, 2200, 2400})
-    monkeypatch.setattr(cs, "simulate_batch", fake)
+    fake, calls = _fake_run({2000, 2200, 2400})
+    monkeypatch.setattr(cs, "simulate_run", fake)
     args = dict(vehicles=2, batch_size=1, seed=2, demand_scale=2.0, no_plot=True)
     s = cs.run_corridor(args, tmp_path / "out")
-    assert s["vehicles"] == 1 and list(s["failed_batches"]) == ["0"]
-    assert [a["sumo_seed"] for a in s["failed_batches"]["0"]["attempts"]] == [2000, 2200, 2400]
-    assert "failed batches" in (tmp_path / "out" / "report.md").read_text().lower()
-    # a re-run says so and skips it ...
+    assert s["vehicles"] == 1 and list(s["failed_vehicles"]) == ["veh_000"]
+    assert [a["sumo_seed"] for a in s["failed_vehicles"]["veh_000"]] == [2000, 2200, 2400]
+    assert "failed vehicles" in (tmp_path / "out" / "report.md").read_text().lower()
+    assert json.loads((tmp_path / "out" / "vehicles" / "veh_000.json").read_text())["failed"] is True
+    # a re-run reuses the outcome (its key is unchanged) ...
     n = len(calls)
-    capsys.readouterr()
     s = cs.run_corridor(args, tmp_path / "out")
-    assert len(calls) == n and "failed in an earlier run" in capsys.readouterr().out
-    assert list(s["failed_batches"]) == ["0"]
+    assert len(calls) == n and list(s["failed_vehicles"]) == ["veh_000"]
     # ... unless asked to retry it
-    fake2, calls2 = _fake_batch(set())
-    monkeypatch.setattr(cs, "simulate_batch", fake2)
+    fake2, calls2 = _fake_run()
+    monkeypatch.setattr(cs, "simulate_run", fake2)
     s = cs.run_corridor(dict(args, retry_failed=True), tmp_path / "out")
-    assert calls2 == [("eco", 2000), ("baseline", 2000)] and s["vehicles"] == 2 and s["failed_batches"] == {}
+    assert [c[:2] for c in calls2] == [("baseline", 2000), ("eco", 2000)]
+    assert s["vehicles"] == 2 and s["failed_vehicles"] == {}
 
 
 def test_no_vehicle_finished_is_one_clear_failure(tmp_path, monkeypatch):
-    fake, _ = _fake_batch({2000, 2200, 2400})
-    monkeypatch.setattr(cs, "simulate_batch", fake)
+    fake, _ = _fake_run({2000, 2200, 2400})
+    monkeypatch.setattr(cs, "simulate_run", fake)
     with pytest.raises(cs.CorridorRunFailed) as err:
         cs.run_corridor(dict(vehicles=2, seed=2, demand_scale=2.0), tmp_path / "out")
     msg = str(err.value)
     assert "no vehicle finished" in msg and "--demand-scale" in msg and "--retry-failed" in msg and "\n" not in msg
-    assert json.loads((tmp_path / "out" / "failed_batches.json").read_text())["0"]["attempts"][0]["sumo_seed"] == 2000
+    rec = json.loads((tmp_path / "out" / "vehicles" / "veh_000.json").read_text())
+    assert rec["failed"] and rec["attempts"][0]["sumo_seed"] == 2000

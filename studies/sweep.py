@@ -1,0 +1,389 @@
+"""Sweeps: a grid over the corridor study's parameters, run as tasks on one engine.
+
+``hevptm sweep --spec FILE.yaml --out DIR [--workers N | --scheduler ADDRESS] [--quiet]``
+
+The spec (YAML) names a study and a grid::
+
+    study: corridor
+    description: communication range 200-800 m x 3 seeds       # optional, shown in the report
+    fixed:                       # settings of every scenario (default: data/corridor/study.yaml)
+      n_vehicles: 10
+    grid:                        # one scenario per combination of values
+      comm_range_m: [200, 400, 600, 800]
+      seed: [0, 1, 2]
+
+Keys of ``fixed`` and ``grid`` are the corridor study's settings
+(:class:`~hevptm.studies.corridor.CorridorConfig`: ``comm_range_m``, ``demand_scale``,
+``n_vehicles``, ``seed``, ``twin_driver``, ``design``, ``controller``, ``battery``, ...) and
+controller options written ``ecodrive.<option>`` (:class:`~hevptm.solvers.ecodrive.EcoDriveParams`,
+e.g. ``ecodrive.cruise_speed_frac``).  Every value is validated as the study validates it; an
+unknown key, an empty or repeated list, or a key in both sections is refused with the key named.
+
+``seed`` is special: its values are *replicates* — the same scenario on other background traffic
+(other SUMO seeds, other release times).  A **scenario** is a combination of the other swept
+values; its figure is the mean saving over all its vehicles and seeds, with the 95 % interval of
+a two-stage bootstrap over seeds and vehicles (:mod:`hevptm.studies.uncertainty`).
+
+Every vehicle of every (scenario, seed) is a unit of the run directory
+(``scenarios/<scenario>/seed=<s>/vehicles/veh_XXX.json`` and its traces), computed as tasks by
+:func:`hevptm.studies.corridor.run_studies` on one engine: the baseline run of a batch does not
+depend on the communication range or the controller options, so scenarios that differ only in
+those share it (it runs once).  A re-run reuses every unit whose key matches — also after an edit
+of the spec that keeps some scenarios (``seed: [0, 1, 2, 3]`` after ``[0, 1, 2]`` computes only
+seed 3) — and the files of scenarios no longer in the spec are removed.
+
+Outputs in ``DIR``
+------------------
+``results.parquet`` and ``results.csv``
+    The tidy table: one row per vehicle × scenario × seed — ``scenario``, the swept parameters,
+    every setting of the study, and the vehicle's figures (the columns of the corridor study's
+    ``vehicles.csv``: energies, ``saving_pct``, stops, travel times, ...).  Failed vehicles are
+    not in it (they are in ``summary.json``).
+``summary.csv``, ``summary.md``, ``summary.json``
+    One row per scenario: ``vehicles``, ``seeds``, ``mean_saving_pct`` with
+    ``mean_saving_ci95_lo_pct`` / ``_hi_pct``, ``median_saving_pct``, ``n_negative`` (vehicles
+    worse than their twins), ``mean_stops_baseline`` / ``_eco``, ``vehicles_more_stops``,
+    ``mean_travel_time_change_pct``, ``failed_vehicles``.
+``fig_saving_vs_<parameter>.png``
+    Per swept parameter (seed aside): the mean saving with its interval against the parameter,
+    one line per combination of the other swept parameters, and the share of vehicles worse.
+``report.md``, ``spec.yaml`` (the spec as given), ``timings.json`` (wall time, engine, task costs).
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import math
+import time
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from hevptm.formulations.params import ParameterError
+from hevptm.solvers.ecodrive import EcoDriveParams, load_ecodrive_params
+
+from . import corridor as cs
+from . import engine as engines
+from . import io, progress, rundir
+from .corridor_plots import plot_sweep
+
+__all__ = ["SweepSpec", "Scenario", "load_spec", "add_sweep_arguments", "run_sweep", "SPEC_EXAMPLE"]
+
+#: The shipped example spec (communication range 200-800 m x 3 seeds).
+SPEC_EXAMPLE = "sweeps/comm_range.yaml"
+STUDIES = ("corridor",)
+ECODRIVE_PREFIX = "ecodrive."
+SUMMARY_COLUMNS = ["scenario", "vehicles", "seeds", "mean_saving_pct", "mean_saving_ci95_lo_pct",
+                   "mean_saving_ci95_hi_pct", "median_saving_pct", "min_saving_pct", "max_saving_pct", "n_negative",
+                   "mean_stops_baseline", "mean_stops_eco", "vehicles_more_stops", "mean_travel_time_change_pct",
+                   "failed_vehicles"]
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One grid point without its seed, and its replicates.
+
+    Attributes
+    ----------
+    name : str
+        ``param=value,...`` of the swept parameters other than the seed (``"all"`` if none).
+    values : dict
+        Those parameters' values.
+    studies : tuple of Study
+        One corridor study per seed, in ``scenarios/<name>/seed=<s>/``.
+    """
+
+    name: str
+    values: dict
+    studies: tuple
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """A validated sweep spec (:func:`load_spec`).
+
+    Attributes
+    ----------
+    study : str
+    description : str
+    fixed : dict
+        Settings of every scenario.
+    grid : dict
+        Swept settings and their values (lists).
+    text : str
+        The spec file's text.
+    """
+
+    study: str
+    description: str
+    fixed: dict
+    grid: dict
+    text: str
+
+    @property
+    def params(self) -> list[str]:
+        """Swept parameters other than the seed, in spec order."""
+        return [k for k in self.grid if k != "seed"]
+
+
+def _known_keys() -> list[str]:
+    return [f.name for f in fields(cs.CorridorConfig)] + [ECODRIVE_PREFIX + f.name for f in fields(EcoDriveParams)]
+
+
+def _split(settings: dict) -> tuple[dict, dict]:
+    """Study settings and controller options of a flat ``{key: value}``."""
+    cfg = {k: v for k, v in settings.items() if not k.startswith(ECODRIVE_PREFIX)}
+    eco = {k[len(ECODRIVE_PREFIX):]: v for k, v in settings.items() if k.startswith(ECODRIVE_PREFIX)}
+    return cfg, eco
+
+
+def load_spec(path) -> SweepSpec:
+    """Read and validate a sweep spec (see the module docstring).
+
+    Raises
+    ------
+    ParameterError
+        The file is missing or not YAML, or a section or key is wrong (named, with what is
+        allowed); every scenario's settings are validated as the study validates them.
+    """
+    p = Path(path).expanduser()
+    if not p.is_file():
+        raise ParameterError(f"--spec {p}: no such file; give a sweep spec (YAML), e.g. data/{SPEC_EXAMPLE}")
+    text = p.read_text(encoding="utf-8")
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ParameterError(f"--spec {p}: not valid YAML ({' '.join(str(exc).split())})") from None
+    if not isinstance(doc, dict):
+        raise ParameterError(f"--spec {p}: expected a mapping with 'study', 'grid' and optionally 'fixed', "
+                             "'description'")
+    unknown = set(doc) - {"study", "description", "fixed", "grid"}
+    if unknown:
+        raise ParameterError(f"--spec {p}: unknown section(s) {sorted(unknown)}; allowed: study, description, "
+                             "fixed, grid")
+    study = doc.get("study", "corridor")
+    if study not in STUDIES:
+        raise ParameterError(f"--spec {p}: study must be one of {', '.join(STUDIES)}, got {study!r}")
+    fixed = doc.get("fixed") or {}
+    grid = doc.get("grid")
+    if not isinstance(fixed, dict):
+        raise ParameterError(f"--spec {p}: 'fixed' must map settings to values")
+    if not isinstance(grid, dict) or not grid:
+        raise ParameterError(f"--spec {p}: 'grid' must map at least one setting to a list of values")
+    known = _known_keys()
+    for section, d in (("fixed", fixed), ("grid", grid)):
+        bad = [k for k in d if k not in known]
+        if bad:
+            raise ParameterError(f"--spec {p}: {section}: unknown setting(s) {bad}; known: {', '.join(known)}")
+    both = sorted(set(fixed) & set(grid))
+    if both:
+        raise ParameterError(f"--spec {p}: {both} in both 'fixed' and 'grid'; give each setting once")
+    for k, vals in grid.items():
+        if not isinstance(vals, list) or not vals:
+            raise ParameterError(f"--spec {p}: grid.{k} must be a non-empty list of values, got {vals!r}")
+        if len({repr(v) for v in vals}) != len(vals):
+            raise ParameterError(f"--spec {p}: grid.{k} repeats a value: {vals}")
+    spec = SweepSpec(study, str(doc.get("description", "")), dict(fixed), {k: list(v) for k, v in grid.items()}, text)
+    for point in _points(spec):  # every scenario's settings, validated now
+        cfg, eco = _split(point)
+        try:
+            cs.CorridorConfig.defaults(**cfg)
+            if eco:
+                load_ecodrive_params(**eco)
+        except ParameterError as exc:
+            raise ParameterError(f"--spec {p}: {exc}") from None
+    return spec
+
+
+def _points(spec: SweepSpec):
+    keys = list(spec.grid)
+    for combo in itertools.product(*(spec.grid[k] for k in keys)):
+        yield {**spec.fixed, **dict(zip(keys, combo))}
+
+
+def _fmt(v) -> str:
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def scenarios(spec: SweepSpec, settings: cs.CorridorSettings) -> list[Scenario]:
+    """The spec's scenarios with one corridor study per seed (settings checked: range vs stopping
+    distance)."""
+    seeds = spec.grid.get("seed", [spec.fixed.get("seed", cs.CorridorConfig.defaults().seed)])
+    others = spec.params
+    out = []
+    variants: dict[tuple, cs.CorridorSettings] = {}
+    for combo in itertools.product(*(spec.grid[k] for k in others)):
+        values = dict(zip(others, combo))
+        name = ",".join(f"{k}={_fmt(v)}" for k, v in values.items()) or "all"
+        studies = []
+        for seed in seeds:
+            cfg_kw, eco = _split({**spec.fixed, **values, "seed": seed})
+            cfg = cs.CorridorConfig.defaults(**cfg_kw)
+            key = tuple(sorted(eco.items()))
+            st_settings = variants.setdefault(key, settings.with_ecodrive(**eco))
+            cs.check_inputs(cfg, st_settings)
+            studies.append(cs.Study(f"scenarios/{name}/seed={seed}", cfg, st_settings))
+        out.append(Scenario(name, values, tuple(studies)))
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# tables
+
+
+def results_table(spec: SweepSpec, scens: list[Scenario], records: dict) -> pd.DataFrame:
+    """The tidy table: one row per finished vehicle × scenario × seed (see the module docstring)."""
+    frames = []
+    for sc in scens:
+        for st in sc.studies:
+            veh = cs.vehicle_table(records[st.name])
+            if veh.empty:
+                continue
+            settings = {**asdict(st.cfg), **{ECODRIVE_PREFIX + k: getattr(st.settings.ecodrive, k)
+                                             for k in (f.name for f in fields(EcoDriveParams))
+                                             if ECODRIVE_PREFIX + k in spec.grid or ECODRIVE_PREFIX + k in spec.fixed}}
+            head = {"scenario": sc.name, **{k: settings[k] for k in spec.grid}}
+            head.update({k: v for k, v in settings.items() if k not in head})
+            frames.append(pd.concat([pd.DataFrame([head] * len(veh)), veh.reset_index(drop=True)], axis=1))
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+
+def summary_table(spec: SweepSpec, scens: list[Scenario], results: pd.DataFrame, records: dict) -> pd.DataFrame:
+    """One row per scenario: mean saving with its bootstrap interval over seeds and vehicles, ..."""
+    rows = []
+    for sc in scens:
+        r = results[results["scenario"] == sc.name] if len(results) else results
+        failed = sum(1 for st in sc.studies for rec in records[st.name].values() if rec.get("failed"))
+        row = {"scenario": sc.name, **sc.values, "vehicles": int(len(r)), "seeds": len(sc.studies)}
+        if len(r):
+            row.update(cs.saving_summary(r["saving_pct"], r["seed"]))
+            row.update(median_saving_pct=float(r["saving_pct"].median()), min_saving_pct=float(r["saving_pct"].min()),
+                       max_saving_pct=float(r["saving_pct"].max()),
+                       mean_stops_baseline=float(r["baseline_stops"].mean()),
+                       mean_stops_eco=float(r["eco_stops"].mean()),
+                       vehicles_more_stops=int((r["eco_stops"] > r["baseline_stops"]).sum()),
+                       mean_travel_time_change_pct=float(r["travel_time_change_pct"].mean()))
+        row["failed_vehicles"] = failed
+        rows.append(row)
+    cols = ["scenario", *spec.params] + [c for c in SUMMARY_COLUMNS if c != "scenario"]
+    return pd.DataFrame(rows).reindex(columns=cols)
+
+
+def _summary_markdown(summary: pd.DataFrame, params: list[str]) -> str:
+    t = summary.copy()
+    t["mean_saving_pct"] = [
+        f"{m:.1f} [{lo:.1f}, {hi:.1f}]" if all(map(math.isfinite, (m, lo, hi))) else f"{m:.1f}"
+        for m, lo, hi in zip(t["mean_saving_pct"], t["mean_saving_ci95_lo_pct"], t["mean_saving_ci95_hi_pct"])]
+    t["stops"] = [f"{b:.2f} → {e:.2f}" for b, e in zip(t["mean_stops_baseline"], t["mean_stops_eco"])]
+    keep = [*params, "vehicles", "seeds", "mean_saving_pct", "median_saving_pct", "min_saving_pct", "n_negative",
+            "stops", "vehicles_more_stops", "mean_travel_time_change_pct", "failed_vehicles"]
+    t = t[keep].rename(columns={"mean_saving_pct": "mean saving [%] (95 % interval)", "median_saving_pct":
+                                "median [%]", "min_saving_pct": "min [%]", "n_negative": "worse",
+                                "stops": "stops twin → eco", "vehicles_more_stops": "more stops",
+                                "mean_travel_time_change_pct": "travel time [%]", "failed_vehicles": "failed"})
+    return io.markdown_table(t, floatfmt=".3g")
+
+
+# --------------------------------------------------------------------------------------------
+# the command
+
+
+def add_sweep_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add the ``hevptm sweep`` options (``--out`` is added by the CLI)."""
+    parser.add_argument("--spec", required=True, metavar="FILE.yaml",
+                        help=f"the sweep spec (YAML: study, fixed, grid); example: data/{SPEC_EXAMPLE}")
+    parser.add_argument("--retry-failed", action="store_true",
+                        help="simulate again the vehicles that failed (gridlock) in an earlier run in --out")
+    parser.add_argument("--no-plot", action="store_true", help="skip the figures")
+    engines.add_engine_arguments(parser)
+    return parser
+
+
+def check_spec(args) -> None:
+    """Refuse a bad spec before anything is computed (the CLI's check)."""
+    load_spec(args.spec)
+
+
+def run_sweep(args, out_dir, engine: engines.Engine | None = None) -> dict:
+    """Run (or resume) a sweep; returns ``summary.json``'s content plus ``wall_s`` and counts.
+
+    Parameters
+    ----------
+    args : argparse.Namespace or dict
+        ``spec`` (path), optionally ``retry_failed``, ``no_plot``, ``quiet``, ``workers``,
+        ``scheduler`` (without ``workers`` the tasks run in this process; the command line's
+        default is all cores).
+    out_dir : path
+        The run directory.
+    engine : Engine, optional
+        An open engine to use instead.
+    """
+    t_wall = time.perf_counter()
+    a = vars(args) if isinstance(args, argparse.Namespace) else dict(args)
+    spec = load_spec(a["spec"])
+    quiet = bool(a.get("quiet", False))
+    make = cs.engine_factory(a) if engine is None else engine
+    first = cs.CorridorConfig.defaults(**_split({**spec.fixed, **{k: v[0] for k, v in spec.grid.items()}})[0])
+    settings = cs.load_settings(direction=first.direction)
+    scens = scenarios(spec, settings)
+    studies = [st for sc in scens for st in sc.studies]
+    if len({st.cfg.direction for st in studies}) > 1:
+        raise ParameterError("--spec: direction must be the same in every scenario (sweep it in separate specs)")
+    out = Path(out_dir)
+    with rundir.open_run(out, "sweep", config={"spec": spec.text}) as rd:
+        progress.say(f"sweep: {len(scens)} scenario(s) x {len(scens[0].studies)} seed(s), {len(studies)} corridor "
+                     f"stud(ies) -> {out}", quiet=quiet)
+        fleet = cs.run_studies(rd, studies, make, retry_failed=bool(a.get("retry_failed", False)), quiet=quiet)
+        files: list[Path] = []
+        for st in studies:
+            folder = st.folder(out)
+            recs = fleet.records[st.name]
+            files += [folder / "vehicles" / f"{v}.json" for v in recs]
+            files += [folder / "traces" / f"{v}_{m}.csv" for v, r in recs.items() if not r.get("failed")
+                      for m in ("eco", "baseline")]
+        results = results_table(spec, scens, fleet.records)
+        if results.empty:
+            raise cs.CorridorRunFailed("sweep: no vehicle finished in any scenario (every attempt failed); lower "
+                                       "demand_scale or change the seeds; the failures are recorded under "
+                                       f"{out / 'scenarios'}")
+        summary = summary_table(spec, scens, results, fleet.records)
+        files += [io.write_parquet(out / "results.parquet", results), io.write_csv(out / "results.csv", results),
+                  io.write_csv(out / "summary.csv", summary)]
+        md = _summary_markdown(summary, spec.params)
+        files.append(io.atomic_write_text(out / "summary.md", md))
+        figs = []
+        if not a.get("no_plot"):
+            for prm in spec.params:
+                others = [o for o in spec.params if o != prm]
+                figs.append(plot_sweep(summary, prm, others, out / f"fig_saving_vs_{prm.replace('.', '_')}.png"))
+        files += figs
+        failed = {st.name: {v: r["attempts"] for v, r in fleet.records[st.name].items() if r.get("failed")}
+                  for st in studies}
+        doc = dict(study=spec.study, description=spec.description, fixed=spec.fixed, grid=spec.grid,
+                   scenarios=summary.to_dict("records"), failed_vehicles={k: v for k, v in failed.items() if v},
+                   files=dict(results=["results.parquet", "results.csv"], summary=["summary.csv", "summary.md"],
+                              figures=[f.name for f in figs]))
+        files.append(io.write_json(out / "summary.json", doc))
+        files.append(io.atomic_write_text(out / "spec.yaml", spec.text))
+        files.append(io.atomic_write_text(out / "report.md", _report(spec, md, figs)))
+        wall = time.perf_counter() - t_wall
+        files.append(io.write_json(out / io.TIMINGS_FILE, cs.fleet_timings(fleet, wall)))
+        rd.prune(files, units={st.unit(v) for st in studies for v in fleet.records[st.name]})
+    progress.say(md, quiet=quiet)
+    return dict(doc, wall_s=wall, runs_simulated=sum(fleet.runs.values()), vehicles_resumed=fleet.reused,
+                results_rows=int(len(results)))
+
+
+def _report(spec: SweepSpec, md: str, figs: list[Path]) -> str:
+    grid = ", ".join(f"{k} ∈ {{{', '.join(_fmt(v) for v in vals)}}}" for k, vals in spec.grid.items())
+    fixed = ", ".join(f"{k} = {_fmt(v)}" for k, v in spec.fixed.items()) or "the defaults of data/corridor/study.yaml"
+    return (f"# Sweep: {spec.description or spec.study}\n\n"
+            f"Grid: {grid}; fixed: {fixed}.\n\n"
+            "Mean saving over the vehicles and seeds of each scenario with its 95 % interval (two-stage bootstrap: "
+            "seeds, then vehicles within them); worse: vehicles that need more energy than their twins.\n\n"
+            + md + "\n" + "".join(f"![{f.stem}]({f.name})\n" for f in figs)
+            + "\nTables: `results.parquet` / `results.csv` (one row per vehicle × scenario × seed), "
+              "`summary.csv`.\n")
