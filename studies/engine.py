@@ -213,8 +213,8 @@ class Engine:
         meta : dict, optional
             Attached to the returned :class:`Task`.
         priority : int
-            Higher runs earlier where workers have a choice (Dask); the serial engine keeps the
-            submission order.
+            Higher runs earlier among the tasks ready to run (on Dask where workers have a
+            choice); equal priorities run in submission order in this process.
         """
         k = self._key(fn, key)
         if k in self._tasks and not self._tasks[k].done():
@@ -225,7 +225,21 @@ class Engine:
         return task
 
     def _enqueue(self, task: Task, fn, args, kwargs, priority) -> None:
-        self._queue.append((task, fn, args, kwargs))
+        self._queue.append((task, fn, args, kwargs, priority))
+
+    def _next(self):
+        """The next task to run here: the highest priority among those whose input tasks have
+        finished, the earliest submitted among equals."""
+        best = None
+        for i, (task, fn, args, kwargs, priority) in enumerate(self._queue):
+            deps = [a for a in (*args, *kwargs.values()) if isinstance(a, Task)]
+            if all(d.done() for d in deps) and (best is None or priority > self._queue[best][4]):
+                best = i
+        if best is None:  # cannot happen: a task only waits for tasks submitted before it
+            best = 0
+        item = self._queue[best]
+        del self._queue[best]
+        return item
 
     def share(self, obj):
         """A handle to pass ``obj`` to many tasks; sent to each worker once (serial: ``obj`` itself)."""
@@ -240,7 +254,7 @@ class Engine:
         """Yield every task as it finishes, including tasks submitted while iterating, until none
         is pending.  A task's failure is in :meth:`Task.result` (it does not stop the iteration)."""
         while self._queue:
-            task, fn, args, kwargs = self._queue.popleft()
+            task, fn, args, kwargs, _ = self._next()
             try:
                 args = tuple(a.result() if isinstance(a, Task) else a for a in args)
                 kwargs = {k: v.result() if isinstance(v, Task) else v for k, v in kwargs.items()}

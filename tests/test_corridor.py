@@ -5,7 +5,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
+import signal
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -78,6 +82,74 @@ def test_two_vehicle_run_writes_all_files(study):
     # one prediction per approach, scored against the crossing log
     preds = pd.read_csv(out / "queue_predictions.csv")
     assert len(preds) == 12 and set(preds["status"]) <= {"ok", "no_front", "front_missed", "front_gone"}
+
+
+def _dask(*args) -> list[str]:
+    exe = Path(sys.executable).with_name("dask")
+    return [str(exe) if exe.exists() else shutil.which("dask"), *args]
+
+
+def test_a_study_through_an_external_scheduler_writes_the_same_files(study, tmp_path):
+    """`dask scheduler` and `dask worker` as subprocesses; the same study through them is byte-identical."""
+    sched_file = tmp_path / "scheduler.json"
+    logs = open(tmp_path / "dask.log", "w")
+    procs = [subprocess.Popen(_dask("scheduler", "--scheduler-file", str(sched_file), "--port", "0",
+                                    "--no-dashboard", "--host", "127.0.0.1"), stdout=logs, stderr=logs)]
+    try:
+        deadline = time.monotonic() + 120
+        while not sched_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert sched_file.exists(), (tmp_path / "dask.log").read_text()
+        procs.append(subprocess.Popen(_dask("worker", "--scheduler-file", str(sched_file), "--nworkers", "2",
+                                            "--nthreads", "1", "--no-dashboard"), stdout=logs, stderr=logs))
+        address = json.loads(sched_file.read_text())["address"]
+        out = tmp_path / "o"
+        s = cs.run_corridor(dict(SMALL, scheduler=address, quiet=True), out)
+        assert s["runs_simulated"] == 3
+        timings = json.loads((out / "timings.json").read_text())
+        assert timings["engine"] == f"Dask scheduler {address}" and timings["workers"] == 2
+        assert _tree(out) == _tree(study["out"])
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+        logs.close()
+
+
+KILLED = """
+import json, sys
+from hevptm.studies import corridor as cs
+cs.run_corridor(json.loads(sys.argv[2]), sys.argv[1])
+"""
+
+
+def test_kill_9_then_rerun_gives_the_same_files(study, tmp_path):
+    out = tmp_path / "b"
+    proc = subprocess.Popen([sys.executable, "-c", KILLED, str(out), json.dumps(dict(SMALL, quiet=True))])
+    units = out / ".hevptm" / "units.json"
+    try:
+        deadline = time.monotonic() + 600
+        while proc.poll() is None and time.monotonic() < deadline:
+            try:
+                if json.loads(units.read_text()):
+                    break
+            except (FileNotFoundError, json.JSONDecodeError):
+                pass
+            time.sleep(0.05)
+        finished_first = proc.poll() is not None
+        os.kill(proc.pid, signal.SIGKILL)
+    finally:
+        proc.wait()
+    assert not finished_first, "the study ended before it could be killed"
+    assert not (out / "summary.json").exists() and len(json.loads(units.read_text())) == 1
+    s = cs.run_corridor(SMALL, out)
+    assert s["vehicles_resumed"] == 1
+    assert _tree(out) == _tree(study["out"])
 
 
 def test_eco_vehicles_are_never_handed_to_sumo(study):
