@@ -474,7 +474,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
             eng = Engine()
         else:
             cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                               dashboard_address=None, silence_logs=logging.ERROR)
+                                               dashboard_address=":0", silence_logs=logging.ERROR)
             eng = DaskEngine(distributed.Client(cluster), cluster, f"LocalCluster, {n} worker processes")
     try:
         yield eng

@@ -31,6 +31,7 @@ from hevptm.solvers.mip import baseline_loads, solve_mip
 from hevptm.solvers.simulate import simulate
 
 from . import io, plots
+from .progress import MIPProgress
 from .options import add_cycle_argument, add_soc0_argument, int_at_least
 from .plant_options import add_battery_argument, plant_for
 from .ranking import marginal_figures, rank_runs
@@ -55,6 +56,7 @@ def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.Argume
     parser.add_argument("--mip-time-limit", type=float, default=60.0, help="MILP time limit [s] (default 60)")
     parser.add_argument("--mip-fuel", choices=("perspective", "bigm"), default="perspective", help="MILP fuel-map formulation")
     add_battery_argument(parser)
+    parser.add_argument("--quiet", action="store_true", help="no progress bar (the MILP's bar: elapsed time, gap)")
     return parser
 
 
@@ -99,7 +101,8 @@ def run_method(method: str, trace: pd.DataFrame, loads: dict, plant, o: dict) ->
                  "dp_load_mismatch_w": ctl.load_mismatch_w, "dp_replay_infeasible_steps": len(ctl.infeasible_steps)}
     elif method in ("mip", "relaxed"):
         r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, relax=method == "relaxed", rel_gap=o["mip_gap"],
-                      time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"])
+                      time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"],
+                      progress=MIPProgress(o["mip_time_limit"], o["mip_gap"], quiet=o["quiet"], desc=method))
         res = simulate(trace, ConstantSetpointAC(), r.controller(), plant=plant, soc0_pct=soc0, soc_window="flag")
         extra = {"solve_time_s": r.total_time_s, "objective_mj": r.incumbent_j / 1e6, "bound_mj": r.bound_j / 1e6,
                  "gap": r.gap, "status": r.outcome(), "termination": r.termination, "gap_reached": r.gap_reached,

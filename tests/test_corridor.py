@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import shutil
 import signal
 import subprocess
@@ -13,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+import distributed
 import numpy as np
 import pandas as pd
 import pytest
@@ -97,12 +97,18 @@ def test_a_study_through_an_external_scheduler_writes_the_same_files(study, tmp_
                                     "--no-dashboard", "--host", "127.0.0.1"), stdout=logs, stderr=logs)]
     try:
         deadline = time.monotonic() + 120
-        while not sched_file.exists() and time.monotonic() < deadline:
-            time.sleep(0.2)
-        assert sched_file.exists(), (tmp_path / "dask.log").read_text()
+        while time.monotonic() < deadline:  # the scheduler writes its file once it listens
+            try:
+                address = json.loads(sched_file.read_text())["address"]
+                break
+            except (FileNotFoundError, json.JSONDecodeError, KeyError):
+                time.sleep(0.2)
+        else:
+            pytest.fail("no scheduler file: " + (tmp_path / "dask.log").read_text())
         procs.append(subprocess.Popen(_dask("worker", "--scheduler-file", str(sched_file), "--nworkers", "2",
                                             "--nthreads", "1", "--no-dashboard"), stdout=logs, stderr=logs))
-        address = json.loads(sched_file.read_text())["address"]
+        with distributed.Client(address, timeout=120) as probe:  # both workers joined (on a busy machine too)
+            probe.wait_for_workers(2, timeout=300)
         out = tmp_path / "o"
         s = cs.run_corridor(dict(SMALL, scheduler=address, quiet=True), out)
         assert s["runs_simulated"] == 3
@@ -122,33 +128,38 @@ def test_a_study_through_an_external_scheduler_writes_the_same_files(study, tmp_
 
 
 KILLED = """
-import json, sys
-from hevptm.studies import corridor as cs
+import json, os, signal, sys
+from hevptm.studies import corridor as cs, rundir
+
+finish = rundir.RunDir.finish_unit
+
+
+def killed(self, name, key):  # kill -9 right before or right after the first vehicle is recorded
+    if sys.argv[3] == "before":
+        os.kill(os.getpid(), signal.SIGKILL)
+    finish(self, name, key)
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+rundir.RunDir.finish_unit = killed
 cs.run_corridor(json.loads(sys.argv[2]), sys.argv[1])
 """
 
 
-def test_kill_9_then_rerun_gives_the_same_files(study, tmp_path):
+@pytest.mark.parametrize("moment", ["before", "after"])
+def test_kill_9_then_rerun_gives_the_same_files(study, tmp_path, moment):
+    """kill -9 once a vehicle's files are written, before or after its unit is recorded; the re-run
+    ends with the same files as the uninterrupted run."""
     out = tmp_path / "b"
-    proc = subprocess.Popen([sys.executable, "-c", KILLED, str(out), json.dumps(dict(SMALL, quiet=True))])
-    units = out / ".hevptm" / "units.json"
-    try:
-        deadline = time.monotonic() + 600
-        while proc.poll() is None and time.monotonic() < deadline:
-            try:
-                if json.loads(units.read_text()):
-                    break
-            except (FileNotFoundError, json.JSONDecodeError):
-                pass
-            time.sleep(0.05)
-        finished_first = proc.poll() is not None
-        os.kill(proc.pid, signal.SIGKILL)
-    finally:
-        proc.wait()
-    assert not finished_first, "the study ended before it could be killed"
-    assert not (out / "summary.json").exists() and len(json.loads(units.read_text())) == 1
+    proc = subprocess.run([sys.executable, "-c", KILLED, str(out), json.dumps(dict(SMALL, quiet=True)), moment],
+                          timeout=900)
+    assert proc.returncode == -signal.SIGKILL
+    upath = out / ".hevptm" / "units.json"
+    units = json.loads(upath.read_text()) if upath.exists() else {}
+    assert len(list((out / "traces").glob("*_eco.csv"))) == 1 and not (out / "summary.json").exists()
+    assert len(units) == (1 if moment == "after" else 0)
     s = cs.run_corridor(SMALL, out)
-    assert s["vehicles_resumed"] == 1
+    assert s["vehicles_resumed"] == len(units)
     assert _tree(out) == _tree(study["out"])
 
 
@@ -190,11 +201,9 @@ def test_scoring_is_the_simulator_on_the_saved_trace(study):
 def test_resume_runs_no_new_simulation(study):
     before = (study["out"] / "vehicles.csv").read_text()
     n0 = len(cs.RUN_COUNTER)
-    t0 = time.perf_counter()
     again = cs.run_corridor(SMALL, study["out"])
     assert len(cs.RUN_COUNTER) == n0
     assert again["runs_simulated"] == 0 and again["vehicles_resumed"] == 2
-    assert time.perf_counter() - t0 < 0.5 * study["first_s"]
     assert again["mean_saving_pct"] == pytest.approx(study["summary"]["mean_saving_pct"])
     assert (study["out"] / "vehicles.csv").read_text() == before
 

@@ -7,6 +7,8 @@ from __future__ import annotations
 import json
 import math
 import operator
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -142,7 +144,7 @@ def _spec(tmp_path: Path, grid: str, fixed: str = "") -> Path:
     return p
 
 
-def test_sweep_on_a_local_cluster_table_summary_figures_resume_and_pruning(tmp_path, capsys):
+def test_sweep_on_a_local_cluster_table_summary_figures_resume_and_pruning(tmp_path, capsys, monkeypatch):
     spec = _spec(tmp_path, "  comm_range_m: [200, 500]\n")
     out = tmp_path / "sw"
     assert main(["sweep", "--spec", str(spec), "--out", str(out), "--workers", "2", "--quiet"]) == 0
@@ -170,6 +172,45 @@ def test_sweep_on_a_local_cluster_table_summary_figures_resume_and_pruning(tmp_p
     units = json.loads((out / ".hevptm" / "units.json").read_text())
     assert list(units) == ["scenarios/comm_range_m=500/seed=4/vehicles/veh_000"]
     assert json.loads((out / "timings.json").read_text())["vehicles_reused"] == 1
+    kept = _tree(out)
+    # a changed data file invalidates the saved vehicle: it is simulated again (to the same numbers,
+    # since only a comment changed)
+    data = tmp_path / "data"
+    shutil.copytree(rundir.data_dir(), data)
+    monkeypatch.setattr(rundir, "data_dir", lambda: data)
+    (data / "corridor" / "study.yaml").write_text((data / "corridor" / "study.yaml").read_text() + "\n# edited\n")
+    assert main(["sweep", "--spec", str(spec2), "--out", str(out), "--workers", "1", "--quiet"]) == 0
+    t = json.loads((out / "timings.json").read_text())
+    assert t["vehicles_reused"] == 0 and t["sumo_runs"] == {"baseline": 1, "eco": 1}
+    assert _tree(out).keys() == kept.keys()
+    assert (out / "results.csv").read_bytes() == kept["results.csv"]
+
+
+HOLD = """
+import sys
+from hevptm.studies import rundir
+with rundir.open_run(sys.argv[1], sys.argv[2]):
+    print("held", flush=True)
+    sys.stdin.read()
+"""
+
+
+@pytest.mark.parametrize("command", ["sweep", "corridor"])
+def test_a_second_run_into_a_directory_in_use_is_refused(tmp_path, capsys, command):
+    spec = _spec(tmp_path, "  comm_range_m: [200]\n")
+    out = tmp_path / "busy"
+    holder = subprocess.Popen([sys.executable, "-c", HOLD, str(out), command], stdin=subprocess.PIPE,
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        argv = (["sweep", "--spec", str(spec)] if command == "sweep" else ["corridor", "--vehicles", "1"])
+        assert main([*argv, "--out", str(out), "--workers", "1", "--quiet"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()[-1]
+        assert f"is in use by another run (pid {holder.pid}, hevptm {command})" in err, err
+        assert sorted(p.name for p in out.iterdir()) == [".hevptm"]  # nothing was written
+    finally:
+        holder.kill()
+        holder.wait()
 
 
 @pytest.mark.parametrize("grid, fixed, message", [
@@ -283,8 +324,6 @@ def test_sequential_with_other_arguments_recomputes_instead_of_reusing(tmp_path,
     assert json.loads((fresh / "summary.json").read_text()) == second
     # a changed data file invalidates every saved unit
     data = tmp_path / "data"
-    import shutil
-
     shutil.copytree(rundir.data_dir(), data)
     monkeypatch.setattr(rundir, "data_dir", lambda: data)
     (data / "cabin.yaml").write_text((data / "cabin.yaml").read_text() + "\n# edited\n")
