@@ -973,6 +973,10 @@ class _Fleet:
         if rec is None:
             return None
         if rec.get("failed"):
+            if not self.retry_failed:
+                progress.say(f"  corridor: {v.unit} failed every attempt in an earlier run (recorded in its "
+                             "vehicles/ file); it is reported as failed again, --retry-failed simulates it again",
+                             quiet=self.quiet)
             return None if self.retry_failed else rec
         if not all((folder / "traces" / f"{v.vid}_{m}.csv").is_file() for m in ("eco", "baseline")):
             progress.say(f"  corridor: the traces of {v.unit} are missing; the vehicle is simulated again")

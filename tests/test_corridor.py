@@ -413,8 +413,10 @@ def test_vehicle_failing_every_attempt_is_reported_and_not_replayed_silently(tmp
     assert json.loads((tmp_path / "out" / "vehicles" / "veh_000.json").read_text())["failed"] is True
     # a re-run reuses the outcome (its key is unchanged) ...
     n = len(calls)
+    capsys.readouterr()
     s = cs.run_corridor(args, tmp_path / "out")
     assert len(calls) == n and list(s["failed_vehicles"]) == ["veh_000"]
+    assert "veh_000 failed every attempt in an earlier run" in capsys.readouterr().out  # ... and says so
     # ... unless asked to retry it
     fake2, calls2 = _fake_run()
     monkeypatch.setattr(cs, "simulate_run", fake2)
