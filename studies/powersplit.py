@@ -32,6 +32,7 @@ from hevptm.solvers.simulate import simulate
 
 from . import io, plots
 from .options import add_battery_argument, add_cycle_argument, add_soc0_argument, int_at_least, scenario_from_args
+from .progress import MIPProgress
 from .ranking import marginal_figures, rank_runs
 
 METHODS = ("rule", "dp", "mip", "relaxed")
@@ -54,6 +55,7 @@ def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.Argume
     parser.add_argument("--mip-time-limit", type=float, default=60.0, help="MILP time limit [s] (default 60)")
     parser.add_argument("--mip-fuel", choices=("perspective", "bigm"), default="perspective", help="MILP fuel-map formulation")
     add_battery_argument(parser)
+    parser.add_argument("--quiet", action="store_true", help="no progress bar (the MILP's bar: elapsed time, gap)")
     return parser
 
 
@@ -99,7 +101,8 @@ def run_method(method: str, trace: pd.DataFrame, loads: dict, scenario: Scenario
                  "dp_load_mismatch_w": ctl.load_mismatch_w, "dp_replay_infeasible_steps": len(ctl.infeasible_steps)}
     elif method in ("mip", "relaxed"):
         r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, relax=method == "relaxed", rel_gap=o["mip_gap"],
-                      time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"])
+                      time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"],
+                      progress=MIPProgress(o["mip_time_limit"], o["mip_gap"], quiet=o["quiet"], desc=method))
         res = simulate(trace, ac, r.controller(), scenario, soc_window="flag")
         extra = {"solve_time_s": r.total_time_s, "objective_mj": r.incumbent_j / 1e6, "bound_mj": r.bound_j / 1e6,
                  "gap": r.gap, "status": r.outcome(), "termination": r.termination, "gap_reached": r.gap_reached,
