@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import operator
+import os
 import shutil
 import subprocess
 import sys
@@ -17,7 +18,8 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.studies import cli, corridor as cs, engine, io, progress, rundir
+from hevptm.solvers.mip import baseline_loads, solve_mip
+from hevptm.studies import cli, corridor as cs, engine, io, progress, rundir, sweep
 from hevptm.studies.cli import main
 from hevptm.studies.uncertainty import bootstrap_mean_ci
 
@@ -91,8 +93,6 @@ def test_lazy_engine_starts_nothing_without_tasks():
 
 
 def test_local_cluster_runs_tasks_in_worker_processes():
-    import os
-
     with engine.open_engine(workers=2) as eng:
         assert eng.n_workers == 2 and eng.description == "LocalCluster, 2 worker processes"
         shared = eng.share({"k": 7})
@@ -231,8 +231,6 @@ def test_bad_sweep_specs_are_refused_before_anything_runs(tmp_path, capsys, grid
 
 
 def test_shipped_example_spec_is_valid():
-    from hevptm.studies import sweep
-
     spec = sweep.load_spec(rundir.data_dir() / sweep.SPEC_EXAMPLE)
     assert spec.grid == {"comm_range_m": [200, 400, 600, 800], "seed": [0, 1, 2]} and spec.params == ["comm_range_m"]
     scens = sweep.scenarios(spec, cs.load_settings())
@@ -280,8 +278,6 @@ def test_progress_is_off_when_not_a_terminal_or_quiet(capsys):
 
 
 def test_milp_reports_progress_and_gives_the_same_answer():
-    from hevptm.solvers.mip import baseline_loads, solve_mip
-
     loads = baseline_loads(stop_and_go_trace(n_stops=2))
     events = []
     r0 = solve_mip(loads["p_trac_w"], loads["p_ac_w"], time_limit_s=30)
