@@ -25,7 +25,7 @@ from hevptm.solvers import corridor_network as net
 from hevptm.studies import cli, io, rundir
 from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main
-from test_corridor import _fake_batch  # the corridor's SUMO runs replaced: gridlock on given seeds
+from test_corridor import _fake_run  # the corridor's SUMO runs replaced: gridlock on given seeds
 
 # minimal arguments of every command that writes a directory
 DIR_COMMANDS = {
@@ -462,12 +462,12 @@ def test_write_json_turns_nan_into_null(tmp_path):
 # --------------------------------------------------------------------------------------------
 # the corridor: gridlock, corrupted saved state, a damaged network cache
 
-CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot")
+CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot", "--workers", "1")  # in this process: SUMO is replaced
 
 
 def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monkeypatch):
     """The issue's ``corridor --vehicles 2 --demand-scale 2 --seed 2``: every batch gridlocks."""
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batch({2000, 2200, 2400})[0])
+    monkeypatch.setattr(cs, "simulate_run", _fake_run({2000, 2200, 2400})[0])
     out = tmp_path / "o"
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     line = _error_line(err, "corridor")
@@ -475,23 +475,25 @@ def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monk
     # a re-run does not replay the failure silently: it says so again, and how to retry
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     assert code == 1 and "--retry-failed" in _error_line(err, "corridor")
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
+    monkeypatch.setattr(cs, "simulate_run", _fake_run()[0])
     assert run(capsys, "corridor", *CORRIDOR, "--retry-failed", "--out", out)[0] == 0
 
 
 def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(cs, "simulate_batch", _fake_batch(set())[0])
+    monkeypatch.setattr(cs, "simulate_run", _fake_run()[0])
     out = tmp_path / "o"
     assert run(capsys, "corridor", *CORRIDOR, "--out", out)[0] == 0
     veh = sorted((out / "vehicles").glob("veh_*.json"))[-1]
     veh.write_text('{"row": {"vehicle_id": "veh_0')
+    # a corrupted saved vehicle is named and computed again (it is a unit of the run directory)
+    code, out_text, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
+    assert code == 0 and f"saved vehicle {veh} is corrupted" in out_text + err
+    assert json.loads(veh.read_text())["row"]["vehicle_id"] == veh.stem
+    # the run's configuration lives in the run marker: a corrupted one is refused, named
+    (out / rundir.META_DIR / "run.json").write_bytes(b"\xff\xfe\x00garbage")
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     line = _error_line(err, "corridor")
-    assert code == 2 and str(veh) in line and "corrupted" in line and "delete it" in line
-    (out / "config.json").write_bytes(b"\xff\xfe\x00garbage")
-    code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
-    line = _error_line(err, "corridor")
-    assert code == 2 and str(out / "config.json") in line and "corrupted" in line
+    assert code == 2 and str(out / rundir.META_DIR / "run.json") in line and "corrupted" in line
 
 
 @pytest.mark.parametrize("command, argv", [("corridor", ("--vehicles", "1")), ("sequential", ())])
