@@ -66,7 +66,8 @@ from hevptm.formulations.speed_profile import (
 
 from .speed_plan import HOLD_SPEED_MPS, plan_approach
 
-__all__ = ["EcoDriveParams", "load_ecodrive_params", "EcoDriver", "PLAN_COLUMNS", "CONTROL_MODES"]
+__all__ = ["EcoDriveParams", "load_ecodrive_params", "EcoDriver", "PLAN_COLUMNS", "CONTROL_MODES", "follow_cap_mps",
+           "shaped_command"]
 
 #: One row per plan made (``EcoDriver.plans``).
 PLAN_COLUMNS = ["vehicle_id", "tls_id", "t_plan_s", "reason", "dist_m", "v0_mps", "window_start_s",
@@ -137,6 +138,41 @@ def load_ecodrive_params(path: str | Path | None = None, **overrides) -> EcoDriv
     f = Path(path) if path else _data_path(ECODRIVE_FILE)
     params = _build(EcoDriveParams, read_param_file(f).get(EcoDriveParams.SECTION), str(f))
     return params.replace(**overrides) if overrides else params
+
+
+def follow_cap_mps(sim, vehicle_id: str, speed_mps: float, decel_mps2: float) -> float:
+    """Highest speed from which a vehicle stops behind its leader braking at ``decel_mps2`` [m/s].
+
+    ``v² = v_lead² + 2 b (gap - s0 - tau v)`` with the leader's speed ``v_lead`` and the gap: the
+    vehicle slows early and gently behind a slower vehicle (regenerating) instead of leaving the
+    braking to SUMO's safe speed at its maximum deceleration.  ``inf`` without a leader in sight.
+
+    Parameters
+    ----------
+    sim : CorridorSimulation (or a stand-in with ``leader_gap_m``)
+    vehicle_id : str
+    speed_mps : float
+        The vehicle's speed [m/s].
+    decel_mps2 : float
+        Planned deceleration ``b`` [m/s²] (``EcoDriveParams.follow_decel_mps2``).
+    """
+    b = decel_mps2
+    look = max(50.0, speed_mps ** 2 / (2.0 * b) + _FOLLOW_TAU_S * speed_mps + 30.0)
+    lead, gap, v_lead = sim.leader_gap_m(vehicle_id, look)
+    if lead is None:
+        return math.inf
+    room = gap - _FOLLOW_MIN_GAP_M - _FOLLOW_TAU_S * speed_mps
+    return math.sqrt(max(v_lead * v_lead + 2.0 * b * max(room, 0.0), 0.0))
+
+
+def shaped_command(v_mps: float, cap_mps: float, speed_mps: float, last_command_mps: float | None,
+                   a_max_mps2: float, step_s: float) -> float:
+    """The speed actually commanded for a wanted speed ``v_mps`` [m/s]: at most the comfort cap
+    ``cap_mps`` (:func:`follow_cap_mps`), rising at most at ``a_max_mps2`` from the higher of the
+    speed and the last command, within [0, 40] m/s, rounded to 1 mm/s (commands that do not change
+    are not re-sent)."""
+    rise = max(speed_mps, last_command_mps if last_command_mps is not None else speed_mps) + a_max_mps2 * step_s
+    return round(float(min(max(min(v_mps, cap_mps, rise), 0.0), 40.0)), 3)
 
 
 @dataclass
@@ -214,26 +250,12 @@ class EcoDriver:
 
     # -- commands --------------------------------------------------------------------------------
     def _follow_cap(self, vid: str, st) -> float:
-        """Highest speed from which the vehicle stops behind its leader braking at ``follow_decel_mps2`` [m/s].
-
-        ``v² = v_lead² + 2 b (gap - s0 - tau v)`` with the leader's speed ``v_lead`` and the gap: the
-        vehicle slows early and gently behind a slower vehicle (regenerating) instead of leaving the
-        braking to SUMO's safe speed at its maximum deceleration.
-        """
-        b = self.p.follow_decel_mps2
-        look = max(50.0, st.speed_mps ** 2 / (2.0 * b) + _FOLLOW_TAU_S * st.speed_mps + 30.0)
-        lead, gap, v_lead = self.sim.leader_gap_m(vid, look)
-        if lead is None:
-            return math.inf
-        room = gap - _FOLLOW_MIN_GAP_M - _FOLLOW_TAU_S * st.speed_mps
-        return math.sqrt(max(v_lead * v_lead + 2.0 * b * max(room, 0.0), 0.0))
+        return follow_cap_mps(self.sim, vid, st.speed_mps, self.p.follow_decel_mps2)
 
     def _command(self, vid: str, v: float) -> None:
         """Command ``v``, within the comfort cap and rising at most at the acceleration limit."""
         vs = self.state[vid]
-        rise = max(vs.speed, vs.command if vs.command is not None else vs.speed) + \
-            self.limits.a_max_mps2 * self.sim.step_s
-        v = round(float(min(max(min(v, vs.cap, rise), 0.0), 40.0)), 3)
+        v = shaped_command(v, vs.cap, vs.speed, vs.command, self.limits.a_max_mps2, self.sim.step_s)
         if vs.command != v:
             self.sim.command_speed(vid, v)
             vs.command = v

@@ -28,22 +28,37 @@ through the battery, speed↔power split through the traction power).
 
 Driving through traffic
 -----------------------
-On the corridor the plans are scored as planned.  The SUMO drive-through of the joint plan (commanded
-like Stage I's, overrides logged, the as-driven trace scored) is not yet done; both sides pass
-through :func:`drive`, which is the one place where it will be added.  The main study's
-sequential chain on Stage I's *as-driven* SUMO trace is reported beside it for reference.
+A plan that knows the green windows but not the vehicles around it is credited only with what the
+traffic allows.  On the corridor every plan — Stage I's on the blocks, the joint model's, each
+frozen-coupling solution — passes through :func:`drive`: it is driven through SUMO in the traffic
+of Stage I's run of the vehicle (same SUMO seed, release time, lane and demand) by
+:class:`~hevptm.solvers.plan_follow.PlanFollower`, commanded the way the eco controller commands
+its plans (comfort cap behind the leader, acceleration limit, SUMO's safety checks on, overrides
+logged), and the **as-driven** 1-s trace is scored: the plan's A/C commands are replayed on it (the
+cabin does not depend on the speed; the A/C power does, through η_AC) and the power split is
+repaired by DP on its loads, for both sides alike.  The planned replays are reported beside them,
+with how far each drive departs from its plan (:func:`hevptm.solvers.plan_follow.plan_departure`:
+RMS speed difference, arrival delay at every stop bar, seconds overridden by SUMO and capped behind
+a leader).  Stage II plans on Stage I's plan (the preview it would have).  The joint model's start
+is chosen by the planned replay, as a planner would.  The main study's sequential chain on the eco
+controller's own as-driven trace (a controller that re-plans in the traffic) is reported beside it
+for reference.  A drive-cycle window has no traffic: there the plans are scored as planned.
 
 Outputs in ``DIR``: ``summary.json`` (per battery: ``sequential_energy_mj``, ``joint_energy_mj``,
 ``joint_relaxed_objective_mj``, ``sequential_gap_pct``, SOC start/end, A/C energy and mean cabin
-temperature of each, the fair-ranking figures and the decomposition), ``comparison.md``,
-``joint_<battery>.png`` (speed, A/C power, SOC, engine power of both), ``plan.csv`` (the joint
-plans), ``cases/<battery>/<case>/`` (time series and summaries).  Nothing is written unless every
+temperature of each, the fair-ranking figures and the decomposition; on the corridor as driven,
+with ``planned`` and ``departure`` beside them), ``comparison.md``, ``joint_<battery>.png`` (speed,
+A/C power, SOC, engine power of both), ``plan.csv`` (the plans), ``cases/<battery>/<case>/`` (time
+series and summaries); on the corridor also ``drive_<battery>.png`` (plan against as-driven speed,
+lag behind the plan) and ``driven/`` (each drive's 1-s trace, 0.1-s trajectory with commands and
+overrides, and the follower's log).  Nothing is written unless every
 case has finished.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -63,18 +78,23 @@ from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.solvers.baseline import RuleBasedSplit
 from hevptm.solvers.hmpc import HMPCController, comfort_upper_limit_c
 from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
+from hevptm.solvers.plan_follow import PlanDrive, drive_plan, plan_departure
 from hevptm.solvers.simulate import Ambient, SimResult, simulate
 
 from . import io, plots
+from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .plant_options import add_battery_argument, batteries_of, plant_for
 from .ranking import SOC_TOL_PCT, marginal_figures, rank_runs
 
 __all__ = ["add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive", "scenario_for",
-           "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DRIVE_THROUGH_NOTE"]
+           "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
 
 SOURCES = ("cycle", "corridor")
-DRIVE_THROUGH_NOTE = ("planned traces scored on the plant: the SUMO drive-through of the joint plan (commanded like "
-                      "Stage I's, overrides logged, the as-driven trace scored) is not yet done")
+DRIVEN_NOTE = ("as-driven traces scored on the plant: each side's speed plan was driven through SUMO in the traffic of "
+               "Stage I's run of the vehicle (same seed, release time and lane; commanded like the eco controller's plans, "
+               "SUMO's safety checks on, overrides logged), its planned A/C commands replayed and the power split "
+               "repaired by DP on the as-driven loads")
+PLANNED_NOTE = "planned traces scored on the plant (a drive-cycle window has no traffic to drive through)"
 RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel model) is a nonconvex NLP (cubic road load, "
                    "bilinear cabin dynamics, the battery model), so its local optimum is not a bound on the joint problem")
 
@@ -95,8 +115,9 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="a drive-cycle window (default) or the main study's corridor vehicle")
     parser.add_argument("--cycle", default="udds", help="cycle of the window: udds, hwfet or a CSV with t_s, v_mps")
     parser.add_argument("--start", type=int, default=0, help="first second of the cycle window (default 0)")
-    parser.add_argument("--duration", type=int, default=300,
-                        help="length of the cycle window [s] (default 300; 0 = to the end of the cycle)")
+    parser.add_argument("--duration", type=int, default=None,
+                        help="length of the window [s]: of the cycle (default 300; 0 = to the end of the cycle) or "
+                             "of the corridor trip (default the whole trip)")
     parser.add_argument("--seed", type=int, default=1, help="corridor: SUMO seed of the main study's vehicle (default 1)")
     parser.add_argument("--release", type=float, default=600.0, help="corridor: release time [s] (default 600)")
     parser.add_argument("--lane", type=int, choices=(0, 1), default=0, help="corridor: entry lane (default 0)")
@@ -158,18 +179,23 @@ def cycle_case(cycle: str = "udds", start: int = 0, duration: int = 300, plant: 
                      {"source": "cycle", "cycle": str(cycle), "start_s": int(start), "duration_s": int(duration)})
 
 
-def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces=None) -> JointCase:
+def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces=None,
+                  duration_s: int | None = None) -> JointCase:
     """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
 
     The windows are those Stage I planned with (``window_start_s``, ``window_end_s`` of every eco
     stop-bar crossing recorded by :func:`hevptm.studies.corridor.one_vehicle_traces`); the stop-bar
     positions are where Stage I's as-driven trace crossed them (its distance at the crossing time,
-    in the plant's convention), so that trace meets the task.
+    in the plant's convention), so that trace meets the task.  ``duration_s`` (default: the whole
+    trip) keeps the first seconds of the trip, with the stop bars crossed in them.
     """
     if traces is None:
-        from .corridor import one_vehicle_traces  # SUMO runs only for this source
         traces = one_vehicle_traces(seed, release_s, lane)
     base, eco, info = traces
+    n_trip = len(eco)
+    if duration_s not in (None, 0):
+        check_range("duration", duration_s, 3, n_trip, "s")
+        eco = eco.iloc[:int(duration_s)].reset_index(drop=True)
     v = eco["v_mps"].to_numpy(float)
     t_abs = eco["t_abs_s"].to_numpy(float)
     v_mean, _ = step_kinematics(v)
@@ -179,6 +205,8 @@ def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces
         if c["run"] != "eco":
             continue
         t_rel = float(c["t_cross_s"] - t_abs[0])
+        if t_rel > len(v) - 2.0:
+            continue   # crossed after the window
         pos = float(np.interp(t_rel, np.arange(x_nodes.size, dtype=float), x_nodes))
         lo, hi = c.get("window_start_s"), c.get("window_end_s")
         if lo is None or hi is None or not (np.isfinite(lo) and np.isfinite(hi)):
@@ -188,16 +216,76 @@ def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces
         arrivals.append(Arrival(pos, lo_rel, min(hi_rel, float(len(v))), name=str(c["tls_id"])))
     task = DrivingTask.from_trace(v, arrivals=arrivals)
     ref = eco[["t_s", "v_mps"]].copy()
-    return JointCase(f"corridor seed {seed} release {release_s:g} s lane {lane}", task, ref,
+    window = "" if len(v) == n_trip else f" [0:{len(v)}]"
+    return JointCase(f"corridor seed {seed} release {release_s:g} s lane {lane}{window}", task, ref,
                      {"source": "corridor", "seed": int(seed), "release_s": float(release_s), "lane": int(lane),
+                      "t0_abs_s": float(t_abs[0]), "duration_s": len(v), "trip_s": n_trip,
                       "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy()})
 
 
-def drive(v_mps, case: JointCase) -> tuple[pd.DataFrame, dict]:
-    """The trace a plan is scored on.  Today the plan itself (:data:`DRIVE_THROUGH_NOTE`); the SUMO
-    drive-through of a plan on the corridor is to be added here, for both sides alike."""
+@dataclass
+class DrivenPlan:
+    """A speed plan and the trace it is scored on.
+
+    On the corridor the plan is driven through SUMO (:func:`hevptm.solvers.plan_follow.drive_plan`)
+    and ``trace`` is the as-driven 1-s trace; on a drive-cycle window there is no traffic and the
+    trace is the plan (``drive`` None, ``departure`` empty).
+    """
+
+    plan_v_mps: np.ndarray
+    trace: pd.DataFrame                 # t_s, v_mps (and on the corridor the columns of trace_1s)
+    departure: dict = field(default_factory=dict)
+    drive: PlanDrive | None = None
+
+    @property
+    def v_mps(self) -> np.ndarray:
+        return self.trace["v_mps"].to_numpy(float)
+
+
+def _trace(v_mps) -> pd.DataFrame:
     v = np.asarray(v_mps, dtype=float)
-    return pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v}), {"driven": "planned"}
+    return pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
+
+
+def drive(v_mps, case: JointCase, memo: dict | None = None, label: str = "", progress: bool = False) -> DrivenPlan:
+    """The trace a plan is scored on: on the corridor the plan driven through SUMO in the traffic of
+    Stage I's run of the vehicle (same SUMO seed, release time, lane and demand; commanded like the
+    eco controller's plans, SUMO's overrides logged; :mod:`hevptm.solvers.plan_follow`), on a
+    drive-cycle window the plan itself.  Both sides of the comparison pass through here.
+
+    ``memo`` (a dict) reuses the drive of an identical plan.
+    """
+    v = np.clip(np.asarray(v_mps, dtype=float), 0.0, None)
+    if case.info.get("source") != "corridor":
+        return DrivenPlan(v, _trace(v))
+    key = hashlib.sha1(np.round(v, 6).tobytes()).hexdigest()
+    if memo is not None and key in memo:
+        return memo[key]
+    cfg = CorridorConfig.defaults(n_vehicles=1, direction=case.info.get("direction", "eb"))
+    st = load_settings(direction=cfg.direction)
+    _print(f"driving the {label or 'speed'} plan through SUMO (seed {case.info['seed']}, release "
+           f"{case.info['release_s']:g} s, lane {case.info['lane']}) ...", progress)
+    d = drive_plan(v, seed=case.info["seed"], release_s=case.info["release_s"], lane=case.info["lane"],
+                   eco=st.ecodrive, limits=st.limits, t0_s=case.info["t0_abs_s"], direction=cfg.direction,
+                   max_time_s=case.info["release_s"] + cfg.trip_budget_s, demand_scale=cfg.demand_scale,
+                   files=st.files)
+    tr = trace_1s(d.trajectory)
+    dep = plan_departure(v, d, case.task.arrivals, tr["v_mps"].to_numpy(float))
+    out = DrivenPlan(v, tr, dep, d)
+    if memo is not None:
+        memo[key] = out
+    return out
+
+
+def _fit(x, n: int) -> np.ndarray:
+    """``x`` cut to ``n`` values or extended by holding its last value (commands and limits of a plan
+    applied to an as-driven trace of another length)."""
+    x = np.asarray(x, dtype=float)
+    return x[:n] if x.size >= n else np.append(x, np.full(n - x.size, x[-1]))
+
+
+def _gap(seq: float, joint: float) -> float:
+    return 100.0 * (seq - joint) / seq
 
 
 # ------------------------------------------------------------------------------------ helpers
@@ -303,11 +391,12 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
     if case is None:
         if a["source"] == "cycle":
             windows = read_windows(a["windows"]) if a["windows"] else ()
-            case = cycle_case(a["cycle"], a["start"], a["duration"], base_plant, windows)
+            case = cycle_case(a["cycle"], a["start"], 300 if a["duration"] is None else a["duration"], base_plant,
+                              windows)
         elif a["source"] == "corridor":
             _print(f"corridor vehicle (seed {a['seed']}, release {a['release']:g} s, lane {a['lane']}) in SUMO ...",
                    progress)
-            case = corridor_case(a["seed"], a["release"], a["lane"])
+            case = corridor_case(a["seed"], a["release"], a["lane"], duration_s=a["duration"])
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
@@ -318,49 +407,68 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         raise ParameterError(f"the task ({case.task.duration_s} s) ends before the cabin cool-down ({k_cool} s): choose a "
                              "longer window so that comfort after the cool-down can be matched")
 
-    # ---- sequential I and II (battery-independent)
+    # ---- sequential I and II (battery-independent); Stage II plans on Stage I's plan (its preview)
     _print(f"{case.name}: Stage I speed on the blocks ({case.task.duration_s} s, {case.task.distance_m:.0f} m, "
            f"{len(case.task.arrivals)} windows) ...", progress)
     s1 = solve_stage1(case.task, base_plant)
-    seq_trace, seq_drive = drive(s1.policy["v_mps"], case)
+    v1 = s1.policy["v_mps"]
     _print(f"Stage I solved ({s1.iterations} iterations, {s1.solve_s:.1f} s); Stage II H-MPC ...", progress)
     t0 = time.perf_counter()
-    ac_ts, ac_failed = stage2_ac(seq_trace, base_plant, mp, ambient, soc0)
+    ac_ts, ac_failed = stage2_ac(_trace(v1), base_plant, mp, ambient, soc0)
     stage2_s = time.perf_counter() - t0
     ac_cmds = {"w_bl_kgps": ac_ts["w_bl_kgps"].to_numpy(), "t_evap_sp_c": ac_ts["t_evap_sp_c"].to_numpy()}
-    v1 = seq_trace["v_mps"].to_numpy()
     eta_seq = cab.eta_ac(step_kinematics(v1)[0], base_plant.cabin)
     p_trac_seq = trace_traction(v1, base_plant.vehicle, base_plant.motor)["p_trac_w"]
     p_ac_seq = ac_ts["p_ac_w"].to_numpy()
+    memo: dict = {}
+    seq_drv = drive(v1, case, memo=memo, label="sequential", progress=progress)
 
-    as_driven = None
+    stage1_ctl = driven_check = None
     if case.info.get("source") == "corridor":
-        # for reference: the main study's chain on Stage I's as-driven SUMO trace (H-MPC, then DP)
-        _print("Stage II H-MPC on Stage I's as-driven trace (reference) ...", progress)
+        # for reference: the main study's chain on the eco controller's own as-driven SUMO trace (H-MPC, then DP)
+        _print("Stage II H-MPC on the eco controller's as-driven trace (reference) ...", progress)
         ref_ac, _ = stage2_ac(case.reference, base_plant, mp, ambient, soc0)
-        as_driven = (case.reference["v_mps"].to_numpy(), ref_ac["w_bl_kgps"].to_numpy(), ref_ac["t_evap_sp_c"].to_numpy())
+        stage1_ctl = (case.reference["v_mps"].to_numpy(), ref_ac["w_bl_kgps"].to_numpy(), ref_ac["t_evap_sp_c"].to_numpy())
+        # the follower's own error: the eco controller's as-driven trace, driven again as a plan in the same traffic
+        driven_check = drive(stage1_ctl[0], case, memo=memo, label="eco_controller", progress=progress)
     results, runs, plans = {}, {}, {"t_s": np.arange(case.task.duration_s, dtype=float), "v_sequential_mps": v1}
+    driven = {"sequential": seq_drv}
+    if driven_check is not None:
+        driven["eco_controller"] = driven_check
     for bname in batteries_of(a["battery"]):
         plant = plant_for(bname, base_plant)
-        _print(f"[{bname}] Stage III DP on the sequential loads ...", progress)
-        t0 = time.perf_counter()
-        seq_res, seq_sol = repair_and_replay(v1, ac_cmds["w_bl_kgps"], ac_cmds["t_evap_sp_c"], plant, ambient, soc0,
-                                             dp_kwargs={"soc_tol_pct": a["soc_tol"]})
-        seq_dp_s = time.perf_counter() - t0
-        seq_fig = _run_figures(seq_res, t_ul, mp, seq_sol.marginal_soc_value_j_per_pct(), k_cool)
-        sc, _, _ = scenario_for(case, plant, mp, ambient, a["soc_tol"], seq_fig["mean_cabin_after_cooldown_c"],
-                                seq_res.timeseries["p_ac_w"].to_numpy())
-        sts = seq_res.timeseries
-        warm = {"v_mps": v1, **ac_cmds, "p_eng_w": sts["p_eng_w"].to_numpy(),
-                "soc_pct": np.append(sts["soc_pct"].to_numpy(), seq_res.summary["soc_end_pct"])}
         dp_kw = {"soc_tol_pct": a["soc_tol"]}
 
-        def scored(outcome):
-            """Repair by DP and replay a joint-model solution on the plant."""
-            tr_, _ = drive(outcome.policy["v_mps"], case)
-            res_, sol_ = repair_and_replay(tr_["v_mps"].to_numpy(), outcome.policy["w_bl_kgps"],
-                                           outcome.policy["t_evap_sp_c"], plant, ambient, soc0, dp_kwargs=dp_kw)
-            return res_, _run_figures(res_, t_ul, mp, sol_.marginal_soc_value_j_per_pct(), k_cool)
+        def score(v, cmds):
+            """Repair by DP and replay a speed trace with A/C commands on the plant (commands cut or held
+            to the trace's length)."""
+            n = len(v)
+            res_, sol_ = repair_and_replay(v, _fit(cmds["w_bl_kgps"], n), _fit(cmds["t_evap_sp_c"], n), plant, ambient,
+                                           soc0, dp_kwargs=dp_kw)
+            return res_, _run_figures(res_, _fit(t_ul, n + 1), mp, sol_.marginal_soc_value_j_per_pct(), k_cool)
+
+        def score_driven(drv: DrivenPlan, cmds, planned):
+            """The as-driven trace's replay (the planned one when the plan was not driven through traffic)."""
+            return planned if drv.drive is None else score(drv.v_mps, cmds)
+
+        _print(f"[{bname}] Stage III DP on the sequential loads ...", progress)
+        t0 = time.perf_counter()
+        seq_plan_res, seq_plan_fig = score(v1, ac_cmds)
+        seq_dp_s = time.perf_counter() - t0
+        seq_res, seq_fig = score_driven(seq_drv, ac_cmds, (seq_plan_res, seq_plan_fig))
+        sc, _, _ = scenario_for(case, plant, mp, ambient, a["soc_tol"], seq_plan_fig["mean_cabin_after_cooldown_c"],
+                                seq_plan_res.timeseries["p_ac_w"].to_numpy())
+        sts = seq_plan_res.timeseries
+        warm = {"v_mps": v1, **ac_cmds, "p_eng_w": sts["p_eng_w"].to_numpy(),
+                "soc_pct": np.append(sts["soc_pct"].to_numpy(), seq_plan_res.summary["soc_end_pct"])}
+
+        def planned(outcome):
+            """Repair by DP and replay a joint-model solution's plan on the plant."""
+            return score(outcome.policy["v_mps"], outcome.policy)
+
+        def as_driven(outcome, label, planned_run):
+            drv_ = drive(outcome.policy["v_mps"], case, memo=memo, label=label, progress=progress)
+            return drv_, score_driven(drv_, outcome.policy, planned_run)
 
         def warm_of(outcome, res_):
             ts_ = res_.timeseries
@@ -375,51 +483,67 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
             # every coupling frozen first: its solution is a second start of the full joint model
             _print(f"[{bname}] joint with every coupling frozen ...", progress)
             fo = solve_joint(sc, plant, frozen=dict(frozen_data), warm=warm)
-            f_res, f_fig = scored(fo)
-            frozen_runs["all"] = (fo, f_res, f_fig)
-            starts.append(("all couplings frozen", warm_of(fo, f_res)))
+            f_plan = planned(fo)
+            frozen_runs["all"] = (fo, f_plan)
+            starts.append(("all couplings frozen", warm_of(fo, f_plan[0])))
         best = None
         tried = []
         for start_name, w in starts:
             _print(f"[{bname}] joint NLP ({case.task.duration_s} s) from the {start_name} solution ...", progress)
             jo_ = solve_joint(sc, plant, warm=w)
             t0 = time.perf_counter()
-            res_, fig_ = scored(jo_)
+            res_, fig_ = planned(jo_)
             dp_s = time.perf_counter() - t0
-            tried.append({"start": start_name, "energy_mj": fig_["energy_equiv_mj"], "iterations": jo_.iterations,
+            tried.append({"start": start_name, "planned_energy_mj": fig_["energy_equiv_mj"], "iterations": jo_.iterations,
                           "solve_s": jo_.build_s + jo_.solve_s, "status": jo_.status,
                           "relaxed_objective_mj": jo_.objective_j / 1e6})
             ok_ = fig_["feasible"] and fig_["terminal_soc_ok"]
+            # the plan is chosen as a planner would, by its planned replay (not by how the traffic treats it)
             if best is None or (ok_ and fig_["energy_equiv_mj"] < best[2]["energy_equiv_mj"]):
                 best = (jo_, res_, fig_, dp_s, start_name)
-        jo, j_res, j_fig, j_dp_s, j_start = best
+        jo, j_plan_res, j_plan_fig, j_dp_s, j_start = best
+        j_drv, (j_res, j_fig) = as_driven(jo, f"joint_{bname}", (j_plan_res, j_plan_fig))
+        driven[f"joint_{bname}"] = j_drv
         _print(f"[{bname}] joint solved ({jo.iterations} iterations, {jo.build_s + jo.solve_s:.1f} s, start: {j_start}): "
-               f"sequential {seq_fig['energy_equiv_mj']:.4f} MJ, joint {j_fig['energy_equiv_mj']:.4f} MJ", progress)
-        gap = 100.0 * (seq_fig["energy_equiv_mj"] - j_fig["energy_equiv_mj"]) / seq_fig["energy_equiv_mj"]
-        gap_m = 100.0 * (seq_fig["energy_marginal_mj"] - j_fig["energy_marginal_mj"]) / seq_fig["energy_marginal_mj"]
+               f"planned: sequential {seq_plan_fig['energy_equiv_mj']:.4f} MJ, joint {j_plan_fig['energy_equiv_mj']:.4f} MJ"
+               + ("" if j_drv.drive is None else f"; as driven: sequential {seq_fig['energy_equiv_mj']:.4f} MJ, joint "
+                                                 f"{j_fig['energy_equiv_mj']:.4f} MJ"), progress)
+        gap = _gap(seq_fig["energy_equiv_mj"], j_fig["energy_equiv_mj"])
+        gap_m = _gap(seq_fig["energy_marginal_mj"], j_fig["energy_marginal_mj"])
+        gap_plan = _gap(seq_plan_fig["energy_equiv_mj"], j_plan_fig["energy_equiv_mj"])
         decomposition = {}
         if not a["no_decomposition"]:
             for cpl in COUPLINGS:
                 _print(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
-                fo = solve_joint(sc, plant, frozen={cpl: frozen_data[cpl]}, warm=warm_of(jo, j_res))
-                f_res, f_fig = scored(fo)
-                frozen_runs[cpl] = (fo, f_res, f_fig)
+                fo = solve_joint(sc, plant, frozen={cpl: frozen_data[cpl]}, warm=warm_of(jo, j_plan_res))
+                frozen_runs[cpl] = (fo, planned(fo))
             for cpl in COUPLINGS + ("all",):
-                fo, f_res, f_fig = frozen_runs[cpl]
-                gap_c = 100.0 * (seq_fig["energy_equiv_mj"] - f_fig["energy_equiv_mj"]) / seq_fig["energy_equiv_mj"]
+                fo, (fp_res, fp_fig) = frozen_runs[cpl]
+                f_drv, (f_res, f_fig) = as_driven(fo, f"joint_{bname}_{cpl}_frozen", (fp_res, fp_fig))
+                gap_c = _gap(seq_fig["energy_equiv_mj"], f_fig["energy_equiv_mj"])
+                gap_cp = _gap(seq_plan_fig["energy_equiv_mj"], fp_fig["energy_equiv_mj"])
                 decomposition[cpl] = {
                     "energy_mj": f_fig["energy_equiv_mj"], "energy_marginal_mj": f_fig["energy_marginal_mj"],
                     "gap_pct": gap_c, "gap_lost_pct_points": gap - gap_c,
+                    "planned_energy_mj": fp_fig["energy_equiv_mj"], "planned_gap_pct": gap_cp,
+                    "planned_gap_lost_pct_points": gap_plan - gap_cp,
                     "feasible": f_fig["feasible"], "terminal_soc_ok": f_fig["terminal_soc_ok"],
                     "mean_cabin_c": f_fig["mean_cabin_c"], "iterations": fo.iterations,
-                    "solve_s": fo.build_s + fo.solve_s}
+                    "solve_s": fo.build_s + fo.solve_s,
+                    "rms_speed_diff_mps": f_drv.departure.get("rms_speed_diff_mps")}
                 runs[(bname, f"joint, {cpl} frozen")] = f_res
         table = rank_runs(pd.DataFrame([dict(case="sequential", **seq_fig), dict(case="joint", **j_fig)]))
         ok = bool(j_fig["feasible"] and j_fig["terminal_soc_ok"] and j_fig["comfort_max_excess_c"] <= 0.05)
         reason = None
         if j_fig["energy_equiv_mj"] > seq_fig["energy_equiv_mj"] * (1 + 1e-4):
-            reason = ("the joint NLP, started from the sequential solution, converged to a local optimum whose repaired "
-                      "replay uses more energy than the sequential one (the relaxation's fuel model is not the DP's)")
+            if j_plan_fig["energy_equiv_mj"] <= seq_plan_fig["energy_equiv_mj"] * (1 + 1e-4):
+                reason = (f"the joint plan is better as planned ({j_plan_fig['energy_equiv_mj']:.4f} against "
+                          f"{seq_plan_fig['energy_equiv_mj']:.4f} MJ) but not as driven: the traffic departs from it "
+                          f"by {j_drv.departure['rms_speed_diff_mps']:.2f} m/s RMS against "
+                          f"{seq_drv.departure['rms_speed_diff_mps']:.2f} m/s for the sequential plan")
+            else:
+                reason = ("the joint NLP converged to a local optimum whose repaired replay uses more energy than the "
+                          "sequential one (the relaxation's fuel model is not the DP's)")
         results[bname] = {
             "sequential_energy_mj": seq_fig["energy_equiv_mj"],
             "joint_energy_mj": j_fig["energy_equiv_mj"],
@@ -430,11 +554,15 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
             "joint_not_better_reason": reason,
             "joint_replay_ok": ok,
             "sequential": seq_fig, "joint": j_fig,
+            "planned": {"sequential_energy_mj": seq_plan_fig["energy_equiv_mj"],
+                        "joint_energy_mj": j_plan_fig["energy_equiv_mj"], "sequential_gap_pct": gap_plan,
+                        "sequential": seq_plan_fig, "joint": j_plan_fig},
+            "departure": {"sequential": seq_drv.departure, "joint": j_drv.departure},
             "ranking": table[["case", "rank_fixed", "rank_marginal", "rank_flip", "same_soc"]].to_dict(orient="records"),
             "decomposition": decomposition,
             "joint_start": j_start, "joint_starts_tried": tried,
-            "sequential_as_driven_energy_mj": (None if as_driven is None else repair_and_replay(
-                *as_driven, plant, ambient, soc0, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
+            "stage1_controller_energy_mj": (None if stage1_ctl is None else repair_and_replay(
+                *stage1_ctl, plant, ambient, soc0, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
             "solve": {"stage1_iterations": s1.iterations, "stage1_s": s1.build_s + s1.solve_s, "stage2_s": stage2_s,
                       "stage2_failed_solves": ac_failed, "sequential_dp_s": seq_dp_s, "joint_iterations": jo.iterations,
                       "joint_build_s": jo.build_s, "joint_solve_s": jo.solve_s, "joint_dp_s": j_dp_s,
@@ -442,11 +570,15 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         }
         runs[(bname, "sequential")] = seq_res
         runs[(bname, "joint")] = j_res
+        if seq_drv.drive is not None:
+            runs[(bname, "sequential, planned")] = seq_plan_res
+            runs[(bname, "joint, planned")] = j_plan_res
         plans[f"v_joint_{bname}_mps"] = jo.policy["v_mps"]
         plans[f"w_bl_joint_{bname}_kgps"] = jo.policy["w_bl_kgps"]
         plans[f"t_evap_sp_joint_{bname}_c"] = jo.policy["t_evap_sp_c"]
         plans[f"u_relaxed_{bname}"] = jo.policy["u"]
 
+    is_driven = seq_drv.drive is not None
     summary = {
         "case": case.name, "source": case.info.get("source"),
         "task": {"duration_s": case.task.duration_s, "distance_m": case.task.distance_m, "v0_mps": case.task.v0_mps,
@@ -457,21 +589,47 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
                     "matched": "the joint's mean cabin temperature after the cool-down is held at most at the sequential one"},
         "soc_start_pct": soc0, "soc_tol_pct": a["soc_tol"],
         "soc_window_pct": [base_plant.battery.soc_min_pct, base_plant.battery.soc_max_pct],
-        "driven": DRIVE_THROUGH_NOTE, "relaxation": RELAXATION_NOTE,
+        "driven": DRIVEN_NOTE if is_driven else PLANNED_NOTE, "relaxation": RELAXATION_NOTE,
         "batteries": results,
         "agree_in_sign": (None if len(results) < 2 else
                           bool(np.sign(results["eq3"]["sequential_gap_pct"]) == np.sign(results["physical"]["sequential_gap_pct"]))),
+        "agree_in_sign_planned": (None if len(results) < 2 else bool(
+            np.sign(results["eq3"]["planned"]["sequential_gap_pct"])
+            == np.sign(results["physical"]["planned"]["sequential_gap_pct"]))),
         "wall_s": time.perf_counter() - t_start,
     }
-    if case.info.get("source") == "corridor":
-        summary["sequential_as_driven_note"] = (
-            "sequential_as_driven_energy_mj: the same chain (H-MPC, DP) on Stage I's as-driven SUMO trace, as the main "
-            "study (hevptm sequential) scores it; the planned traces above are not yet driven through SUMO")
-    _write(out, summary, runs, plans, case, t_ul, mp, no_plot=a["no_plot"])
+    if is_driven:
+        summary["drive"] = {"seed": case.info["seed"], "release_s": case.info["release_s"], "lane": case.info["lane"],
+                            "plan_start_s": case.info["t0_abs_s"], "sumo_runs": len(memo),
+                            "follower_check": driven_check.departure,
+                            "follower_check_note": ("the eco controller's own as-driven trace driven again as a plan by "
+                                                    "the same follower in the same traffic: how far the follower alone "
+                                                    "departs from a plan the traffic allowed")}
+        summary["stage1_controller_note"] = (
+            "stage1_controller_energy_mj: the chain (H-MPC, DP) on the eco controller's own as-driven SUMO trace, as the "
+            "main study (hevptm sequential) scores it; that controller re-plans in the traffic, the plans here do not")
+    _write(out, summary, runs, plans, case, driven, no_plot=a["no_plot"])
     return summary
 
 
 # ------------------------------------------------------------------------------------ output
+def _departure_lines(deps: dict) -> list:
+    """Plan against as-driven: one row per driven plan, then the arrival delays at the stop bars."""
+    lines = ["| plan | RMS speed difference [m/s] | largest [m/s] | SUMO override [s] | capped behind a leader [s] | "
+             "largest lag [m] | duration planned / driven [s] | red crossings |", "|---|---|---|---|---|---|---|---|"]
+    for name, d in deps.items():
+        lines.append(f"| {name} | {d['rms_speed_diff_mps']:.2f} | {d['max_abs_speed_diff_mps']:.2f} | {d['override_s']:.1f} | "
+                     f"{d['capped_s']:.1f} | {d['lag_max_m']:.1f} | {d['duration_planned_s']:.0f} / "
+                     f"{d['duration_driven_s']:.1f} | {d['red_crossings']} |")
+    bars = [b["tls_id"] for b in next(iter(deps.values()))["stop_bars"]]
+    if bars:
+        lines += ["", "Arrival at each stop bar, as driven minus as planned [s]:", "",
+                  "| plan | " + " | ".join(bars) + " |", "|---|" + "---|" * len(bars)]
+        for name, d in deps.items():
+            lines.append(f"| {name} | " + " | ".join(f"{b['delay_s']:+.1f}" for b in d["stop_bars"]) + " |")
+    return lines
+
+
 def comparison_markdown(summary: dict) -> str:
     lines = [f"# Joint vs sequential: {summary['case']}", "",
              f"Task: {summary['task']['duration_s']} s, {summary['task']['distance_m']:.1f} m, "
@@ -480,6 +638,7 @@ def comparison_markdown(summary: dict) -> str:
              f"{summary['comfort']['t_ul_c']:g} °C (cool-down ramp {summary['comfort']['cooldown_rate_c_per_s']:g} K/s).",
              "", f"Scoring: {summary['driven']}.", ""]
     for bname, r in summary["batteries"].items():
+        driven = bool(r["departure"]["sequential"])
         lines += [f"## Battery: {bname}", "",
                   "| case | energy, fixed factor [MJ] | energy, trip's SOC value [MJ] | fuel [g] | SOC start [%] | "
                   "SOC end [%] | A/C [MJ] | mean cabin [°C] | feasible | rank (fixed / marginal) |",
@@ -489,22 +648,46 @@ def comparison_markdown(summary: dict) -> str:
             f = r[name]
             rk = ranks[name]
             flip = " **flip**" if rk["rank_flip"] else ""
-            lines.append(f"| {name} | {f['energy_equiv_mj']:.4f} | {f['energy_marginal_mj']:.4f} | {f['fuel_g']:.1f} | "
+            lines.append(f"| {name}{', as driven' if driven else ''} | {f['energy_equiv_mj']:.4f} | "
+                         f"{f['energy_marginal_mj']:.4f} | {f['fuel_g']:.1f} | "
                          f"{f['soc_start_pct']:.2f} | {f['soc_end_pct']:.2f} | {f['ac_energy_mj']:.4f} | "
                          f"{f['mean_cabin_c']:.2f} | {f['feasible'] and f['terminal_soc_ok']} | "
                          f"{rk['rank_fixed']:.0f} / {rk['rank_marginal']:.0f}{flip} |")
-        if r.get("sequential_as_driven_energy_mj") is not None:
-            lines += ["", f"For reference, the sequential chain on Stage I's as-driven SUMO trace: "
-                      f"{r['sequential_as_driven_energy_mj']:.4f} MJ (the main study's scoring)."]
-        lines += ["", f"Gap (sequential − joint) / sequential: **{r['sequential_gap_pct']:.2f} %** (fixed factor), "
-                  f"{r['sequential_gap_marginal_pct']:.2f} % (trip's SOC value). Relaxation objective "
-                  f"{r['joint_relaxed_objective_mj']:.4f} MJ (not a bound: {summary['relaxation']})."]
+        if driven:
+            for name in ("sequential", "joint"):
+                f = r["planned"][name]
+                lines.append(f"| {name}, as planned | {f['energy_equiv_mj']:.4f} | {f['energy_marginal_mj']:.4f} | "
+                             f"{f['fuel_g']:.1f} | {f['soc_start_pct']:.2f} | {f['soc_end_pct']:.2f} | "
+                             f"{f['ac_energy_mj']:.4f} | {f['mean_cabin_c']:.2f} | "
+                             f"{f['feasible'] and f['terminal_soc_ok']} | not ranked |")
+        if r.get("stage1_controller_energy_mj") is not None:
+            lines += ["", f"For reference, the sequential chain on the eco controller's own as-driven SUMO trace (it "
+                      f"re-plans in the traffic; the main study's scoring): {r['stage1_controller_energy_mj']:.4f} MJ."]
+        lines += ["", f"Gap (sequential − joint) / sequential{', as driven' if driven else ''}: "
+                  f"**{r['sequential_gap_pct']:.2f} %** (fixed factor), "
+                  f"{r['sequential_gap_marginal_pct']:.2f} % (trip's SOC value)"
+                  + (f"; as planned {r['planned']['sequential_gap_pct']:.2f} %" if driven else "")
+                  + f". Relaxation objective {r['joint_relaxed_objective_mj']:.4f} MJ (not a bound: "
+                  f"{summary['relaxation']})."]
+        if driven:
+            lines += ["", "How far the as-driven traces depart from the plans (the last row: the eco controller's own "
+                      "as-driven trace driven again as a plan, the follower's own error):", ""]
+            lines += _departure_lines({**r["departure"],
+                                       "eco controller's trace": summary["drive"]["follower_check"]})
         if r["joint_not_better_reason"]:
             lines += ["", f"Joint not better: {r['joint_not_better_reason']}."]
         if r["decomposition"]:
-            lines += ["", "| coupling frozen | energy [MJ] | gap kept [%] | gap lost [points] |", "|---|---|---|---|"]
-            for cpl, d in r["decomposition"].items():
-                lines.append(f"| {cpl} | {d['energy_mj']:.4f} | {d['gap_pct']:.2f} | {d['gap_lost_pct_points']:.2f} |")
+            if driven:
+                lines += ["", "| coupling frozen | energy as driven [MJ] | gap kept [%] | gap lost [points] | "
+                          "as planned: energy [MJ] | gap kept [%] | gap lost [points] |", "|---|---|---|---|---|---|---|"]
+                for cpl, d in r["decomposition"].items():
+                    lines.append(f"| {cpl} | {d['energy_mj']:.4f} | {d['gap_pct']:.2f} | {d['gap_lost_pct_points']:.2f} | "
+                                 f"{d['planned_energy_mj']:.4f} | {d['planned_gap_pct']:.2f} | "
+                                 f"{d['planned_gap_lost_pct_points']:.2f} |")
+            else:
+                lines += ["", "| coupling frozen | energy [MJ] | gap kept [%] | gap lost [points] |", "|---|---|---|---|"]
+                for cpl, d in r["decomposition"].items():
+                    lines.append(f"| {cpl} | {d['energy_mj']:.4f} | {d['gap_pct']:.2f} | {d['gap_lost_pct_points']:.2f} |")
             lines += ["", "A coupling's share is the gap lost when it alone is frozen; the shares need not add up "
                       "to the whole gap (the couplings interact). With *all* frozen, the joint model still re-optimizes "
                       "each stage with the plant's energy as its objective (instead of Stage I's traction proxy and "
@@ -512,7 +695,8 @@ def comparison_markdown(summary: dict) -> str:
         lines.append("")
     if summary.get("agree_in_sign") is not None:
         lines.append(f"Joint advantage on Eq. (3) (restricted to its A/C domain) and on the physical battery agree in "
-                     f"sign: {summary['agree_in_sign']}.")
+                     f"sign: {summary['agree_in_sign']}"
+                     + (f" (as planned: {summary['agree_in_sign_planned']})." if summary.get("drive") else "."))
     return "\n".join(lines) + "\n"
 
 
@@ -523,15 +707,36 @@ def plot_comparison(runs: dict, battery: str, path: Path, title: str) -> Path:
                                          ("p_eng_w", "engine power [kW]"), ("t_cab_c", "cabin air [°C]")])
 
 
-def _write(out: Path, summary: dict, runs: dict, plans: dict, case: JointCase, t_ul, mp, no_plot: bool) -> None:
+def plot_drive(driven: dict, labels: tuple, path: Path, title: str) -> Path:
+    """Plan against as-driven speed and the position lag behind the plan, for each of ``labels``."""
+    sel = {}
+    for lab in labels:
+        d = driven[lab]
+        sel[f"{lab}: plan"] = _trace(d.plan_v_mps)
+        log = d.drive.log
+        sel[f"{lab}: as driven"] = pd.DataFrame({"t_s": log["t_plan_s"], "v_mps": d.drive.trajectory["v_mps"].to_numpy()[
+            :len(log)], "lag_m": log["lag_m"]})
+    return plots.plot_timeseries(sel, path, title=title,
+                                 panels=[("v_mps", "speed [m/s]"), ("lag_m", "lag behind the plan [m]")])
+
+
+def _write(out: Path, summary: dict, runs: dict, plans: dict, case: JointCase, driven: dict, no_plot: bool) -> None:
     """Write every file only now, when all cases have finished."""
     for (bname, name), res in runs.items():
         d = out / "cases" / bname / name.replace(", ", "_").replace(" ", "_")
         io.write_result(d, res.summary, res.timeseries)
     io.write_csv(out / "plan.csv", pd.DataFrame(plans))
     io.write_csv(out / "reference_trace.csv", case.reference)
+    for label, d in driven.items():
+        if d.drive is not None:
+            io.write_csv(out / "driven" / f"{label}_trace.csv", d.trace)
+            io.write_csv(out / "driven" / f"{label}_trajectory.csv", d.drive.trajectory)
+            io.write_csv(out / "driven" / f"{label}_follow.csv", d.drive.log)
     io.atomic_write_text(out / "comparison.md", comparison_markdown(summary))
     if not no_plot:
         for bname in summary["batteries"]:
             plot_comparison(runs, bname, out / f"joint_{bname}.png", f"{case.name}: sequential vs joint ({bname} battery)")
+            if driven["sequential"].drive is not None:
+                plot_drive(driven, ("sequential", f"joint_{bname}"), out / f"drive_{bname}.png",
+                           f"{case.name}: plans driven through SUMO ({bname} battery)")
     io.write_json(out / "summary.json", summary)

@@ -11,7 +11,7 @@ from hevptm.formulations.blocks.longitudinal import check_task
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
 from hevptm.studies.cli import main
-from hevptm.studies.joint import DRIVE_THROUGH_NOTE, corridor_case, drive
+from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive
 
 KEYS = ("sequential_energy_mj", "joint_energy_mj", "joint_relaxed_objective_mj", "sequential_gap_pct")
 
@@ -40,7 +40,7 @@ def test_joint_study_writes_its_results(study):
             100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
         assert r["joint_relaxation_is_bound"] is False
         assert (out / "cases" / b / "joint" / "timeseries.csv").exists()
-    assert "not yet done" in s["driven"]
+    assert s["driven"] == PLANNED_NOTE   # a drive-cycle window: no traffic, the plans are scored
     md = (out / "comparison.md").read_text()
     assert "energy, trip's SOC value" in md and "rank (fixed / marginal)" in md
 
@@ -102,9 +102,57 @@ def test_corridor_task_uses_stage1_windows_and_the_trace_meets_it():
         t_pass = float(np.interp(a.position_m, x, np.arange(x.size)))
         assert a.t_open_s - 1e-6 <= t_pass <= a.t_close_s + 1e-6
     assert t.distance_m == pytest.approx(x[-1]) and t.duration_s == len(v)
-    trace, note = drive(v, case)
-    assert np.array_equal(trace["v_mps"].to_numpy(), v) and note == {"driven": "planned"}
-    assert "SUMO drive-through" in DRIVE_THROUGH_NOTE
+    # the first seconds of the trip: the stop bars crossed in them, the distance of the window
+    part = corridor_case(traces=_synthetic_corridor(), duration_s=60)
+    assert part.task.duration_s == 60 and [a.name for a in part.task.arrivals] == ["I1"]
+    assert part.task.distance_m == pytest.approx(float(np.sum(step_kinematics(v[:60])[0])))
+    check_task(part.task)
+
+
+def test_a_cycle_window_is_scored_as_planned():
+    case = cycle_case("udds", 0, 60)
+    v = case.reference["v_mps"].to_numpy()
+    d = drive(v, case)
+    assert d.drive is None and d.departure == {} and np.array_equal(d.v_mps, v)
+
+
+@pytest.fixture(scope="module")
+def corridor_study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("joint_corridor")
+    rc = main(["joint", "--source", "corridor", "--release", "120", "--duration", "120", "--no-decomposition",
+               "--no-plot", "--out", str(out)])
+    return rc, out, json.loads((out / "summary.json").read_text())
+
+
+def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(corridor_study):
+    """Both sides' plans go through SUMO in the same traffic; the scored traces are the as-driven ones."""
+    rc, out, s = corridor_study
+    assert rc == 0 and s["driven"] == DRIVEN_NOTE
+    assert s["drive"]["sumo_runs"] == 4   # sequential, joint on each battery, the follower check
+    # the follower alone departs little from a plan the traffic allowed (the eco controller's own drive)
+    chk = s["drive"]["follower_check"]
+    assert chk["rms_speed_diff_mps"] < 0.2 and chk["max_abs_arrival_delay_s"] < 0.5 and chk["start_offset_s"] == 0
+    for b, r in s["batteries"].items():
+        assert set(r["departure"]) == {"sequential", "joint"}
+        for side in ("sequential", "joint"):
+            dep = r["departure"][side]
+            assert dep["red_crossings"] == 0 and dep["start_offset_s"] == 0
+            assert [x["tls_id"] for x in dep["stop_bars"]] == [w["name"] for w in s["task"]["windows"]]
+            assert np.isfinite(dep["rms_speed_diff_mps"]) and dep["override_s"] >= 0.0
+            # the scored trace is the as-driven one, not the plan
+            ts = pd.read_csv(out / "cases" / b / side / "timeseries.csv")
+            tr = pd.read_csv(out / "driven" / f"{'sequential' if side == 'sequential' else 'joint_' + b}_trace.csv")
+            np.testing.assert_allclose(ts["v_mps"], tr["v_mps"], atol=1e-5)
+            assert r[side]["distance_m"] == pytest.approx(dep["distance_driven_m"], rel=1e-4)
+            # the same windows, comfort band, start and terminal SOC on both sides, as driven
+            f = r[side]
+            assert f["feasible"] and abs(f["soc_end_pct"] - f["soc_start_pct"]) <= 0.1 + 1e-6
+            assert f["comfort_max_excess_c"] <= 0.05
+        assert r["sequential_gap_pct"] == pytest.approx(
+            100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
+        assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * (1 + 1e-3) or r["joint_not_better_reason"]
+    md = (out / "comparison.md").read_text()
+    assert "How far the as-driven traces depart from the plans" in md and "as planned" in md
 
 
 @pytest.mark.parametrize("extra, message", [

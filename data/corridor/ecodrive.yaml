@@ -1,5 +1,6 @@
 # Stage I eco-driving: driving limits of the speed profiles (hevptm.formulations.speed_profile.DrivingLimits)
-# and the settings of the eco-driving controller (hevptm.solvers.ecodrive.EcoDriveParams).
+# and the settings of the eco-driving controller (hevptm.solvers.ecodrive.EcoDriveParams) and of the
+# plan follower that drives a given speed plan through the traffic (hevptm.solvers.plan_follow.PlanFollowParams).
 # Every entry: value, unit, source.  "chosen" marks a value we had to pick; the note says why.
 driving_limits:
   a_max_mps2:      {value: 2.0, unit: m/s^2, source: "chosen: comfortable peak acceleration (Barth et al. 2011 bound it through m and n; the paper gives no number)"}
@@ -19,3 +20,7 @@ ecodrive:
   follow_gap_s:          {value: 4.0, unit: s, source: "chosen: a slower vehicle ahead within 4 s caps the cruise speed (the eco vehicle does not speed up only to brake behind it)"}
   follow_decel_mps2:     {value: 1.0, unit: m/s^2, source: "plant-derived: the battery's 27 kW charge limit (data/prius.yaml) caps regeneration at about 1 m/s^2 from 15 m/s; the eco vehicle slows behind a slower leader at this rate instead of braking harder (friction) at the last moment"}
   replan_window_shift_s: {value: 1.0, unit: s, source: "chosen: after a lane change ahead the approach is re-planned only if the predicted window start moved by more than 1 s (about half a saturation headway; the predictor's error is 1.6 s)"}
+plan_follow:
+  position_gain_per_s:  {value: 0.5, unit: 1/s, source: "chosen: a vehicle held behind its plan by traffic regains the plan's position with a 2-s time constant (the commanded speed is the plan's plus this gain times the position lag), so a plan is not abandoned after one override; SUMO follows a command within one 0.1-s step, so the loop is well damped"}
+  max_correction_mps:   {value: 2.0, unit: m/s, source: "chosen: the catch-up adds at most 2 m/s to the plan's speed (never above the lane's speed limit), so a lag is made up over several seconds, not with a surge"}
+  position_deadband_m:  {value: 1.0, unit: m, source: "chosen: lags within 1 m are not corrected; the plan's positions (trapezoidal integration of 1-s speeds) and SUMO's (0.1-s steps) differ by up to about this much on a corridor trip"}
