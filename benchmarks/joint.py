@@ -1,18 +1,22 @@
 """Joint model: build and solve time on the main study's corridor vehicle and on a full UDDS,
 against the sequential chain's total time in the same process.
 
-Run: ``python benchmarks/joint.py [--battery eq3|physical|both] [--skip-corridor] [--duration N]``.
+Run: ``python benchmarks/joint.py [--battery eq3|physical|both] [--skip-corridor] [--duration N]
+[--mg-loss convex|exact|both]``.
 
 For each case and battery the script times, in this process:
 
-* the sequential chain — Stage I speed on the blocks, Stage II H-MPC in closed loop, Stage III DP
-  and its plant replay (the reference run);
+* the sequential chain — Stage I speed on the blocks, Stage II H-MPC in closed loop on its plan,
+  Stage III DP and its plant replay (the reference run);
 * the joint chain — model build and scaling, the IPOPT solve (warm-started from the sequential
   solution, as the study does), the DP repair and the plant replay;
 
-and prints the joint solve time, the joint-to-sequential ratios, and the process CPU time beside the
+(on the corridor, the time of one SUMO drive of a plan, which each side adds for its as-driven
+score, is printed apart) and prints the joint solve time, the joint-to-sequential ratios, the replayed energies, and the process CPU time beside the
 wall time (the machine is shared: wall times vary with its load, CPU times much less).  The target is
-the full-UDDS joint solve (build + IPOPT) in under 60 s.
+the full-UDDS joint solve (build + IPOPT) in under 60 s.  With the physical battery the joint model
+sees the M/G loss's convex envelope by default (``--mg-loss``; ``both`` solves each form against the
+same sequential reference); the repair and the replay use the exact loss either way.
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ import os
 import time
 
 import numpy as np
+import pandas as pd
 
 from hevptm.formulations.ac_mpc import load_ac_mpc
 from hevptm.formulations.params import load_plant
@@ -42,20 +47,24 @@ class Clock:
         return out
 
 
-def bench_case(case, battery_choice: str):
+def bench_case(case, battery_choice: str, mg_forms=("convex",)):
     base = load_plant()
     mp, amb = load_ac_mpc(), Ambient()
     soc0 = base.battery.soc_init_pct
     clk = Clock()
     s1 = solve_stage1(case.task, base)
-    tr, _ = drive(s1.policy["v_mps"], case)
+    tr = pd.DataFrame({"t_s": np.arange(len(s1.policy["v_mps"]), dtype=float), "v_mps": s1.policy["v_mps"]})
     st1 = clk.lap()
-    ac_ts, _ = stage2_ac(tr, base, mp, amb, soc0)
+    ac_ts, _ = stage2_ac(tr, base, mp, amb, soc0)   # Stage II plans on Stage I's plan, as the study does
     st2 = clk.lap()
+    drv = drive(s1.policy["v_mps"], case)
+    st_drive = clk.lap()
     cmds = (ac_ts["w_bl_kgps"].to_numpy(), ac_ts["t_evap_sp_c"].to_numpy())
     print(f"{case.name}: {case.task.duration_s} s, {case.task.distance_m:.0f} m, {len(case.task.arrivals)} windows; "
           f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"  shared: Stage I {st1[0]:6.1f} s (cpu {st1[1]:5.1f}), Stage II H-MPC {st2[0]:6.1f} s (cpu {st2[1]:5.1f})")
+    if drv.drive is not None:
+        print(f"  driving a plan through SUMO (each side, after planning; not in the chains below): {st_drive[0]:.1f} s")
     for b in batteries_of(battery_choice):
         plant = plant_for(b, base)
         clk.lap()
@@ -68,29 +77,39 @@ def bench_case(case, battery_choice: str):
                                 ts["p_ac_w"].to_numpy())
         warm = {"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1],
                 "p_eng_w": ts["p_eng_w"].to_numpy(), "soc_pct": np.append(ts["soc_pct"].to_numpy(), seq.summary["soc_end_pct"])}
-        jo = solve_joint(sc, plant, warm=warm)
-        jsolve = clk.lap()
-        jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], plant, amb, soc0)
-        jrep = clk.lap()
-        j_wall, j_cpu = jsolve[0] + jrep[0], jsolve[1] + jrep[1]
-        print(f"  [{b}] sequential chain {seq_wall:6.1f} s (cpu {seq_cpu:5.1f}; DP + replay {st3[0]:.1f} s) -> "
-              f"{seq.summary['energy_equiv_mj']:.4f} MJ")
-        print(f"  [{b}] joint: build + scaling {jo.build_s:5.1f} s, IPOPT {jo.solve_s:6.1f} s "
-              f"(bridge set-up {jo.info['setup_s']:.1f} s, Ipopt {jo.info['ipopt_s']:.1f} s, {jo.iterations} iterations, "
-              f"{jo.n_vars} vars, {jo.n_cons} cons); repair + replay {jrep[0]:.1f} s -> {jres.summary['energy_equiv_mj']:.4f} MJ")
-        print(f"  [{b}] joint solve (build + IPOPT) {jo.build_s + jo.solve_s:6.1f} s wall, {jsolve[1]:6.1f} s cpu; "
-              f"joint chain / sequential chain = {j_wall / seq_wall:.2f} (wall), {j_cpu / seq_cpu:.2f} (cpu)")
-
+        for form in (mg_forms if b != "eq3" else ("convex",)):
+            clk.lap()
+            jo = solve_joint(sc, plant, warm=warm, mg_loss=form)
+            jsolve = clk.lap()
+            jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], plant,
+                                        amb, soc0)
+            jrep = clk.lap()
+            j_wall, j_cpu = jsolve[0] + jrep[0], jsolve[1] + jrep[1]
+            tag = f"[{b}]" if b == "eq3" else f"[{b}, M/G loss {form}]"
+            if form == mg_forms[0]:
+                print(f"  [{b}] sequential chain {seq_wall:6.1f} s (cpu {seq_cpu:5.1f}; DP + replay {st3[0]:.1f} s) -> "
+                      f"{seq.summary['energy_equiv_mj']:.4f} MJ")
+            js = jres.summary
+            print(f"  {tag} joint: build + scaling {jo.build_s:5.1f} s, IPOPT {jo.solve_s:6.1f} s "
+                  f"(bridge set-up {jo.info['setup_s']:.1f} s, Ipopt {jo.info['ipopt_s']:.1f} s, {jo.iterations} iterations, "
+                  f"{jo.n_vars} vars, {jo.n_cons} cons); repair + replay {jrep[0]:.1f} s -> {js['energy_equiv_mj']:.4f} MJ "
+                  f"(gap {100 * (seq.summary['energy_equiv_mj'] - js['energy_equiv_mj']) / seq.summary['energy_equiv_mj']:+.2f} %, "
+                  f"SOC {js['soc_start_pct']:.2f} -> {js['soc_end_pct']:.2f} %, feasible {js['feasible']})")
+            print(f"  {tag} joint solve (build + IPOPT) {jo.build_s + jo.solve_s:6.1f} s wall, {jsolve[1]:6.1f} s cpu; "
+                  f"joint chain / sequential chain = {j_wall / seq_wall:.2f} (wall), {j_cpu / seq_cpu:.2f} (cpu)")
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--battery", choices=("eq3", "physical", "both"), default="both")
     ap.add_argument("--skip-corridor", action="store_true", help="skip the corridor vehicle (its SUMO runs)")
     ap.add_argument("--duration", type=int, default=0, help="UDDS window length [s] (0 = the full cycle)")
+    ap.add_argument("--mg-loss", choices=("convex", "exact", "both"), default="convex",
+                    help="physical battery: the M/G loss the joint model sees (the replay is exact)")
     a = ap.parse_args(argv)
+    forms = ("convex", "exact") if a.mg_loss == "both" else (a.mg_loss,)
     if not a.skip_corridor:
-        bench_case(corridor_case(1, 600.0, 0), a.battery)
-    bench_case(cycle_case("udds", 0, a.duration), a.battery)
+        bench_case(corridor_case(1, 600.0, 0), a.battery, forms)
+    bench_case(cycle_case("udds", 0, a.duration), a.battery, forms)
 
 
 if __name__ == "__main__":

@@ -108,7 +108,7 @@ def solve_stage1(task: DrivingTask, plant: PlantParams, *, options: dict | None 
 
 
 def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | None = None, warm: dict | None = None,
-                options: dict | None = None, tee: bool = False) -> NlpOutcome:
+                options: dict | None = None, tee: bool = False, mg_loss: str = "convex") -> NlpOutcome:
     """Build, scale and solve the joint NLP (relaxed engine mode).
 
     Parameters
@@ -121,6 +121,10 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
         Starting point (``v_mps``, ``w_bl_kgps``, ``t_evap_sp_c``), e.g. the sequential solution.
     options : dict, optional
         Extra IPOPT options.
+    mg_loss : {"convex", "exact"}
+        Physical battery: the M/G loss the model sees (its convex envelope by default, see
+        :func:`~hevptm.formulations.blocks.joint.convex_mg_loss`); the repair and replay always use
+        the exact loss.
 
     Returns
     -------
@@ -134,7 +138,7 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
         IPOPT did not converge (status, iterations in the message); nothing is returned.
     """
     t0 = time.perf_counter()
-    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm)
+    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss)
     scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
@@ -157,7 +161,8 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
     return NlpOutcome(str(res.solver.return_status), str(res.solver.termination_condition), int(res.solver.iterations),
                       build_s, solve_s, pyo.value(m.obj) / fs(m, m.obj), policy,
                       res.problem.number_of_variables, res.problem.number_of_constraints,
-                      info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time)})
+                      info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time),
+                            "mg_loss": m.mg_loss})
 
 
 def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, plant: PlantParams, ambient: Ambient, soc0_pct: float,

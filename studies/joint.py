@@ -70,7 +70,7 @@ from hevptm.formulations import cabin as cab
 from hevptm.formulations.ac_mpc import load_ac_mpc
 from hevptm.formulations.battery import battery_model
 from hevptm.formulations.blocks.cabin import default_x0
-from hevptm.formulations.blocks.joint import COUPLINGS, JointScenario
+from hevptm.formulations.blocks.joint import COUPLINGS, MG_LOSS_FORMS, JointScenario
 from hevptm.formulations.blocks.longitudinal import Arrival, DrivingTask, check_task
 from hevptm.formulations.cycles import TraceError, load_trace
 from hevptm.formulations.params import ParameterError, PlantParams, check_range, load_plant
@@ -95,8 +95,10 @@ DRIVEN_NOTE = ("as-driven traces scored on the plant: each side's speed plan was
                "SUMO's safety checks on, overrides logged), its planned A/C commands replayed and the power split "
                "repaired by DP on the as-driven loads")
 PLANNED_NOTE = "planned traces scored on the plant (a drive-cycle window has no traffic to drive through)"
-RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel model) is a nonconvex NLP (cubic road load, "
-                   "bilinear cabin dynamics, the battery model), so its local optimum is not a bound on the joint problem")
+RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel model; on the physical battery the M/G loss "
+                   "by default its convex envelope, an under-estimate, while the repair and the replay use the exact loss) "
+                   "is a nonconvex NLP (cubic road load, bilinear cabin dynamics, the battery model), so its local "
+                   "optimum is not a bound on the joint problem")
 
 
 @dataclass
@@ -132,6 +134,9 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="comfort upper limit T_UL [°C] of both sides (default data/ac_mpc.yaml: T_sp + 1)")
     parser.add_argument("--cooldown-rate", type=float, default=None,
                         help="cool-down ramp of the comfort upper limit [K/s] (default data/ac_mpc.yaml)")
+    parser.add_argument("--mg-loss", choices=MG_LOSS_FORMS, default="convex",
+                        help="physical battery: the M/G loss the joint model sees, its convex envelope (default) or "
+                             "exact; the repair and every replay use the exact loss")
     parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     add_battery_argument(parser, allow_both=True)
@@ -383,6 +388,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
     mp = load_ac_mpc()
     changes = {}
     if a["t_ul"] is not None:
+        check_range("t_ul", float(a["t_ul"]), mp.t_sp_c, mp.t_sp_c + 5.0, "°C")   # ac_mpc.t_ul_offset_c in [0, 5] K
         changes["t_ul_offset_c"] = float(a["t_ul"]) - mp.t_sp_c
     if a["cooldown_rate"] is not None:
         changes["cooldown_rate_c_per_s"] = float(a["cooldown_rate"])
@@ -482,7 +488,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         if not a["no_decomposition"]:
             # every coupling frozen first: its solution is a second start of the full joint model
             _print(f"[{bname}] joint with every coupling frozen ...", progress)
-            fo = solve_joint(sc, plant, frozen=dict(frozen_data), warm=warm)
+            fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen=dict(frozen_data), warm=warm)
             f_plan = planned(fo)
             frozen_runs["all"] = (fo, f_plan)
             starts.append(("all couplings frozen", warm_of(fo, f_plan[0])))
@@ -490,7 +496,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         tried = []
         for start_name, w in starts:
             _print(f"[{bname}] joint NLP ({case.task.duration_s} s) from the {start_name} solution ...", progress)
-            jo_ = solve_joint(sc, plant, warm=w)
+            jo_ = solve_joint(sc, plant, mg_loss=a["mg_loss"], warm=w)
             t0 = time.perf_counter()
             res_, fig_ = planned(jo_)
             dp_s = time.perf_counter() - t0
@@ -515,7 +521,8 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
         if not a["no_decomposition"]:
             for cpl in COUPLINGS:
                 _print(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
-                fo = solve_joint(sc, plant, frozen={cpl: frozen_data[cpl]}, warm=warm_of(jo, j_plan_res))
+                fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen={cpl: frozen_data[cpl]},
+                                 warm=warm_of(jo, j_plan_res))
                 frozen_runs[cpl] = (fo, planned(fo))
             for cpl in COUPLINGS + ("all",):
                 fo, (fp_res, fp_fig) = frozen_runs[cpl]
@@ -549,6 +556,7 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
             "joint_energy_mj": j_fig["energy_equiv_mj"],
             "joint_relaxed_objective_mj": jo.objective_j / 1e6,
             "joint_relaxation_is_bound": False,
+            "joint_mg_loss": jo.info["mg_loss"],
             "sequential_gap_pct": gap,
             "sequential_gap_marginal_pct": gap_m,
             "joint_not_better_reason": reason,
@@ -668,7 +676,7 @@ def comparison_markdown(summary: dict) -> str:
                   f"{r['sequential_gap_marginal_pct']:.2f} % (trip's SOC value)"
                   + (f"; as planned {r['planned']['sequential_gap_pct']:.2f} %" if driven else "")
                   + f". Relaxation objective {r['joint_relaxed_objective_mj']:.4f} MJ (not a bound: "
-                  f"{summary['relaxation']})."]
+                  f"{summary['relaxation']}); M/G loss in the joint model: {r['joint_mg_loss']}."]
         if driven:
             lines += ["", "How far the as-driven traces depart from the plans (the last row: the eco controller's own "
                       "as-driven trace driven again as a plan, the follower's own error):", ""]

@@ -2,16 +2,24 @@
 invariants, the decomposition, the corridor task, and bad inputs."""
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
+import pyomo.environ as pyo
 import pytest
 
+from hevptm.formulations import powertrain as pt
+from hevptm.formulations.ac_mpc import load_ac_mpc
+from hevptm.formulations.blocks.joint import build_joint_model, convex_mg_loss
 from hevptm.formulations.blocks.longitudinal import check_task
+from hevptm.formulations.params import ParameterError, load_plant
+from hevptm.solvers.simulate import Ambient
+from hevptm.studies.plant_options import plant_for
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
 from hevptm.studies.cli import main
-from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive
+from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive, scenario_for
 
 KEYS = ("sequential_energy_mj", "joint_energy_mj", "joint_relaxed_objective_mj", "sequential_gap_pct")
 
@@ -160,6 +168,9 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
     (["--cooldown-rate", "0.5"], "comfort band unreachable: T_UL"),
     (["--soc-window", "59.95", "60.05"], r"SOC window \[59.95, 60.05\] % cannot be held|SOC (lower|upper) limit"),
     (["--start", "5000"], "start = 5000"),
+    (["--t-ul", "20"], r"t_ul = 20(\.0)? °C is outside the allowed range \[26(\.0)?, 31(\.0)?\] °C"),
+    (["--soc-window", "59.95", "60.05", "--battery", "physical"], r"SOC window \[59.95, 60.05\] % cannot be held"),
+    (["--soc-window", "70", "80"], r"battery.soc_init_pct = 60(\.0)? % is outside the allowed range \[70(\.0)?, 80(\.0)?\]"),
 ])
 def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra, message):
     wfile = tmp_path / "w.csv"
@@ -170,6 +181,41 @@ def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra
     err = capsys.readouterr().err
     assert rc == 2
     assert "error" in err and "Traceback" not in err
-    import re
     assert re.search(message, err), err
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keeps_the_exact_loss():
+    """The physical battery's M/G loss in the joint model: an under-estimate, equal at zero and full power,
+    convex; the model is built with it by default, with the exact loss on request, never with Eq. (3)."""
+    mot = load_plant().motor
+    env = convex_mg_loss(mot)
+    p = np.linspace(-mot.p_regen_max_w, mot.p_max_w, 4001)
+    exact, lo = pt.motor_loss_w(p, mot), pt.motor_loss_w(p, env)
+    assert (lo <= exact + 1e-9).all() and (exact - lo).max() > 100.0   # a strict under-estimate in between
+    assert lo[np.argmin(abs(p))] == pytest.approx(0.0, abs=1e-9)
+    top = max(mot.p_max_w, mot.p_regen_max_w)
+    assert pt.motor_loss_w(top, env) == pytest.approx(pt.motor_loss_w(top, mot), rel=1e-9)
+    assert (np.diff(lo, 2) >= -1e-9).all() and (np.diff(exact, 2) < -1e-6).any()   # convex; the exact is not
+    assert (env.p_max_w, env.p_regen_max_w, env.loss_c2_per_w) == (mot.p_max_w, mot.p_regen_max_w, mot.loss_c2_per_w)
+    # the model sees the form it is asked for
+    case = cycle_case("udds", 0, 40)
+    for b, forms in (("physical", {"convex": "convex", "exact": "exact"}), ("eq3", {"convex": "none (Eq. 3)"})):
+        plant = plant_for(b, load_plant())
+        sc, _, _ = scenario_for(case, plant, load_ac_mpc(), Ambient(), 0.1, None)
+        body = {}
+        for form, seen in forms.items():
+            m = build_joint_model(sc, plant, mg_loss=form)
+            assert m.mg_loss == seen
+            k = list(m.steps)[5]
+            body[form] = []
+            for p_mg in (0.0, 5e3):   # the SOC step at the same point, M/G idle and at 5 kW
+                m.split.p_mg[k].set_value(p_mg)
+                body[form].append(pyo.value(m.split.soc_dyn[k].body))
+        if b == "physical":
+            assert body["convex"][0] == pytest.approx(body["exact"][0], abs=1e-9)
+            # 5 kW: the envelope loses less, so the model's SOC step soc[k+1] - soc[k] - Δsoc is smaller
+            # (Δsoc falls less) than with the exact loss
+            assert body["convex"][1] < body["exact"][1] - 1e-3
+    with pytest.raises(ParameterError, match="mg_loss = 'linear'; allowed"):
+        build_joint_model(sc, plant, mg_loss="linear")

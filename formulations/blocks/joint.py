@@ -18,7 +18,13 @@ The three couplings can be frozen one at a time, to measure which of them earns 
 
 Each frozen model is still scored on the plant with its true loads (the study does the replay).
 
-The engine mode is relaxed (``u ∈ [0, 1]``, perspective fuel model): the relaxation is an NLP
+The engine mode is relaxed (``u ∈ [0, 1]``, perspective fuel model).  With the physical battery the
+M/G's saturating no-load loss ``c0 s/(s + P_knee)`` (:func:`~hevptm.formulations.powertrain.motor_loss_w`),
+concave in ``|P_M/G|``, is by default replaced by its convex envelope over the M/G's power range — the
+chord ``c0 s / (s_max + P_knee)``, an under-estimate that is exact at zero and full power
+(:func:`convex_mg_loss`, ``mg_loss="convex"``): the concave term makes "M/G exactly idle" a choice at
+every second, and IPOPT creeps through them for hundreds of iterations (``mg_loss="exact"`` keeps it).
+The repair and the plant use the exact loss.  The relaxation is an NLP
 that is **not convex** (road load cubic in speed, bilinear cabin dynamics, Eq. (3)'s quadratic
 cross terms, the physical battery's square root), so its optimum is not a bound on the joint
 problem; the study repairs the mode by DP on the joint's loads and replays on the plant.
@@ -26,6 +32,7 @@ problem; the study repairs the mode by DP on the joint's loads and replays on th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -35,16 +42,19 @@ from .. import cabin as cab
 from .. import powertrain as pt
 from ..battery import battery_model
 from ..cycles import load_trace
-from ..params import ParameterError, PlantParams, load_plant
+from ..params import MotorParams, ParameterError, PlantParams, load_plant
 from ..vehicle import trace_traction
 from . import add_horizon, set_scaling
 from .cabin import CABIN_LATEX, ComfortBand, add_cabin_block, default_x0
 from .longitudinal import LONGITUDINAL_EXPRESSIONS_LATEX, LONGITUDINAL_LATEX, DrivingTask, add_longitudinal_block
 from .powersplit import POWER_SCALE, SPLIT_FUNCTIONS_LATEX, add_powersplit_block
 
-__all__ = ["JointScenario", "build_joint_model", "build_joint_export_model", "initialize_from", "COUPLINGS", "LATEX"]
+__all__ = ["JointScenario", "build_joint_model", "build_joint_export_model", "initialize_from", "convex_mg_loss",
+           "COUPLINGS", "MG_LOSS_FORMS", "LATEX"]
 
 COUPLINGS = ("speed_ac", "ac_split", "speed_split")
+#: How the joint model sees the M/G loss of the physical battery: its convex envelope, or exact.
+MG_LOSS_FORMS = ("convex", "exact")
 
 LATEX = r"""
 Speed, A/C and power split in one model (\texttt{formulations/blocks/joint.py}) on the composable blocks
@@ -99,7 +109,9 @@ and the power-split block's rows (its loads are the other blocks' expressions, s
   \quad(\mathtt{soc\_term\_hi}) && && \text{terminal window}
 \end{aligned}
 \]
-with the speed block's expressions
+($\Delta\mathrm{SOC}$ of the physical battery: the M/G loss $c_0 s/(s+P_{knee}) + c_1 s + c_2 (P^{mg})^2$,
+$s = \sqrt{(P^{mg})^2 + w^2} - w$, enters by default as its convex envelope $c_0 s/(s_{max}+P_{knee}) + c_1 s + c_2 (P^{mg})^2$,
+\texttt{mg\_loss = "convex"}; the repair and the plant use the exact loss), with the speed block's expressions
 \[
 \begin{aligned}""" + LONGITUDINAL_EXPRESSIONS_LATEX.rstrip("\n") + r"""\\
 &\Delta t \sum_{k\in\mathcal{K}} \Big(a_1\,\sigma(P^{dem}_k) + a_2\,\sigma(P^{dem}_k)^2\Big)\ \text{(Stage I's proxy; in the
@@ -179,8 +191,28 @@ class JointScenario:
         return int(self.task.duration_s)
 
 
+def convex_mg_loss(motor: MotorParams) -> MotorParams:
+    """The M/G with its saturating no-load loss replaced by the loss's convex envelope (module notes).
+
+    :func:`~hevptm.formulations.powertrain.motor_loss_w` is ``c0 s/(s + K) + c1 s + c2 P²`` with the
+    smooth magnitude ``s``; its first term is concave in ``s``.  On ``s ∈ [0, s_max]`` (``s_max`` the
+    smooth magnitude of the larger of the motoring and generating ratings) its convex envelope is the
+    chord ``c0 s / (s_max + K)``, so the envelope of the loss is the same function with ``c0 = 0`` and
+    ``c1 + c0/(s_max + K)``: at most the exact loss everywhere on the M/G's range, equal at zero
+    and at full power, convex in ``P`` (``s`` is convex).
+
+    Returns
+    -------
+    MotorParams (the ratings and every other field unchanged).
+    """
+    p = max(motor.p_max_w, motor.p_regen_max_w)
+    s_max = math.sqrt(p * p + motor.loss_smooth_w ** 2) - motor.loss_smooth_w
+    return motor.replace(loss_c0_w=0.0, loss_c1=motor.loss_c1 + motor.loss_c0_w / (s_max + motor.loss_knee_w))
+
+
 def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: dict | None = None,
-                      smooth_w: float = 200.0, warm: dict | None = None, name: str = "joint") -> pyo.ConcreteModel:
+                      smooth_w: float = 200.0, warm: dict | None = None, name: str = "joint",
+                      mg_loss: str = "convex") -> pyo.ConcreteModel:
     """Speed + A/C + power split in one model over one time set (see the module notes).
 
     Parameters
@@ -198,12 +230,17 @@ def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: di
         Starting point: ``v_mps`` (N,), ``w_bl_kgps``, ``t_evap_sp_c`` (N,) and optionally
         ``p_eng_w`` (N,), ``soc_pct`` (N+1,) — e.g. the sequential solution; the cabin states are
         initialized by the block dynamics' rollout of the inputs.
+    mg_loss : {"convex", "exact"}
+        Physical battery: the M/G loss's convex envelope (:func:`convex_mg_loss`) or the exact loss
+        in the SOC dynamics (no effect with Eq. 3, which has no separate M/G loss).
 
     Returns
     -------
     ConcreteModel with blocks ``speed``, ``cabin``, ``split``, the objective ``obj`` [J] and
     ``m.time``/``m.steps``.
     """
+    if mg_loss not in MG_LOSS_FORMS:
+        raise ParameterError(f"mg_loss = {mg_loss!r}; allowed {list(MG_LOSS_FORMS)}")
     frozen = dict(frozen or {})
     unknown = set(frozen) - set(COUPLINGS)
     if unknown:
@@ -248,7 +285,11 @@ def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: di
         m.eq3_domain_ac = pyo.Constraint(m.steps, rule=lambda mm, k: mm.cabin.p_ac_w[k] <= float(lim[k]),
                                          doc="A/C load within the range Eq. (3) is trusted on [W]")
     m.split = pyo.Block()
-    add_powersplit_block(m.split, horizon, plant, p_trac, p_ac, soc0_pct=scenario.soc0_pct, formulation="nonlinear",
+    split_plant = plant
+    if mg_loss == "convex" and plant.battery_model != "eq3":
+        split_plant = plant.replace(motor=convex_mg_loss(plant.motor))
+    m.mg_loss = mg_loss if plant.battery_model != "eq3" else "none (Eq. 3)"
+    add_powersplit_block(m.split, horizon, split_plant, p_trac, p_ac, soc0_pct=scenario.soc0_pct, formulation="nonlinear",
                          engine_mode="relaxed", terminal="equal", soc_tol_pct=scenario.soc_tol_pct,
                          eq3_p_ac_max_w=cap)
     obj = m.split.obj_j
