@@ -36,14 +36,24 @@ from hevptm.solvers.dp import DPSolution, solve_dp
 from hevptm.solvers.scaling import factor, scale_in_place
 from hevptm.solvers.simulate import Ambient, SimResult, simulate
 
-__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "IPOPT_OPTIONS"]
+__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "IPOPT_OPTIONS",
+           "CONVEX_MAX_ITER"]
 
 #: IPOPT options of the joint and Stage I solves (chosen: tolerances of a planning problem).
 IPOPT_OPTIONS = {"print_level": 0, "max_iter": 3000, "tol": 1e-6, "acceptable_tol": 1e-4}
+#: Iterations allowed to the joint model with the convex M/G-loss envelope before the exact loss is
+#: solved instead (chosen: where the envelope converges it takes far fewer, 56 on the full UDDS).
+CONVEX_MAX_ITER = 400
 
 
 class JointSolveError(RuntimeError):
-    """IPOPT did not solve a joint or Stage I model (the status is in the message)."""
+    """IPOPT did not solve a joint or Stage I model (the status is in the message; ``status``,
+    ``iterations`` and the times ``build_s``, ``solve_s`` [s] are attributes)."""
+
+    def __init__(self, message: str, *, status: str = "", iterations: int = 0, build_s: float = 0.0,
+                 solve_s: float = 0.0):
+        super().__init__(message)
+        self.status, self.iterations, self.build_s, self.solve_s = status or message, iterations, build_s, solve_s
 
 
 @dataclass
@@ -111,6 +121,11 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
                 options: dict | None = None, tee: bool = False, mg_loss: str = "convex") -> NlpOutcome:
     """Build, scale and solve the joint NLP (relaxed engine mode).
 
+    With the physical battery and ``mg_loss="convex"`` the model with the M/G loss's convex envelope
+    is solved first, with at most :data:`CONVEX_MAX_ITER` iterations; if IPOPT does not converge on
+    it, the model with the exact loss is solved from the same start, and ``info["mg_loss"]`` says so
+    (the failed attempt's time is counted in ``solve_s``).
+
     Parameters
     ----------
     scenario : JointScenario
@@ -123,8 +138,9 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
         Extra IPOPT options.
     mg_loss : {"convex", "exact"}
         Physical battery: the M/G loss the model sees (its convex envelope by default, see
-        :func:`~hevptm.formulations.blocks.joint.convex_mg_loss`); the repair and replay always use
-        the exact loss.
+        :func:`~hevptm.formulations.blocks.joint.convex_mg_loss`, with the exact loss as the fallback
+        above); the repair and replay always use the exact loss.  ``info["mg_loss"]`` names the form
+        the returned solution was solved with.
 
     Returns
     -------
@@ -137,15 +153,33 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
     JointSolveError
         IPOPT did not converge (status, iterations in the message); nothing is returned.
     """
+    if mg_loss == "convex" and plant.battery_model != "eq3":
+        opts = dict(options or {})
+        opts["max_iter"] = min(int(opts.get("max_iter", IPOPT_OPTIONS["max_iter"])), CONVEX_MAX_ITER)
+        try:
+            return _solve_joint(scenario, plant, frozen, warm, opts, tee, "convex")
+        except JointSolveError as exc:
+            out = _solve_joint(scenario, plant, frozen, warm, options, tee, "exact")
+            out.build_s += exc.build_s
+            out.solve_s += exc.solve_s
+            out.info.update(mg_loss=f"exact (the convex envelope did not converge: {exc.status})",
+                            convex_attempt_s=exc.build_s + exc.solve_s, convex_attempt_iterations=exc.iterations)
+            return out
+    return _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss)
+
+
+def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOutcome:
     t0 = time.perf_counter()
     m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss)
     scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):
+        status = (f"IPOPT returned {res.solver.return_status} ({res.solver.termination_condition}) after "
+                  f"{res.solver.iterations} iterations")
         raise JointSolveError(
-            f"joint model{' (frozen: ' + ', '.join(sorted(frozen)) + ')' if frozen else ''}: IPOPT returned "
-            f"{res.solver.return_status} ({res.solver.termination_condition}) after {res.solver.iterations} iterations")
+            f"joint model{' (frozen: ' + ', '.join(sorted(frozen)) + ')' if frozen else ''}: {status}",
+            status=status, iterations=int(res.solver.iterations), build_s=build_s, solve_s=solve_s)
     K, T = list(m.steps), list(m.time)
     fs = factor
     policy = {

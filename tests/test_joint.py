@@ -47,6 +47,7 @@ def test_joint_study_writes_its_results(study):
         assert r["sequential_gap_pct"] == pytest.approx(
             100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
         assert r["joint_relaxation_is_bound"] is False
+        assert r["joint_mg_loss"] == "none (Eq. 3)" if b == "eq3" else r["joint_mg_loss"].startswith(("convex", "exact"))
         assert (out / "cases" / b / "joint" / "timeseries.csv").exists()
     assert s["driven"] == PLANNED_NOTE   # a drive-cycle window: no traffic, the plans are scored
     md = (out / "comparison.md").read_text()
@@ -219,3 +220,22 @@ def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keep
             assert body["convex"][1] < body["exact"][1] - 1e-3
     with pytest.raises(ParameterError, match="mg_loss = 'linear'; allowed"):
         build_joint_model(sc, plant, mg_loss="linear")
+
+
+def test_the_exact_mg_loss_is_solved_when_the_envelope_does_not_converge(monkeypatch):
+    """A convex-envelope solve that stops at its iteration cap falls back to the exact loss, says so,
+    and counts the failed attempt's time."""
+    import hevptm.solvers.joint as sj
+    case = cycle_case("udds", 0, 40)
+    plant = plant_for("physical", load_plant())
+    sc, _, _ = scenario_for(case, plant, load_ac_mpc(), Ambient(), 0.1, None)
+    warm = {"v_mps": case.reference["v_mps"].to_numpy()}
+    ok = sj.solve_joint(sc, plant, warm=warm)
+    assert ok.info["mg_loss"] == "convex" and "convex_attempt_s" not in ok.info
+    monkeypatch.setattr(sj, "CONVEX_MAX_ITER", 1)
+    fb = sj.solve_joint(sc, plant, warm=warm)
+    assert fb.info["mg_loss"].startswith("exact (the convex envelope did not converge: IPOPT returned")
+    assert fb.info["convex_attempt_iterations"] == 1 and 0.0 < fb.info["convex_attempt_s"] < fb.build_s + fb.solve_s
+    ex = sj.solve_joint(sc, plant, warm=warm, mg_loss="exact")
+    assert ex.info["mg_loss"] == "exact"
+    np.testing.assert_allclose(fb.policy["v_mps"], ex.policy["v_mps"], atol=1e-6)   # the same exact solve
