@@ -28,12 +28,10 @@ import time
 import numpy as np
 import pandas as pd
 
-from hevptm.formulations.ac_mpc import load_ac_mpc
-from hevptm.formulations.params import load_plant
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
-from hevptm.solvers.simulate import Ambient
 from hevptm.studies.joint import corridor_case, cycle_case, drive, scenario_for, stage2_ac
-from hevptm.studies.plant_options import batteries_of, plant_for
+from hevptm.studies.options import batteries_of
 
 
 class Clock:
@@ -48,14 +46,12 @@ class Clock:
 
 
 def bench_case(case, battery_choice: str, mg_forms=("convex",)):
-    base = load_plant()
-    mp, amb = load_ac_mpc(), Ambient()
-    soc0 = base.battery.soc_init_pct
+    base = load_scenario()
     clk = Clock()
-    s1 = solve_stage1(case.task, base)
+    s1 = solve_stage1(case.task, base.plant)
     tr = pd.DataFrame({"t_s": np.arange(len(s1.policy["v_mps"]), dtype=float), "v_mps": s1.policy["v_mps"]})
     st1 = clk.lap()
-    ac_ts, _ = stage2_ac(tr, base, mp, amb, soc0)   # Stage II plans on Stage I's plan, as the study does
+    ac_ts, _ = stage2_ac(tr, base)   # Stage II plans on Stage I's plan, as the study does
     st2 = clk.lap()
     drv = drive(s1.policy["v_mps"], case)
     st_drive = clk.lap()
@@ -66,23 +62,22 @@ def bench_case(case, battery_choice: str, mg_forms=("convex",)):
     if drv.drive is not None:
         print(f"  driving a plan through SUMO (each side, after planning; not in the chains below): {st_drive[0]:.1f} s")
     for b in batteries_of(battery_choice):
-        plant = plant_for(b, base)
+        scn = base.updated(battery=b)
+        plant = scn.plant
         clk.lap()
-        seq, _ = repair_and_replay(tr["v_mps"].to_numpy(), *cmds, plant, amb, soc0)
+        seq, _ = repair_and_replay(tr["v_mps"].to_numpy(), *cmds, scn)
         st3 = clk.lap()
         seq_wall, seq_cpu = st1[0] + st2[0] + st3[0], st1[1] + st2[1] + st3[1]
         ts = seq.timeseries
-        _, _, k_cool = scenario_for(case, plant, mp, amb, 0.1, None)
-        sc, _, _ = scenario_for(case, plant, mp, amb, 0.1, float(ts["t_cab_c"].to_numpy()[k_cool:].mean()),
-                                ts["p_ac_w"].to_numpy())
+        _, _, k_cool = scenario_for(case, scn, 0.1, None)
+        sc, _, _ = scenario_for(case, scn, 0.1, float(ts["t_cab_c"].to_numpy()[k_cool:].mean()), ts["p_ac_w"].to_numpy())
         warm = {"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1],
                 "p_eng_w": ts["p_eng_w"].to_numpy(), "soc_pct": np.append(ts["soc_pct"].to_numpy(), seq.summary["soc_end_pct"])}
         for form in (mg_forms if b != "eq3" else ("convex",)):
             clk.lap()
             jo = solve_joint(sc, plant, warm=warm, mg_loss=form)
             jsolve = clk.lap()
-            jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], plant,
-                                        amb, soc0)
+            jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], scn)
             jrep = clk.lap()
             j_wall, j_cpu = jsolve[0] + jrep[0], jsolve[1] + jrep[1]
             tag = f"[{b}]" if b == "eq3" else f"[{b}, M/G loss {form}]"
@@ -109,7 +104,7 @@ def main(argv=None):
     forms = ("convex", "exact") if a.mg_loss == "both" else (a.mg_loss,)
     if not a.skip_corridor:
         bench_case(corridor_case(1, 600.0, 0), a.battery, forms)
-    bench_case(cycle_case("udds", 0, a.duration), a.battery, forms)
+    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms)
 
 
 if __name__ == "__main__":

@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hevptm.formulations.params import _build, _data_path, _p, _Validated, read_param_file
+from hevptm.formulations.params import _p, _Validated, load_section
 from hevptm.formulations.speed_profile import ECODRIVE_FILE, DrivingLimits
 
 from .ecodrive import EcoDriveParams, follow_cap_mps, shaped_command
@@ -77,9 +77,7 @@ class PlanFollowParams(_Validated):
 
 def load_plan_follow_params(path: str | Path | None = None, **overrides) -> PlanFollowParams:
     """Read :class:`PlanFollowParams` (default ``data/corridor/ecodrive.yaml``); ``overrides`` replace values."""
-    f = Path(path) if path else _data_path(ECODRIVE_FILE)
-    params = _build(PlanFollowParams, read_param_file(f).get(PlanFollowParams.SECTION), str(f))
-    return params.replace(**overrides) if overrides else params
+    return load_section(PlanFollowParams, path, ECODRIVE_FILE, **overrides)
 
 
 class SpeedPlanTrace:

@@ -10,17 +10,17 @@ import pyomo.environ as pyo
 import pytest
 
 from hevptm.formulations import powertrain as pt
-from hevptm.formulations.ac_mpc import load_ac_mpc
+import hevptm.solvers.joint as sj
 from hevptm.formulations.blocks.joint import build_joint_model, convex_mg_loss
 from hevptm.formulations.blocks.longitudinal import check_task
-from hevptm.formulations.params import ParameterError, load_plant
-from hevptm.solvers.simulate import Ambient
-from hevptm.studies.plant_options import plant_for
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
 from hevptm.studies.cli import main
 from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive, scenario_for
 
+SC = load_scenario()
 KEYS = ("sequential_energy_mj", "joint_energy_mj", "joint_relaxed_objective_mj", "sequential_gap_pct")
 
 
@@ -119,7 +119,7 @@ def test_corridor_task_uses_stage1_windows_and_the_trace_meets_it():
 
 
 def test_a_cycle_window_is_scored_as_planned():
-    case = cycle_case("udds", 0, 60)
+    case = cycle_case("udds", 0, 60, SC.plant)
     v = case.reference["v_mps"].to_numpy()
     d = drive(v, case)
     assert d.drive is None and d.departure == {} and np.array_equal(d.v_mps, v)
@@ -169,9 +169,10 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
     (["--cooldown-rate", "0.5"], "comfort band unreachable: T_UL"),
     (["--soc-window", "59.95", "60.05"], r"SOC window \[59.95, 60.05\] % cannot be held|SOC (lower|upper) limit"),
     (["--start", "5000"], "start = 5000"),
-    (["--t-ul", "20"], r"t_ul = 20(\.0)? °C is outside the allowed range \[26(\.0)?, 31(\.0)?\] °C"),
+    (["--t-ul", "35"], r"--t-ul 35: comfort.t_ul_c = 35(\.0)? °C is outside the allowed range \[26(\.0)?, 31(\.0)?\] °C"),
+    (["--t-ul", "20"], r"--t-ul 20: comfort.t_ll_c = 22(\.0)? °C must be below comfort.t_ul_c"),
     (["--soc-window", "59.95", "60.05", "--battery", "physical"], r"SOC window \[59.95, 60.05\] % cannot be held"),
-    (["--soc-window", "70", "80"], r"battery.soc_init_pct = 60(\.0)? % is outside the allowed range \[70(\.0)?, 80(\.0)?\]"),
+    (["--soc-window", "70", "80"], r"initial_state.soc_pct = 60(\.0)? % is outside the allowed range \[70(\.0)?, 80(\.0)?\]"),
 ])
 def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra, message):
     wfile = tmp_path / "w.csv"
@@ -189,7 +190,7 @@ def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra
 def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keeps_the_exact_loss():
     """The physical battery's M/G loss in the joint model: an under-estimate, equal at zero and full power,
     convex; the model is built with it by default, with the exact loss on request, never with Eq. (3)."""
-    mot = load_plant().motor
+    mot = SC.plant.motor
     env = convex_mg_loss(mot)
     p = np.linspace(-mot.p_regen_max_w, mot.p_max_w, 4001)
     exact, lo = pt.motor_loss_w(p, mot), pt.motor_loss_w(p, env)
@@ -200,10 +201,11 @@ def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keep
     assert (np.diff(lo, 2) >= -1e-9).all() and (np.diff(exact, 2) < -1e-6).any()   # convex; the exact is not
     assert (env.p_max_w, env.p_regen_max_w, env.loss_c2_per_w) == (mot.p_max_w, mot.p_regen_max_w, mot.loss_c2_per_w)
     # the model sees the form it is asked for
-    case = cycle_case("udds", 0, 40)
+    case = cycle_case("udds", 0, 40, SC.plant)
     for b, forms in (("physical", {"convex": "convex", "exact": "exact"}), ("eq3", {"convex": "none (Eq. 3)"})):
-        plant = plant_for(b, load_plant())
-        sc, _, _ = scenario_for(case, plant, load_ac_mpc(), Ambient(), 0.1, None)
+        scn = SC.updated(battery=b)
+        plant = scn.plant
+        sc, _, _ = scenario_for(case, scn, 0.1, None)
         body = {}
         for form, seen in forms.items():
             m = build_joint_model(sc, plant, mg_loss=form)
@@ -225,10 +227,10 @@ def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keep
 def test_the_exact_mg_loss_is_solved_when_the_envelope_does_not_converge(monkeypatch):
     """A convex-envelope solve that stops at its iteration cap falls back to the exact loss, says so,
     and counts the failed attempt's time."""
-    import hevptm.solvers.joint as sj
-    case = cycle_case("udds", 0, 40)
-    plant = plant_for("physical", load_plant())
-    sc, _, _ = scenario_for(case, plant, load_ac_mpc(), Ambient(), 0.1, None)
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="physical")
+    plant = scn.plant
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
     warm = {"v_mps": case.reference["v_mps"].to_numpy()}
     ok = sj.solve_joint(sc, plant, warm=warm)
     assert ok.info["mg_loss"] == "convex" and "convex_attempt_s" not in ok.info

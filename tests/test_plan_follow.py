@@ -8,11 +8,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from hevptm.formulations.blocks.longitudinal import Arrival
 from hevptm.formulations.speed_profile import DrivingLimits
 from hevptm.solvers.ecodrive import load_ecodrive_params
 from hevptm.solvers.plan_follow import (PlanDrive, PlanFollower, SpeedPlanTrace, drive_plan, load_plan_follow_params,
                                         plan_departure)
 from hevptm.solvers.sumo import EcoState
+from hevptm.studies.corridor import CorridorConfig, load_settings, simulate_batch, trace_1s
 
 V_LIM = 17.88
 
@@ -117,7 +119,6 @@ def test_a_slow_leader_caps_the_command_and_the_lag_is_made_up_after_it_leaves(p
 
 
 def test_plan_departure_reports_arrival_delays_overrides_and_caps():
-    from hevptm.formulations.blocks.longitudinal import Arrival
     v = np.full(20, 10.0)
     t = np.round(np.arange(0.0, 21.0, 0.1), 1)
     traj = pd.DataFrame({"t_s": 100.0 + t, "pos_m": 9.0 * t, "v_mps": 9.0, "v_cmd_mps": 10.0,
@@ -135,7 +136,6 @@ def test_in_sumo_a_plan_the_traffic_allows_is_driven_closely_and_on_green(parts)
     """A plan the traffic allows — the eco controller's own drive of the same vehicle in the same
     traffic (released early, its first 100 s) — driven again as a plan departs little from it and
     never crosses on red: the traffic is the same, and the follower commands like the controller."""
-    from hevptm.studies.corridor import CorridorConfig, load_settings, simulate_batch, trace_1s
     cfg = CorridorConfig.defaults(n_vehicles=1)
     st = load_settings()
     runs, _ = simulate_batch(3, [("veh", 60.0, 0)], "eco", cfg, st)
