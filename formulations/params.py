@@ -315,6 +315,15 @@ def _build(cls, section: Mapping[str, Any], where: str):
         raise ParameterError(f"{where}: {exc}") from exc
 
 
+def load_section(cls, path: str | Path | None, default_name: str, **overrides):
+    """Read section ``cls.SECTION`` of a parameter file into ``cls`` (a :class:`_Validated` class),
+    from ``path`` or by default ``data/<default_name>``; ``overrides`` replace single values
+    (validated like the file's)."""
+    f = Path(path) if path else _data_path(default_name)
+    params = _build(cls, read_param_file(f).get(cls.SECTION), str(f))
+    return params.replace(**overrides) if overrides else params
+
+
 def load_plant(vehicle_file: str | Path | None = None, cabin_file: str | Path | None = None) -> PlantParams:
     """Load and validate the plant parameters.
 

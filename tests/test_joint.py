@@ -6,14 +6,21 @@ import re
 
 import numpy as np
 import pandas as pd
+import pyomo.environ as pyo
 import pytest
 
+from hevptm.formulations import powertrain as pt
+import hevptm.solvers.joint as sj
+from hevptm.formulations.blocks.joint import build_joint_model, convex_mg_loss
 from hevptm.formulations.blocks.longitudinal import check_task
+from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
 from hevptm.studies.cli import main
-from hevptm.studies.joint import DRIVE_THROUGH_NOTE, corridor_case, drive
+from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive, scenario_for
 
+SC = load_scenario()
 KEYS = ("sequential_energy_mj", "joint_energy_mj", "joint_relaxed_objective_mj", "sequential_gap_pct")
 
 
@@ -40,8 +47,9 @@ def test_joint_study_writes_its_results(study):
         assert r["sequential_gap_pct"] == pytest.approx(
             100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
         assert r["joint_relaxation_is_bound"] is False
+        assert r["joint_mg_loss"] == "none (Eq. 3)" if b == "eq3" else r["joint_mg_loss"].startswith(("convex", "exact"))
         assert (out / "cases" / b / "joint" / "timeseries.csv").exists()
-    assert "not yet done" in s["driven"]
+    assert s["driven"] == PLANNED_NOTE   # a drive-cycle window: no traffic, the plans are scored
     md = (out / "comparison.md").read_text()
     assert "energy, trip's SOC value" in md and "rank (fixed / marginal)" in md
 
@@ -103,9 +111,57 @@ def test_corridor_task_uses_stage1_windows_and_the_trace_meets_it():
         t_pass = float(np.interp(a.position_m, x, np.arange(x.size)))
         assert a.t_open_s - 1e-6 <= t_pass <= a.t_close_s + 1e-6
     assert t.distance_m == pytest.approx(x[-1]) and t.duration_s == len(v)
-    trace, note = drive(v, case)
-    assert np.array_equal(trace["v_mps"].to_numpy(), v) and note == {"driven": "planned"}
-    assert "SUMO drive-through" in DRIVE_THROUGH_NOTE
+    # the first seconds of the trip: the stop bars crossed in them, the distance of the window
+    part = corridor_case(traces=_synthetic_corridor(), duration_s=60)
+    assert part.task.duration_s == 60 and [a.name for a in part.task.arrivals] == ["I1"]
+    assert part.task.distance_m == pytest.approx(float(np.sum(step_kinematics(v[:60])[0])))
+    check_task(part.task)
+
+
+def test_a_cycle_window_is_scored_as_planned():
+    case = cycle_case("udds", 0, 60, SC.plant)
+    v = case.reference["v_mps"].to_numpy()
+    d = drive(v, case)
+    assert d.drive is None and d.departure == {} and np.array_equal(d.v_mps, v)
+
+
+@pytest.fixture(scope="module")
+def corridor_study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("joint_corridor")
+    rc = main(["joint", "--source", "corridor", "--release", "120", "--duration", "120", "--no-decomposition",
+               "--no-plot", "--out", str(out)])
+    return rc, out, json.loads((out / "summary.json").read_text())
+
+
+def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(corridor_study):
+    """Both sides' plans go through SUMO in the same traffic; the scored traces are the as-driven ones."""
+    rc, out, s = corridor_study
+    assert rc == 0 and s["driven"] == DRIVEN_NOTE
+    assert s["drive"]["sumo_runs"] == 4   # sequential, joint on each battery, the follower check
+    # the follower alone departs little from a plan the traffic allowed (the eco controller's own drive)
+    chk = s["drive"]["follower_check"]
+    assert chk["rms_speed_diff_mps"] < 0.2 and chk["max_abs_arrival_delay_s"] < 0.5 and chk["start_offset_s"] == 0
+    for b, r in s["batteries"].items():
+        assert set(r["departure"]) == {"sequential", "joint"}
+        for side in ("sequential", "joint"):
+            dep = r["departure"][side]
+            assert dep["red_crossings"] == 0 and dep["start_offset_s"] == 0
+            assert [x["tls_id"] for x in dep["stop_bars"]] == [w["name"] for w in s["task"]["windows"]]
+            assert np.isfinite(dep["rms_speed_diff_mps"]) and dep["override_s"] >= 0.0
+            # the scored trace is the as-driven one, not the plan
+            ts = pd.read_csv(out / "cases" / b / side / "timeseries.csv")
+            tr = pd.read_csv(out / "driven" / f"{'sequential' if side == 'sequential' else 'joint_' + b}_trace.csv")
+            np.testing.assert_allclose(ts["v_mps"], tr["v_mps"], atol=1e-5)
+            assert r[side]["distance_m"] == pytest.approx(dep["distance_driven_m"], rel=1e-4)
+            # the same windows, comfort band, start and terminal SOC on both sides, as driven
+            f = r[side]
+            assert f["feasible"] and abs(f["soc_end_pct"] - f["soc_start_pct"]) <= 0.1 + 1e-6
+            assert f["comfort_max_excess_c"] <= 0.05
+        assert r["sequential_gap_pct"] == pytest.approx(
+            100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
+        assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * (1 + 1e-3) or r["joint_not_better_reason"]
+    md = (out / "comparison.md").read_text()
+    assert "How far the as-driven traces depart from the plans" in md and "as planned" in md
 
 
 @pytest.mark.parametrize("extra, message", [
@@ -113,6 +169,10 @@ def test_corridor_task_uses_stage1_windows_and_the_trace_meets_it():
     (["--cooldown-rate", "0.5"], "comfort band unreachable: T_UL"),
     (["--soc-window", "59.95", "60.05"], r"SOC window \[59.95, 60.05\] % cannot be held|SOC (lower|upper) limit"),
     (["--start", "5000"], "start = 5000"),
+    (["--t-ul", "35"], r"--t-ul 35: comfort.t_ul_c = 35(\.0)? °C is outside the allowed range \[26(\.0)?, 31(\.0)?\] °C"),
+    (["--t-ul", "20"], r"--t-ul 20: comfort.t_ll_c = 22(\.0)? °C must be below comfort.t_ul_c"),
+    (["--soc-window", "59.95", "60.05", "--battery", "physical"], r"SOC window \[59.95, 60.05\] % cannot be held"),
+    (["--soc-window", "70", "80"], r"initial_state.soc_pct = 60(\.0)? % is outside the allowed range \[70(\.0)?, 80(\.0)?\]"),
 ])
 def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra, message):
     wfile = tmp_path / "w.csv"
@@ -125,3 +185,59 @@ def test_bad_input_gets_a_clear_error_and_writes_nothing(tmp_path, capsys, extra
     assert "error" in err and "Traceback" not in err
     assert re.search(message, err), err
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_the_convex_mg_loss_is_the_envelope_of_the_exact_one_and_the_replay_keeps_the_exact_loss():
+    """The physical battery's M/G loss in the joint model: an under-estimate, equal at zero and full power,
+    convex; the model is built with it by default, with the exact loss on request, never with Eq. (3)."""
+    mot = SC.plant.motor
+    env = convex_mg_loss(mot)
+    p = np.linspace(-mot.p_regen_max_w, mot.p_max_w, 4001)
+    exact, lo = pt.motor_loss_w(p, mot), pt.motor_loss_w(p, env)
+    assert (lo <= exact + 1e-9).all() and (exact - lo).max() > 100.0   # a strict under-estimate in between
+    assert lo[np.argmin(abs(p))] == pytest.approx(0.0, abs=1e-9)
+    top = max(mot.p_max_w, mot.p_regen_max_w)
+    assert pt.motor_loss_w(top, env) == pytest.approx(pt.motor_loss_w(top, mot), rel=1e-9)
+    assert (np.diff(lo, 2) >= -1e-9).all() and (np.diff(exact, 2) < -1e-6).any()   # convex; the exact is not
+    assert (env.p_max_w, env.p_regen_max_w, env.loss_c2_per_w) == (mot.p_max_w, mot.p_regen_max_w, mot.loss_c2_per_w)
+    # the model sees the form it is asked for
+    case = cycle_case("udds", 0, 40, SC.plant)
+    for b, forms in (("physical", {"convex": "convex", "exact": "exact"}), ("eq3", {"convex": "none (Eq. 3)"})):
+        scn = SC.updated(battery=b)
+        plant = scn.plant
+        sc, _, _ = scenario_for(case, scn, 0.1, None)
+        body = {}
+        for form, seen in forms.items():
+            m = build_joint_model(sc, plant, mg_loss=form)
+            assert m.mg_loss == seen
+            k = list(m.steps)[5]
+            body[form] = []
+            for p_mg in (0.0, 5e3):   # the SOC step at the same point, M/G idle and at 5 kW
+                m.split.p_mg[k].set_value(p_mg)
+                body[form].append(pyo.value(m.split.soc_dyn[k].body))
+        if b == "physical":
+            assert body["convex"][0] == pytest.approx(body["exact"][0], abs=1e-9)
+            # 5 kW: the envelope loses less, so the model's SOC step soc[k+1] - soc[k] - Δsoc is smaller
+            # (Δsoc falls less) than with the exact loss
+            assert body["convex"][1] < body["exact"][1] - 1e-3
+    with pytest.raises(ParameterError, match="mg_loss = 'linear'; allowed"):
+        build_joint_model(sc, plant, mg_loss="linear")
+
+
+def test_the_exact_mg_loss_is_solved_when_the_envelope_does_not_converge(monkeypatch):
+    """A convex-envelope solve that stops at its iteration cap falls back to the exact loss, says so,
+    and counts the failed attempt's time."""
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="physical")
+    plant = scn.plant
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
+    warm = {"v_mps": case.reference["v_mps"].to_numpy()}
+    ok = sj.solve_joint(sc, plant, warm=warm)
+    assert ok.info["mg_loss"] == "convex" and "convex_attempt_s" not in ok.info
+    monkeypatch.setattr(sj, "CONVEX_MAX_ITER", 1)
+    fb = sj.solve_joint(sc, plant, warm=warm)
+    assert fb.info["mg_loss"].startswith("exact (the convex envelope did not converge: IPOPT returned")
+    assert fb.info["convex_attempt_iterations"] == 1 and 0.0 < fb.info["convex_attempt_s"] < fb.build_s + fb.solve_s
+    ex = sj.solve_joint(sc, plant, warm=warm, mg_loss="exact")
+    assert ex.info["mg_loss"] == "exact"
+    np.testing.assert_allclose(fb.policy["v_mps"], ex.policy["v_mps"], atol=1e-6)   # the same exact solve
