@@ -15,10 +15,13 @@ from scipy.optimize import nnls
 from hevptm.formulations.params import load_plant
 
 ROOT = Path(__file__).resolve().parents[1]
-PARAM_FILES = sorted(ROOT.glob("data/**/*.yaml"))
+#: Sweep specs (``data/sweeps/``) are study inputs — which parameters to vary — not parameter
+#: values; they are checked by ``hevptm sweep`` itself (tests/test_fleet.py).
+SPEC_FILES = sorted(ROOT.glob("data/sweeps/*.yaml"))
+PARAM_FILES = sorted(set(ROOT.glob("data/**/*.yaml")) - set(SPEC_FILES))
 #: Every file that may point at a file, module or function: data files and their READMEs, the
 #: README, and the code's docstrings and comments (LaTeX's ``\_`` read as ``_``).
-DOCS = sorted({*PARAM_FILES, *ROOT.glob("data/**/*.md"), ROOT / "README.md",
+DOCS = sorted({*PARAM_FILES, *SPEC_FILES, *ROOT.glob("data/**/*.md"), ROOT / "README.md",
                *(p for d in ("formulations", "solvers", "studies", "benchmarks") for p in (ROOT / d).rglob("*.py"))})
 PATH_REF = re.compile(r"(?<![\w/.])((?:tests|formulations|solvers|studies|data|benchmarks)/[\w./-]*\w)")
 MODULE_REF = re.compile(r"\b(hevptm(?:\.\w+)+)")
