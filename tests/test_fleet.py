@@ -18,6 +18,7 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.mip import baseline_loads, solve_mip
 from hevptm.studies import cli, corridor as cs, engine, io, progress, rundir, sweep
 from hevptm.studies.cli import main
@@ -278,15 +279,17 @@ def test_progress_is_off_when_not_a_terminal_or_quiet(capsys):
 
 
 def test_milp_reports_progress_and_gives_the_same_answer():
-    loads = baseline_loads(stop_and_go_trace(n_stops=2))
+    sc = load_scenario()
+    loads = baseline_loads(stop_and_go_trace(n_stops=2), sc)
+    split = (loads["p_trac_w"], loads["p_ac_w"], sc.plant, sc.initial.soc_pct)
     events = []
-    r0 = solve_mip(loads["p_trac_w"], loads["p_ac_w"], time_limit_s=30)
-    r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], time_limit_s=30, progress=lambda **e: events.append(e))
+    r0 = solve_mip(*split, time_limit_s=30)
+    r = solve_mip(*split, time_limit_s=30, progress=lambda **e: events.append(e))
     assert r.incumbent_j == r0.incumbent_j and r.gap == r0.gap
     assert events[-1]["done"] and events[-1]["gap"] == r.gap and events[-1]["nodes"] == r.nodes
     assert all(e["time_s"] >= 0 for e in events)
     bar = progress.MIPProgress(30, 0.005, quiet=True)  # the bar's callback takes what the solver gives
-    solve_mip(loads["p_trac_w"], loads["p_ac_w"], time_limit_s=30, progress=bar)
+    solve_mip(*split, time_limit_s=30, progress=bar)
     assert bar.events >= 1
 
 
