@@ -83,6 +83,7 @@ from hevptm.solvers.simulate import SimResult, simulate
 from . import io, plots
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, scenario_from_args
+from .progress import Steps
 from .ranking import SOC_TOL_PCT, marginal_figures, rank_runs
 
 __all__ = ["add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive", "scenario_for",
@@ -135,6 +136,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                              "exact; the repair and every replay use the exact loss")
     parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
     add_battery_argument(parser, allow_both=True)
     return parser
 
@@ -307,9 +309,22 @@ def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value
     return out
 
 
-def _print(msg: str, progress: bool) -> None:
-    if progress:
+def _print(msg: str, progress) -> None:
+    """A progress line: a phase of the run's :class:`~hevptm.studies.progress.Steps` bar, or (``progress``
+    True) a plain line."""
+    if isinstance(progress, Steps):
+        progress(msg)
+    elif progress:
         print(f"  joint: {msg}", flush=True)
+
+
+def _estimated_steps(a: dict, corridor: bool) -> int:
+    """The number of progress lines a run prints (the bar's total): Stage I and II, then per battery the
+    DP, the joint solve(s) and the frozen-coupling solves; on the corridor the SUMO drives too."""
+    per_battery = 3 if a["no_decomposition"] else 8
+    if corridor:
+        per_battery += 1 if a["no_decomposition"] else 5
+    return 2 + (4 if corridor else 0) + per_battery * len(batteries_of(a["battery"]))
 
 
 def cooldown_end_s(comfort: ComfortParams, t_cab0_c: float) -> int:
@@ -365,9 +380,18 @@ def stage2_ac(trace: pd.DataFrame, scenario: Scenario):
 
 # ------------------------------------------------------------------------------------ study
 def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = True) -> dict:
-    """Run the study (see the module notes); returns the summary written to ``summary.json``."""
+    """Run the study (see the module notes); returns the summary written to ``summary.json``.
+
+    ``progress`` (and not ``--quiet``) shows a bar over the run's phases with a line per phase."""
     a = vars(add_joint_arguments(argparse.ArgumentParser()).parse_args([]))
     a.update(vars(args) if isinstance(args, argparse.Namespace) else dict(args or {}))
+    corridor = (case.info.get("source") if case is not None else a["source"]) == "corridor"
+    with Steps(_estimated_steps(a, corridor), "joint", quiet=bool(a["quiet"]) or not progress,
+               prefix="  joint: ") as steps:
+        return _run_joint(a, out_dir, case, steps)
+
+
+def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dict:
     check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     out = Path(out_dir)
     t_start = time.perf_counter()

@@ -54,6 +54,42 @@ def say(message: str, *, quiet: bool = False) -> None:
         sys.stdout.flush()
 
 
+class Steps:
+    """A bar over a study's phases, with each phase's line printed above it.
+
+    ``steps(message)`` ends the phase before (the bar advances) and prints ``prefix + message``;
+    leaving the ``with`` block ends the last one.  ``total`` is an estimate made before the run
+    (phases that turn out not to apply leave it short; on a normal exit the bar is completed).
+    With ``quiet`` neither bar nor lines are shown; when stderr is not a terminal only the lines.
+    """
+
+    def __init__(self, total: int, desc: str, *, quiet: bool = False, prefix: str = ""):
+        self.quiet, self.prefix = quiet, prefix
+        self.started = self.done = 0  # phases begun and ended (a disabled bar counts nothing itself)
+        self.pb = bar(total, desc, quiet=quiet, unit="step")
+
+    def _end_phase(self) -> None:
+        if self.started > self.done:
+            self.done += 1
+            self.pb.update(1)
+
+    def __call__(self, message: str) -> None:
+        self._end_phase()
+        self.started += 1
+        say(self.prefix + message, quiet=self.quiet)
+
+    def __enter__(self) -> "Steps":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        self._end_phase()
+        if exc_type is None:
+            self.pb.total = self.done
+            self.pb.refresh()
+        self.pb.close()
+        return False
+
+
 class MIPProgress:
     """Progress of a MILP solve: elapsed time against the time limit, with incumbent, bound and gap.
 

@@ -4,6 +4,7 @@ sequential study's saved units under changed arguments."""
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import operator
@@ -20,7 +21,7 @@ import pytest
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.mip import baseline_loads, solve_mip
-from hevptm.studies import cli, corridor as cs, engine, io, progress, rundir, sweep
+from hevptm.studies import cli, corridor as cs, engine, io, joint as js, progress, rundir, sweep
 from hevptm.studies.cli import main
 from hevptm.studies.uncertainty import bootstrap_mean_ci
 
@@ -276,6 +277,30 @@ def test_progress_is_off_when_not_a_terminal_or_quiet(capsys):
     progress.say("not this", quiet=True)
     out = capsys.readouterr()
     assert out.out == "a line\n" and "x" not in out.err
+
+
+def test_steps_bar_advances_per_phase_prints_lines_and_is_silent_when_quiet(capsys):
+    with progress.Steps(5, "x", prefix="  s: ") as steps:
+        steps("one")
+        steps("two")
+        assert steps.done == 1 and steps.pb.total == 5 and steps.pb.disable  # not a terminal here
+    assert steps.done == 2 and steps.pb.total == 2  # completed on exit: the estimate was long
+    assert capsys.readouterr().out == "  s: one\n  s: two\n"
+    with progress.Steps(2, "x", quiet=True) as steps:
+        steps("hidden")
+    assert capsys.readouterr().out == ""
+    with pytest.raises(ZeroDivisionError):
+        with progress.Steps(3, "x", quiet=True) as steps:
+            steps("a")
+            1 / 0
+    assert steps.pb.total == 3  # a failed run leaves the estimate
+
+
+def test_joint_takes_quiet_and_estimates_its_phases():
+    a = vars(js.add_joint_arguments(argparse.ArgumentParser()).parse_args(["--quiet"]))
+    assert a["quiet"] is True
+    assert js._estimated_steps(dict(a, battery="both", no_decomposition=False), corridor=False) == 2 + 2 * 8
+    assert js._estimated_steps(dict(a, battery="eq3", no_decomposition=True), corridor=True) == 2 + 4 + 4
 
 
 def test_milp_reports_progress_and_gives_the_same_answer():
