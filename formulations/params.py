@@ -536,8 +536,7 @@ class ACMPCParams(_Validated):
 
 def load_ac_mpc(path: str | Path | None = None) -> ACMPCParams:
     """Load and validate the A/C MPC parameters (default ``data/ac_mpc.yaml``)."""
-    f = Path(path) if path else _data_path("ac_mpc.yaml")
-    return _build(ACMPCParams, read_param_file(f).get("ac_mpc"), str(f))
+    return load_section(ACMPCParams, path, "ac_mpc.yaml")
 
 
 @dataclass(frozen=True)

@@ -33,7 +33,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from .params import ParameterError, _build, _data_path, _p, _Validated, read_param_file
+from .params import ParameterError, _p, _Validated, load_section
 
 __all__ = [
     "SpatHorizonError",
@@ -326,9 +326,7 @@ def load_queue_params(path: str | Path | None = None, **overrides) -> QueueModel
 
     ``overrides`` replace single values (validated like the file's).
     """
-    f = Path(path) if path else _data_path(QUEUE_MODEL_FILE)
-    params = _build(QueueModelParams, read_param_file(f).get(QueueModelParams.SECTION), str(f))
-    return params.replace(**overrides) if overrides else params
+    return load_section(QueueModelParams, path, QUEUE_MODEL_FILE, **overrides)
 
 
 @dataclass(frozen=True)
