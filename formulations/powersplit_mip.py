@@ -75,9 +75,8 @@ import pyomo.environ as pyo
 from . import powertrain as pt
 from .blocks import add_horizon, set_scaling
 from .blocks.powersplit import (POWER_SCALE, SPLIT_DATA_LATEX, SPLIT_FUNCTIONS_LATEX, add_powersplit_block,
-                                export_loads)
-from .params import ParameterError, PlantParams
-from .scenario import load_scenario
+                                export_loads, split_inputs)
+from .params import PlantParams
 
 __all__ = ["LATEX", "mip_latex", "powersplit_data", "export_loads", "build_powersplit_mip_model", "build_powersplit_relaxed_model",
            "add_powersplit_block"]
@@ -191,14 +190,7 @@ def build_powersplit_mip_model(p_trac_w=None, p_ac_w=None, plant: PlantParams | 
         ``n_fuel_cuts``, ``n_soc_cuts``, ``terminal``, ``soc_tol_pct``, ``soc_final_pct``,
         ``min_on_s``, ``min_off_s``, ``t_s``).
     """
-    if p_trac_w is None or p_ac_w is None:  # the export scenario
-        sc = load_scenario()
-        plant = plant or sc.plant
-        loads = export_loads(sc.replace(plant=plant))
-        p_trac_w, p_ac_w = loads["p_trac_w"], loads["p_ac_w"]
-        soc0_pct = sc.initial.soc_pct if soc0_pct is None else soc0_pct
-    elif plant is None or soc0_pct is None:
-        raise ParameterError("build_powersplit_mip_model: given loads, the plant and soc0_pct are required")
+    p_trac_w, p_ac_w, plant, soc0_pct = split_inputs("build_powersplit_mip_model", p_trac_w, p_ac_w, plant, soc0_pct)
     soc0 = soc0_pct
     m = pyo.ConcreteModel(name="powersplit_relaxed" if relax else "powersplit_mip")
     horizon = add_horizon(m, len(np.asarray(p_trac_w)), plant.battery.dt_s, time_name="K1", steps_name="K")

@@ -46,7 +46,7 @@ from ..powertrain import InfeasibleDemandError, demand_exceeds_message
 from ..vehicle import trace_traction
 from . import Horizon, add_horizon, set_scaling
 
-__all__ = ["add_powersplit_block", "build_powersplit_nlp_model", "export_loads", "FORMULATIONS", "ENGINE_MODES", "POWER_SCALE", "LATEX",
+__all__ = ["add_powersplit_block", "build_powersplit_nlp_model", "export_loads", "split_inputs", "FORMULATIONS", "ENGINE_MODES", "POWER_SCALE", "LATEX",
            "SPLIT_DATA_LATEX", "SPLIT_FUNCTIONS_LATEX"]
 
 FORMULATIONS = ("linear", "nonlinear")
@@ -475,6 +475,21 @@ def export_loads(scenario: Scenario, n_s: int = 120) -> dict:
     return {"p_trac_w": tr["p_trac_w"], "p_ac_w": np.asarray(p_ac, float)}
 
 
+def split_inputs(builder: str, p_trac_w, p_ac_w, plant: PlantParams | None, soc0_pct: float | None):
+    """The loads, plant and start SOC of a stand-alone power-split model: as given (then ``plant`` and
+    ``soc0_pct`` are required), or without loads the export scenario (:func:`export_loads` on the
+    default scenario, with ``plant`` and ``soc0_pct`` if given).  Returns
+    ``(p_trac_w, p_ac_w, plant, soc0_pct)``."""
+    if p_trac_w is None or p_ac_w is None:  # the export scenario
+        sc = load_scenario()
+        plant = plant or sc.plant
+        loads = export_loads(sc.replace(plant=plant))
+        return loads["p_trac_w"], loads["p_ac_w"], plant, sc.initial.soc_pct if soc0_pct is None else soc0_pct
+    if plant is None or soc0_pct is None:
+        raise ParameterError(f"{builder}: given loads, the plant and soc0_pct are required")
+    return p_trac_w, p_ac_w, plant, soc0_pct
+
+
 def build_powersplit_nlp_model(p_trac_w=None, p_ac_w=None, plant: PlantParams | None = None,
                                soc0_pct: float | None = None) -> pyo.ConcreteModel:
     """Stand-alone nonlinear power-split block (relaxed engine mode, exact SOC dynamics) [J].
@@ -482,14 +497,7 @@ def build_powersplit_nlp_model(p_trac_w=None, p_ac_w=None, plant: PlantParams | 
     Without loads, the small export scenario of
     :func:`hevptm.formulations.powersplit_mip.export_loads` (120 s of stop-and-go).
     """
-    if p_trac_w is None or p_ac_w is None:  # the export scenario
-        sc = load_scenario()
-        plant = plant or sc.plant
-        loads = export_loads(sc.replace(plant=plant))
-        p_trac_w, p_ac_w = loads["p_trac_w"], loads["p_ac_w"]
-        soc0_pct = sc.initial.soc_pct if soc0_pct is None else soc0_pct
-    elif plant is None or soc0_pct is None:
-        raise ParameterError("build_powersplit_nlp_model: given loads, the plant and soc0_pct are required")
+    p_trac_w, p_ac_w, plant, soc0_pct = split_inputs("build_powersplit_nlp_model", p_trac_w, p_ac_w, plant, soc0_pct)
     m = pyo.ConcreteModel(name="powersplit_nlp", doc="power-split block, relaxed engine mode, exact SOC dynamics")
     horizon = add_horizon(m, len(np.asarray(p_trac_w)), plant.battery.dt_s)
     add_powersplit_block(m, horizon, plant, p_trac_w, p_ac_w, soc0_pct=soc0_pct,
