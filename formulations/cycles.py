@@ -2,6 +2,18 @@
 
 A trace is a pandas frame with columns ``t_s`` [s] and ``v_mps`` [m/s] at a uniform 1 s step
 (Eq. (3) is identified at 1 s).  Built-in cycles ship in ``data/cycles/`` with their source.
+
+Road grade
+----------
+A trace may carry the road grade as ``grade_pct`` (rise per distance travelled over step ``k``, [%]) or the
+elevation ``z_m`` [m] of every sample (one of the two).  :func:`validate_trace` turns ``z_m`` into
+``grade_pct`` of every step, ``100 (z[k+1] - z[k]) / ds_k`` with the step's distance
+``ds_k = (v[k] + v[k+1]) / 2 · dt`` (the convention of :mod:`hevptm.formulations.vehicle`; the last
+step, which has no next sample, is flat), so that the road load's grade work over the trace is
+exactly ``m g (z_end - z_0)``.  :func:`trace_grade_rad` gives the grade the road-load function
+takes: ``grade_pct / 100`` (the small-angle form of
+:func:`hevptm.formulations.vehicle.road_load_force_n`, ``sin θ ≈ tan θ``).  A trace without either
+column is flat (grade 0).
 """
 
 from __future__ import annotations
@@ -21,6 +33,8 @@ SYNTHETIC_CYCLES = {"stopgo": "stopgo", "stop-and-go": "stopgo", "urban": "stopg
 CYCLE_HELP = "udds, hwfet, stopgo (synthetic urban stop-and-go) or a CSV file with columns t_s [s], v_mps [m/s]"
 DT_S = 1.0
 REQUIRED_COLUMNS = ("t_s", "v_mps")
+GRADE_COLUMNS = ("grade_pct", "z_m")  # optional, one of the two
+GRADE_MAX_PCT = 30.0  # steepest grade accepted in a trace [%] (public roads stay below ~25-30 %)
 
 
 class TraceError(ParameterError):
@@ -35,11 +49,15 @@ def builtin_cycle_path(name: str) -> Path:
 def validate_trace(df: pd.DataFrame, where: str = "trace", v_max_mps: float = 40.0) -> pd.DataFrame:
     """Check a speed trace and return it as a clean float frame.
 
+    Columns ``t_s, v_mps``, and ``grade_pct`` when the trace carries ``grade_pct`` or ``z_m`` (see
+    the module notes).
+
     Raises
     ------
     TraceError
         Naming the column/row and the allowed range when columns are missing, values are
-        non-finite or negative or above ``v_max_mps``, or time steps are not uniform 1 s.
+        non-finite or negative or above ``v_max_mps``, time steps are not uniform 1 s, both
+        ``grade_pct`` and ``z_m`` are given, or a grade lies outside ``±GRADE_MAX_PCT``.
     """
     df = df.rename(columns=lambda c: c.strip() if isinstance(c, str) else c)
     missing = [c for c in REQUIRED_COLUMNS if c not in df.columns]
@@ -69,7 +87,52 @@ def validate_trace(df: pd.DataFrame, where: str = "trace", v_max_mps: float = 40
         raise TraceError(
             f"{where}: t_s must advance in uniform steps of {DT_S} s (Eq. (3) is identified at 1 s); "
             f"step {i}->{i + 1} is {dt[i]} s. Resample first (hevptm.formulations.cycles.resample_trace)")
+    grade = _grade_pct(df, v, where)
+    if grade is not None:
+        out["grade_pct"] = grade
     return out.reset_index(drop=True)
+
+
+def _grade_pct(df: pd.DataFrame, v_mps: np.ndarray, where: str) -> np.ndarray | None:
+    """The ``grade_pct`` of every step from a ``grade_pct`` or ``z_m`` column (module notes); None if neither."""
+    given = [c for c in GRADE_COLUMNS if c in df.columns]
+    if not given:
+        return None
+    if len(given) > 1:
+        raise TraceError(f"{where}: give either grade_pct [%] or z_m [m], not both")
+    col = given[0]
+    x = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+    bad = ~np.isfinite(x)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise TraceError(f"{where}: {col} must be finite numbers; row {i} is {_shown(df[col].iloc[i])}")
+    if col == "grade_pct":
+        grade = x
+    else:
+        dz = np.append(np.diff(x), 0.0)
+        ds = 0.5 * (v_mps + np.append(v_mps[1:], v_mps[-1])) * DT_S
+        moving = ds > 0.0
+        still = ~moving & (dz != 0.0)
+        if still.any():
+            i = int(np.argmax(still))
+            raise TraceError(f"{where}: z_m changes by {dz[i]:g} m from row {i} to {i + 1} while the vehicle "
+                             "stands (v_mps = 0); elevation can change only with distance travelled")
+        grade = np.where(moving, 100.0 * dz / np.where(moving, ds, 1.0), 0.0)
+    off = np.abs(grade) > GRADE_MAX_PCT
+    if off.any():
+        i = int(np.argmax(off))
+        what = "grade_pct" if col == "grade_pct" else f"grade_pct (from z_m, rows {i}-{i + 1})"
+        raise TraceError(f"{where}: {what} = {grade[i]:.4g} % at row {i} is outside the allowed range "
+                         f"[-{GRADE_MAX_PCT:g}, {GRADE_MAX_PCT:g}] %")
+    return grade
+
+
+def trace_grade_rad(trace: pd.DataFrame):
+    """Road grade of every step for :func:`hevptm.formulations.vehicle.road_load_force_n` [rad]:
+    ``grade_pct / 100`` of a validated trace (small angle), or ``0.0`` for a flat trace (no column)."""
+    if "grade_pct" not in trace.columns:
+        return 0.0
+    return trace["grade_pct"].to_numpy(dtype=float) / 100.0
 
 
 def _shown(x) -> str:

@@ -225,6 +225,18 @@ BATTERY_MODELS = ("eq3", "physical")
 
 
 @dataclass(frozen=True)
+class VehicleOrigin:
+    """Where a plant built from a FASTSim vehicle came from (:func:`hevptm.formulations.vehicles.load_vehicle`).
+
+    ``eq3_ok`` is true only for the vehicle the paper's Eq. (3) was identified on (the Prius).
+    """
+
+    name: str
+    source: str
+    eq3_ok: bool = False
+
+
+@dataclass(frozen=True)
 class PlantParams:
     """All plant parameter sets."""
 
@@ -238,10 +250,15 @@ class PlantParams:
     #: circuit, :mod:`hevptm.formulations.battery`; needs ``battery_ecm``)
     battery_model: str = "eq3"
     battery_ecm: "EquivalentCircuitParams | None" = None
+    #: the FASTSim vehicle the plant was built from (``None``: the reference plant, ``data/prius.yaml``)
+    origin: VehicleOrigin | None = None
 
     def __post_init__(self) -> None:
         if self.battery_model not in BATTERY_MODELS:
             raise ParameterError(f"battery_model = {self.battery_model!r}; allowed {list(BATTERY_MODELS)}")
+        if self.battery_model == "eq3" and self.origin is not None and not self.origin.eq3_ok:
+            raise ParameterError(f"--battery eq3: Eq. (3) is identified on the Prius, not on {self.origin.name}; "
+                                 "use --battery physical")
         if self.battery_model == "physical" and self.battery_ecm is None:
             raise ParameterError("battery_model = 'physical' needs the equivalent-circuit parameters "
                                  "(battery_ecm; see load_battery_ecm)")

@@ -74,6 +74,32 @@ def engine_efficiency(p_eng_w, p: EngineParams):
     return np.divide(pe, engine_fuel_power_w(pe, p), out=np.zeros_like(pe), where=pe > 0)
 
 
+def fit_engine_fuel_line(p_max_w: float, p_min_w: float, eff_frac, eff_curve, n: int = 300):
+    """Fit the fuel line ``a0 + a1 P + a2 P²`` of :func:`engine_fuel_power_w` to an efficiency curve.
+
+    Non-negative least squares on the *relative* error of ``P / eff(P / P_max)`` at ``n`` points
+    evenly spaced over ``P`` in ``[p_min_w, p_max_w]`` (each row ``[1, P, P²] / P_fuel(P)``, right-hand
+    side 1; the fit of ``data/prius.yaml``, described in ``data/README.md``).
+
+    Parameters
+    ----------
+    p_max_w, p_min_w : float
+        Engine rating and lowest engine-on power [W].
+    eff_frac, eff_curve : array
+        Efficiency curve [-] over output power as a fraction of ``p_max_w`` [-].
+
+    Returns
+    -------
+    (a0 [W], a1 [-], a2 [1/W], largest relative error of the fitted fuel power [-])
+    """
+    p = np.linspace(p_min_w, p_max_w, n)
+    p_fuel = p / np.interp(p / p_max_w, eff_frac, eff_curve)
+    a = np.column_stack([np.ones_like(p), p, p * p]) / p_fuel[:, None]
+    coef, _ = nnls(a, np.ones_like(p))
+    fit = coef[0] + coef[1] * p + coef[2] * p * p
+    return float(coef[0]), float(coef[1]), float(coef[2]), float(np.max(np.abs(fit / p_fuel - 1.0)))
+
+
 # ---------------------------------------------------------------------------------- motor / gen
 def motor_loss_w(p_mg_w, p: MotorParams):
     """Electrical losses of the motor/generator and inverter at mechanical power ``p_mg_w`` [W].

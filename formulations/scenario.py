@@ -38,6 +38,7 @@ from .params import (
     load_run_conditions,
     with_battery,
 )
+from .vehicles import load_vehicle
 
 __all__ = ["Scenario", "ControllerSettings", "load_scenario", "Ambient", "InitialState", "ComfortParams"]
 
@@ -131,23 +132,31 @@ class Scenario:
         return sc.replace(controllers=controllers, **parts)
 
 
-def load_scenario(battery: str = "eq3", *, vehicle_file: str | Path | None = None, cabin_file: str | Path | None = None,
-                  scenario_file: str | Path | None = None, controllers_file: str | Path | None = None,
-                  ac_mpc_file: str | Path | None = None) -> Scenario:
+def load_scenario(battery: str | None = "eq3", *, vehicle_file: str | Path | None = None,
+                  cabin_file: str | Path | None = None, scenario_file: str | Path | None = None,
+                  controllers_file: str | Path | None = None, ac_mpc_file: str | Path | None = None,
+                  vehicle: str | Path | None = None) -> Scenario:
     """Build the scenario from ``data/`` (each file replaceable; default the package's).
 
     Parameters
     ----------
-    battery : {"eq3", "physical"}
-        Battery model of the plant.
+    battery : {"eq3", "physical"} or None
+        Battery model of the plant; ``None``: the vehicle's default (``eq3`` for the reference
+        plant and the catalog's Prius, ``physical`` for any other ``vehicle``).
     vehicle_file, cabin_file : path, optional
         Plant files (default ``data/prius.yaml``, ``data/cabin.yaml``).
+    vehicle : str or path, optional
+        A FASTSim hybrid instead of ``vehicle_file``: a catalog name or a FASTSim file
+        (:func:`hevptm.formulations.vehicles.load_vehicle`).
     scenario_file : path, optional
         Ambient, initial state and comfort band (default ``data/scenario.yaml``).
     controllers_file, ac_mpc_file : path, optional
         Controller settings (default ``data/controllers.yaml``, ``data/ac_mpc.yaml``).
     """
-    plant = with_battery(load_plant(vehicle_file, cabin_file), battery)
+    if vehicle is not None and vehicle_file is not None:
+        raise ParameterError("give a vehicle (--vehicle) or a vehicle_file, not both")
+    plant = load_vehicle(vehicle, cabin_file).plant if vehicle is not None else load_plant(vehicle_file, cabin_file)
+    plant = with_battery(plant, battery or plant.battery_model)
     ambient, initial, comfort = load_run_conditions(scenario_file)
     rule, ac = load_controllers(controllers_file)
     return Scenario(plant, ambient, initial, comfort, ControllerSettings(rule, ac, load_ac_mpc(ac_mpc_file)))

@@ -5,7 +5,8 @@ here and judged by the energy this simulator reports, never by an optimizer's ob
 
 Per step ``k`` (interval ``[t_k, t_k+1)``):
 
-1. traction demand from the speed trace (:func:`hevptm.formulations.vehicle.trace_traction`);
+1. traction demand from the speed trace and its grade, if it carries one
+   (:func:`hevptm.formulations.vehicle.trace_traction`, :func:`hevptm.formulations.cycles.trace_grade_rad`);
 2. the A/C controller sets ``W_bl, T_evap^sp``; the A/C power follows from the current cabin
    state and the step's mean speed, then the cabin states advance (Eqs. 1–2);
 3. the power-split controller sets the engine power (0 = off); the plant keeps ``P_M/G`` within
@@ -41,7 +42,7 @@ import pandas as pd
 from hevptm.formulations import cabin as cab
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import SocWindowError, battery_model
-from hevptm.formulations.cycles import validate_trace
+from hevptm.formulations.cycles import trace_grade_rad, validate_trace
 from hevptm.formulations.params import ParameterError, PlantParams
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.powertrain import InfeasibleDemandError, apply_split, demand_exceeds_message
@@ -56,6 +57,7 @@ TIMESERIES_COLUMNS = [
     "t_cab_c", "t_int_c", "t_shell_c", "t_evap_c", "t_evap_sp_c", "w_bl_kgps", "eta_ac", "p_driveline_loss_w",
 ]
 SOC_WINDOW_MODES = ("raise", "flag")
+AC_OFF_FLOW_KGPS = 1e-9  # blower flow with the A/C off: the supply air exchanges no heat (~1e-6 W)
 
 
 @dataclass
@@ -84,9 +86,11 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Sce
     Parameters
     ----------
     trace : DataFrame
-        Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s (validated).
+        Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s, and optionally ``grade_pct`` or
+        ``z_m`` (validated, :func:`hevptm.formulations.cycles.validate_trace`).
     ac_controller, split_controller
-        Controller objects (see :mod:`hevptm.solvers.baseline`).
+        Controller objects (see :mod:`hevptm.solvers.baseline`); ``ac_controller=None`` runs with
+        the A/C off (no A/C load; the cabin warms passively).
     scenario : Scenario
         The plant (``scenario.plant``), the ambient (``scenario.ambient``) and the initial SOC and
         cabin states (``scenario.initial``) of the run
@@ -122,8 +126,9 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Sce
     v = trace["v_mps"].to_numpy()
     n = len(t)
     v_mean, _ = step_kinematics(v)
-    tr = trace_traction(v, plant.vehicle, plant.motor)
-    ac_controller.reset(plant, dict(x))
+    tr = trace_traction(v, plant.vehicle, plant.motor, grade_rad=trace_grade_rad(trace))
+    if ac_controller is not None:
+        ac_controller.reset(plant, dict(x))
     split_controller.reset(plant, soc)
 
     cols = {name: np.zeros(n) for name in TIMESERIES_COLUMNS}
@@ -132,13 +137,16 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Sce
     t0, last = time.perf_counter(), 0.0
     for k in range(n):
         obs = dict(x, k=k, t_s=t[k], v_mps=v_mean[k], soc_pct=soc, t_amb_c=t_amb, q_solar_w=q_sol)
-        w_bl, t_sp = ac_controller.act(k, obs)
-        w_bl = min(max(w_bl, c.w_bl_min_kgps), c.w_bl_max_kgps)
-        t_sp = min(max(t_sp, c.t_evap_sp_min_c), c.t_evap_sp_max_c)
         eta = cab.eta_ac(v_mean[k], c)
-        p_comp = cab.compressor_power_w(w_bl, x["t_cab_c"], t_amb, x["t_evap_c"], c) / eta
-        p_comp = max(p_comp, 0.0)
-        p_bl = cab.blower_power_w(w_bl, c)
+        if ac_controller is None:  # A/C off: blower stopped (a vanishing flow), no load
+            w_bl, t_sp, p_comp, p_bl = AC_OFF_FLOW_KGPS, c.t_evap_sp_max_c, 0.0, 0.0
+        else:
+            w_bl, t_sp = ac_controller.act(k, obs)
+            w_bl = min(max(w_bl, c.w_bl_min_kgps), c.w_bl_max_kgps)
+            t_sp = min(max(t_sp, c.t_evap_sp_min_c), c.t_evap_sp_max_c)
+            p_comp = cab.compressor_power_w(w_bl, x["t_cab_c"], t_amb, x["t_evap_c"], c) / eta
+            p_comp = max(p_comp, 0.0)
+            p_bl = cab.blower_power_w(w_bl, c)
         p_ac = p_comp + p_bl
         p_trac = tr["p_trac_w"][k]
         obs.update(p_trac_w=p_trac, p_ac_w=p_ac)

@@ -17,10 +17,11 @@ import sys
 from hevptm.formulations.cycles import CYCLE_HELP
 from hevptm.formulations.params import BATTERY_MODELS, ParameterError
 from hevptm.formulations.scenario import Scenario, load_scenario
+from hevptm.formulations.vehicles import VEHICLE_HELP
 
 __all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
            "add_comfort_arguments",
-           "add_battery_argument", "batteries_of", "int_at_least", "scenario_from_args"]
+           "add_battery_argument", "add_vehicle_argument", "batteries_of", "int_at_least", "scenario_from_args"]
 
 
 class _DeprecatedAlias(argparse.Action):
@@ -72,15 +73,24 @@ def add_comfort_arguments(parser: argparse.ArgumentParser) -> None:
                              "data/scenario.yaml)")
 
 
-def add_battery_argument(parser: argparse.ArgumentParser, allow_both: bool = False) -> argparse.ArgumentParser:
-    """Add ``--battery {eq3,physical}`` (and ``both`` when ``allow_both``) to a study's options."""
+def add_battery_argument(parser: argparse.ArgumentParser, allow_both: bool = False,
+                         by_vehicle: bool = False) -> argparse.ArgumentParser:
+    """Add ``--battery {eq3,physical}`` (and ``both`` when ``allow_both``) to a study's options;
+    ``by_vehicle``: no fixed default, the ``--vehicle``'s (eq3 for the Prius, physical otherwise)."""
     choices = list(BATTERY_MODELS) + (["both"] if allow_both else [])
-    default = "both" if allow_both else "eq3"
+    default = None if by_vehicle else ("both" if allow_both else "eq3")
+    shown = "eq3 for the Prius, physical for another --vehicle" if by_vehicle else "%(default)s"
     parser.add_argument("--battery", choices=choices, default=default,
                         help="battery model of the plant: eq3 (the paper's Eq. 3) or physical (equivalent-circuit "
                              f"Li-ion pack, data/battery_ecm.yaml){'; both runs each' if allow_both else ''} "
-                             "(default %(default)s)")
+                             f"(default {shown})")
     return parser
+
+
+def add_vehicle_argument(parser: argparse.ArgumentParser) -> None:
+    """``--vehicle FILE_OR_NAME``: the plant of a FASTSim hybrid (default: the reference plant, data/prius.yaml)."""
+    parser.add_argument("--vehicle", default=None,
+                        help=f"the vehicle: {VEHICLE_HELP} (default: the reference plant, data/prius.yaml)")
 
 
 def batteries_of(choice: str) -> tuple[str, ...]:
@@ -100,8 +110,8 @@ def scenario_from_args(args, ac_mpc_file=None) -> Scenario:
     (an argparse namespace or a dict; missing or ``None`` options keep ``data/``'s values).
     ``--battery both`` builds the Eq. (3) plant (switch with ``scenario.updated(battery=...)``)."""
     a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
-    battery = a.get("battery") or "eq3"
-    sc = load_scenario("eq3" if battery == "both" else battery, ac_mpc_file=ac_mpc_file)
+    battery = a.get("battery")
+    sc = load_scenario("eq3" if battery == "both" else battery, ac_mpc_file=ac_mpc_file, vehicle=a.get("vehicle"))
     given = {field: a.get(key) for field, (key, _) in SCENARIO_OPTIONS.items()}
     try:
         return sc.updated(**given)

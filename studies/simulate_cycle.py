@@ -11,7 +11,7 @@ from hevptm.solvers.simulate import simulate
 
 from . import io, plots
 from .options import (add_ambient_arguments, add_battery_argument, add_cycle_argument, add_set_point_argument,
-                      add_soc0_argument, scenario_from_args)
+                      add_soc0_argument, add_vehicle_argument, scenario_from_args)
 
 
 def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
@@ -20,11 +20,16 @@ def add_simulate_arguments(p: argparse.ArgumentParser) -> None:
     add_ambient_arguments(p)
     add_soc0_argument(p)
     add_set_point_argument(p)
-    add_battery_argument(p)
+    add_battery_argument(p, by_vehicle=True)
+    add_vehicle_argument(p)
+    p.add_argument("--ac", choices=("on", "off"), default="on",
+                   help="on: the constant set-point A/C controller; off: no A/C load (as FASTSim's vehicle runs "
+                        "without HVAC) (default on)")
 
 
-def _baseline(trace, sc):
-    return simulate(trace, ConstantSetpointAC.from_scenario(sc), RuleBasedSplit.from_scenario(sc), sc)
+def _baseline(trace, sc, ac: str = "on"):
+    return simulate(trace, ConstantSetpointAC.from_scenario(sc) if ac == "on" else None,
+                    RuleBasedSplit.from_scenario(sc), sc)
 
 
 def run_simulate(args: argparse.Namespace) -> dict:
@@ -32,12 +37,16 @@ def run_simulate(args: argparse.Namespace) -> dict:
     plots into ``args.out``; returns the summary."""
     sc = scenario_from_args(args)
     trace = load_trace(args.cycle, sc.plant.vehicle.speed_limit_mps)
-    res = _baseline(trace, sc)
-    summary = {"cycle": str(args.cycle), "controller": "constant", "method": "rule", **res.summary}
+    ac = getattr(args, "ac", "on")
+    res = _baseline(trace, sc, ac)
+    summary = {"cycle": str(args.cycle), "controller": "constant" if ac == "on" else "off", "method": "rule",
+               **res.summary}
+    if sc.plant.origin is not None:
+        summary["vehicle"] = sc.plant.origin.name
     timings = io.pop_timings(summary)
-    if sc.plant.battery_model != "eq3":
+    if sc.plant.battery_model != "eq3" and (sc.plant.origin is None or sc.plant.origin.eq3_ok):
         # the same run on Eq. (3), for the comparison of the two battery models
-        ref = _baseline(trace, sc.updated(battery="eq3")).summary
+        ref = _baseline(trace, sc.updated(battery="eq3"), ac).summary
         summary["eq3_energy_equiv_mj"] = ref["energy_equiv_mj"]
         summary["vs_eq3_pct"] = 100.0 * (res.summary["energy_equiv_mj"] / ref["energy_equiv_mj"] - 1.0)
     out = Path(args.out)

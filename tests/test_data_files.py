@@ -10,15 +10,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from scipy.optimize import nnls
 
 from hevptm.formulations.params import load_plant
+from hevptm.formulations.powertrain import fit_engine_fuel_line
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Sweep specs (``data/sweeps/``) are study inputs — which parameters to vary — not parameter
 #: values; they are checked by ``hevptm sweep`` itself (tests/test_fleet.py).
 SPEC_FILES = sorted(ROOT.glob("data/sweeps/*.yaml"))
-PARAM_FILES = sorted(set(ROOT.glob("data/**/*.yaml")) - set(SPEC_FILES))
+#: Vehicle files copied from FASTSim (as FASTSim writes them) and the catalog naming them are not
+#: parameter files; formulations/vehicles.py reads and checks them (tests/test_vehicles.py).
+VEHICLE_FILES = sorted(set(ROOT.glob("data/vehicles/*.yaml")) - {ROOT / "data/vehicles/fastsim_defaults.yaml"})
+PARAM_FILES = sorted(set(ROOT.glob("data/**/*.yaml")) - set(SPEC_FILES) - set(VEHICLE_FILES))
 #: Every file that may point at a file, module or function: data files and their READMEs, the
 #: README, and the code's docstrings and comments (LaTeX's ``\_`` read as ``_``).
 DOCS = sorted({*PARAM_FILES, *SPEC_FILES, *ROOT.glob("data/**/*.md"), ROOT / "README.md",
@@ -30,12 +33,9 @@ MODULE_REF = re.compile(r"\b(hevptm(?:\.\w+)+)")
 def test_engine_fuel_line_reproduces_from_the_stored_curve():
     """The fit described in data/README.md, from engine.eff_curve_* of data/prius.yaml."""
     e = load_plant().engine
-    p = np.linspace(3000.0, e.p_max_w, 300)
-    p_fuel = p / np.interp(p / e.p_max_w, e.eff_curve_frac, e.eff_curve_eff)
-    coef, _ = nnls(np.column_stack([np.ones_like(p), p, p * p]) / p_fuel[:, None], np.ones_like(p))
+    *coef, err = fit_engine_fuel_line(e.p_max_w, 3000.0, e.eff_curve_frac, e.eff_curve_eff)
     np.testing.assert_allclose(coef, [e.fuel_a0_w, e.fuel_a1, e.fuel_a2_per_w], rtol=1e-6)
-    fit = coef[0] + coef[1] * p + coef[2] * p * p
-    assert np.max(np.abs(fit / p_fuel - 1)) == pytest.approx(0.036, abs=5e-4)
+    assert err == pytest.approx(0.036, abs=5e-4)
 
 
 def _resolves(dotted: str) -> bool:
