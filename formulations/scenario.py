@@ -132,7 +132,7 @@ class Scenario:
         return sc.replace(controllers=controllers, **parts)
 
 
-def load_scenario(battery: str | None = "eq3", *, vehicle_file: str | Path | None = None,
+def load_scenario(battery: str | None = None, *, vehicle_file: str | Path | None = None,
                   cabin_file: str | Path | None = None, scenario_file: str | Path | None = None,
                   controllers_file: str | Path | None = None, ac_mpc_file: str | Path | None = None,
                   vehicle: str | Path | None = None) -> Scenario:

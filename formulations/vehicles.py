@@ -21,8 +21,9 @@ derives
 * the physical battery (:mod:`hevptm.formulations.battery`): the reference pack's cells
   (``data/battery_ecm.yaml``) with capacity scaled to the vehicle's battery energy and resistance
   scaled inversely (more cells in parallel), i.e. the same voltage and C-rate behaviour;
-* the battery power limits: FASTSim's ``pwr_out_max`` unless it exceeds what the motor can draw at
-  its rating (FASTSim writes 1000 kW for "no limit"), then the motor's electrical input at rated power.
+* the battery power limits: FASTSim's ``pwr_out_max``, unless it is at least ``PLACEHOLDER_FACTOR``
+  times what the motor draws at its rating (FASTSim writes 1000 kW for "no limit"): then the
+  motor's electrical input at rated power.
 
 What does not (the reference plant's values, ``data/prius.yaml``, or ``data/vehicles/fastsim_defaults.yaml``)
 ----------------------------------------------------------------------------------------------------------------
@@ -82,6 +83,8 @@ VEHICLE_HELP = ("a vehicle the workbench ships (hevptm vehicles lists them), a F
 REFERENCE_FILE = "data/prius.yaml"
 ECM_FILE = "data/battery_ecm.yaml"
 DEFAULTS_FILE = "data/vehicles/fastsim_defaults.yaml"
+#: a battery power rating this many times the motor's electrical input is FASTSim's "no limit" (it writes 1000 kW)
+PLACEHOLDER_FACTOR = 5.0
 
 
 class VehicleError(ParameterError):
@@ -111,6 +114,18 @@ class VehicleBuild:
     plant: PlantParams
     provenance: dict
     fit: dict
+
+    def table(self) -> pd.DataFrame:
+        """Every value of the plant with its source: columns ``parameter, value, source``."""
+        rows = []
+        for key, src in sorted(self.provenance.items()):
+            section, field = key.split(".", 1)
+            part = self.plant.battery_ecm if section == "battery_ecm" else getattr(self.plant, section)
+            value = getattr(part, field, "")
+            if isinstance(value, tuple):
+                value = "[" + ", ".join(f"{x:.4g}" for x in value) + "]"
+            rows.append({"parameter": key, "value": value, "source": src})
+        return pd.DataFrame(rows)
 
 
 # ------------------------------------------------------------------------------------ files
@@ -386,7 +401,8 @@ def load_vehicle(spec: str | Path, cabin_file: str | Path | None = None) -> Vehi
         missing, empty or out of range, a vehicle that is not a fuel-burning hybrid.
     """
     path, row, entry = _resolve(spec)
-    where = f"{path}@{row}" if row is not None else str(path)
+    shown = f"data/vehicles/{entry['file']}" if entry else str(path)
+    where = f"{shown}@{row}" if row is not None else shown
     d = _defaults()
     if path.suffix.lower() == ".csv":
         name, vals, curves = _from_fastsim2(_read_fastsim2(path, row), where, d)
@@ -447,10 +463,10 @@ def load_vehicle(spec: str | Path, cabin_file: str | Path | None = None) -> Vehi
         for k in ("p_dis_max_w", "p_chg_max_w"):
             if f"battery.{k}" in keep:
                 limits[k] = reference("battery", k, "catalog reference_fields")
-            elif p_out > p_cap:
+            elif p_out >= PLACEHOLDER_FACTOR * p_cap:
                 limits[k] = p_cap
                 prov[f"battery.{k}"] = (f"motor electrical input at rating, motor.p_max_w / eff(1) = {p_cap:.0f} W "
-                                        f"(below {prov['battery.p_out_max_w']} = {p_out:.0f} W)")
+                                        f"({prov['battery.p_out_max_w']} = {p_out:.0f} W stands for no limit)")
             else:
                 limits[k] = p_out
                 prov[f"battery.{k}"] = prov["battery.p_out_max_w"]

@@ -30,6 +30,7 @@ from pathlib import Path
 
 from hevptm.formulations import export, registry
 from hevptm.formulations.params import ParameterError
+from hevptm.formulations.vehicles import VEHICLE_HELP, catalog_table, load_vehicle
 
 from . import engine as engines
 from . import io, rundir
@@ -189,6 +190,23 @@ def _cmd_models(args) -> int:
     return 0
 
 
+def _cmd_vehicles(args) -> int:
+    if args.vehicle is None:
+        t = catalog_table()
+        print(f"{'name':14s} {'vehicle':42s} {'mass kg':>8s} {'engine kW':>9s} {'motor kW':>8s} {'battery kWh':>11s}"
+              "  battery models  source")
+        for r in t.itertuples():
+            print(f"{r.name:14s} {r.vehicle:42s} {r.mass_kg:8.0f} {r.engine_kw:9.0f} {r.motor_kw:8.0f} "
+                  f"{r.battery_kwh:11.3f}  {r.battery:14s}  {r.source}")
+        return 0
+    b = load_vehicle(args.vehicle)
+    print(f"{b.name}: {b.plant.origin.source}")
+    for r in b.table().itertuples():
+        print(f"  {r.parameter:30s} {r.value!s:>14.14s}  {r.source}")
+    print("  fits: " + ", ".join(f"{k} {v:.4g}" for k, v in b.fit.items()))
+    return 0
+
+
 def _check_export(args) -> None:
     rundir.check_output_file(args.out, EXPORT_SUFFIXES[args.format], what=f"--format {args.format} writes "
                              f"{EXPORT_CONTENT[args.format]}")
@@ -318,6 +336,12 @@ def build_parser() -> argparse.ArgumentParser:
                 description="Write a model of the workbench for a small default scenario as NL (.nl), LP (.lp), "
                             "GAMS (.gms), MPS (.mps), LaTeX (.tex, compact indexed form) or a Markdown summary "
                             "(.md); the file's extension must match --format.")
+    add_command(sub, "vehicles", _cmd_vehicles,
+                lambda p: p.add_argument("vehicle", nargs="?", default=None, help=f"show one: {VEHICLE_HELP}"),
+                output=None, help="list the hybrids available for --vehicle, or show one's parameters and sources",
+                description="Without an argument: the hybrids the workbench ships (name, source, mass, engine and "
+                            "motor power, battery energy). With one: every plant value built from it, with the "
+                            "file and field it came from, and the errors of the engine and motor fits.")
     add_command(sub, "models", _cmd_models, output=None, help="list the models that can be exported",
                 description="List the registered algebraic models.")
     add_command(sub, "demo", _cmd_demo, engines.add_engine_arguments, resumable=True,
