@@ -142,16 +142,19 @@ def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, e
           flush=True)
     rd.start_unit("traces")
     base, eco, info = one_vehicle_traces(seed, release_s, lane, engine=eng)
-    io.write_csv(out / "trace_baseline.csv", base, float_format=None)
-    io.write_csv(out / "trace_eco.csv", eco, float_format=None)
-    io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})
-    rd.finish_unit("traces", key)
+    files = [io.write_csv(out / "trace_baseline.csv", base, float_format=None),
+             io.write_csv(out / "trace_eco.csv", eco, float_format=None),
+             io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})]
+    rd.finish_unit("traces", key, files)
     return _load_traces(out)
 
 
 def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3",
                 args=None) -> int:
     quiet = bool(getattr(args, "quiet", False))
+    # README: a re-run with other arguments recomputes what changed; say so
+    rd.check_arguments(dict(seed=seed, release=release_s, lane=lane, piloting=piloting, battery=battery), refuse=False,
+                       what="sequential study")
     with engines.from_args(args if args is not None else {}, default_workers=1) as eng:  # started when needed
         base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng)
         s = run_sequential(base, eco, rd.path, scenario_from_args({"battery": battery}), piloting=piloting, info=info,

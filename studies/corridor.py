@@ -1092,12 +1092,12 @@ class _Fleet:
 
     def _save(self, v: _Vehicle, rec: dict) -> None:
         folder = v.study.folder(self.rd.path)
-        for mode in ("baseline", "eco"):
-            io.atomic_write_text(folder / "traces" / f"{v.vid}_{mode}.csv", rec["trace_csv"][mode])
+        files = [io.atomic_write_text(folder / "traces" / f"{v.vid}_{mode}.csv", rec["trace_csv"][mode])
+                 for mode in ("baseline", "eco")]
         self.result.plan_solve_s += rec.get("plan_solve_s", 0.0)
         saved = {k: rec[k] for k in ("row", "crossings", "overrides", "plans", "predictions")}
         path = io.write_json(folder / "vehicles" / f"{v.vid}.json", saved)
-        self.rd.finish_unit(v.unit, v.key)
+        self.rd.finish_unit(v.unit, v.key, [*files, path])
         self.result.records[v.study.name][v.vid] = io.read_json(path)  # the same as a resumed run reads
         self.n_done += 1
         progress.say(f"  corridor: {v.unit} (SUMO seed {v.seed}): saving {rec['row']['saving_pct']:+.1f} %; "
@@ -1107,7 +1107,7 @@ class _Fleet:
         folder = v.study.folder(self.rd.path)
         path = io.write_json(folder / "vehicles" / f"{v.vid}.json",
                              dict(vehicle_id=v.vid, failed=True, attempts=v.errors))
-        self.rd.finish_unit(v.unit, v.key)
+        self.rd.finish_unit(v.unit, v.key, [path])
         self.result.records[v.study.name][v.vid] = io.read_json(path)
         self.n_done += 1
 
@@ -1473,6 +1473,9 @@ def run_corridor(args, out_dir, engine: engines.Engine | None = None) -> dict:
     studies = [Study(f"{c.twin_driver}_{c.comm_range_m:g}m" if multi else "", c, settings) for c in cfgs]
     config = dict(studies=[asdict(c) for c in cfgs], no_plot=opts["no_plot"])
     with rundir.open_run(out, "corridor", config=config) as rd:
+        # the README's promise: a directory of other arguments is refused, not replaced
+        rd.check_arguments(config["studies"][0] if not multi else {"studies": config["studies"]},
+                           what="corridor study")
         fleet = run_studies(rd, studies, make, retry_failed=opts["retry_failed"], quiet=opts["quiet"])
         summaries, files = [], []
         for st in studies:

@@ -555,7 +555,9 @@ def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Cal
     units : iterable of Unit
         In an order where every unit comes after its ``needs``.
     save : callable
-        ``save(name, result)`` writes a computed unit's files (atomically, :mod:`~hevptm.studies.io`).
+        ``save(name, result)`` writes a computed unit's files (atomically, :mod:`~hevptm.studies.io`)
+        and returns their paths (None: the files under the folder ``rd.path / name``); their
+        content hashes are recorded with the unit, so an edited or truncated file is recomputed.
     load : callable
         ``load(name)`` reads a saved unit back, or returns None if its files are missing or
         unreadable (it is then recomputed).  Every result handed on — to ``needs`` and in the
@@ -579,7 +581,7 @@ def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Cal
         def launch(u: Unit) -> None:
             args, kwargs = (u.prepare(done) if u.prepare is not None else (u.args, u.kwargs))
             if on_start:
-                on_start(u.name, rd.unit_recorded(u.name) and not rd.unit_done(u.name, u.key))
+                on_start(u.name, rd.unit_stale(u.name, u.key))
             rd.start_unit(u.name)
             eng.submit(u.fn, *args, key=u.name.replace("/", ":"), meta={"unit": u.name}, **kwargs)
 
@@ -602,8 +604,8 @@ def run_units(rd: "rundir.RunDir", eng: Engine, units: Iterable[Unit], save: Cal
         by_name = {u.name: u for u in units}
         for task in eng.as_completed():
             name = task.meta["unit"]
-            save(name, task.result())  # a failed unit stops the run; the finished ones are kept
-            rd.finish_unit(name, by_name[name].key)
+            files = save(name, task.result())  # a failed unit stops the run; the finished ones are kept
+            rd.finish_unit(name, by_name[name].key, files)
             res = load(name)
             if res is None:
                 raise rundir.RunDirError(f"unit {name} could not be read back after it was written")

@@ -148,19 +148,21 @@ def pop_timings(summary: dict) -> dict:
 
 
 def write_result(out_dir: Path, summary: dict, timeseries: pd.DataFrame | None = None,
-                 timings: dict | None = None, exact: bool = False) -> None:
-    """Write ``timeseries.csv``, ``timings.json`` (if given) and ``summary.json``.
+                 timings: dict | None = None, exact: bool = False) -> list[Path]:
+    """Write ``timeseries.csv``, ``timings.json`` (if given) and ``summary.json``; return their paths.
 
     ``summary.json`` is written last, so its presence marks a complete result.  ``exact`` writes
     the time series with every digit (read back by ``read_csv(..., exact=True)`` to the same
     floats), for results that later stages continue from.
     """
     out_dir = Path(out_dir)
+    files = []
     if timeseries is not None:
-        write_csv(out_dir / "timeseries.csv", timeseries, float_format=None if exact else "%.6g")
+        files.append(write_csv(out_dir / "timeseries.csv", timeseries, float_format=None if exact else "%.6g"))
     if timings:
-        write_json(out_dir / TIMINGS_FILE, timings)
-    write_json(out_dir / "summary.json", summary)
+        files.append(write_json(out_dir / TIMINGS_FILE, timings))
+    files.append(write_json(out_dir / "summary.json", summary))
+    return files
 
 
 def read_json(path: Path, what: str = "saved file"):

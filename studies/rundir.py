@@ -9,7 +9,8 @@ holds the results and a bookkeeping folder ``DIR/.hevptm/``:
                                   of the last complete run (``complete: true``)
 ``.hevptm/lock``                  held with ``fcntl.flock`` while a run writes (the lock dies
                                   with its process, so a killed run never blocks the next one)
-``.hevptm/units.json``            saved units of resumable studies: ``{unit name: key}``
+``.hevptm/units.json``            saved units of resumable studies: ``{unit name: {"key": key,
+                                  "files": {file: SHA-256 of its content}}}``
 ``.hevptm/stage/``                staged runs write here; moved into ``DIR`` on success
 ================================  =============================================================
 
@@ -25,10 +26,16 @@ Rules
   ``RunDir.work`` (the stage); only a successful run moves its files into ``DIR``
   (``summary.json`` files last) and removes the files of the previous run that it did not
   write again.  A failed run leaves ``DIR`` as it was (and removes it if it created it).
-* **Resumable** runs (``sequential``, ``corridor``, ``demo``; later fleet studies and sweeps)
-  write into ``DIR`` directly, one *unit* at a time.  A unit is reused only if its recorded key
-  equals the key of the present configuration (:meth:`RunDir.unit_key`: the unit's inputs, the
-  contents of the data files and the code version); otherwise it is recomputed.
+* **Resumable** runs (``sequential``, ``corridor``, ``demo``, ``sweep``) write into ``DIR``
+  directly, one *unit* at a time.  A unit is reused only if its recorded key equals the key of
+  the present configuration (:meth:`RunDir.unit_key`: the unit's inputs, the contents of the data
+  files and the code version) **and** its files still have the content recorded with it (a
+  truncated or edited file is named and the unit recomputed); otherwise it is recomputed.
+* A study records its arguments (:meth:`RunDir.check_arguments`): a re-run with other arguments
+  is refused (``corridor``, ``sweep``) or told that the results are replaced (``sequential``).
+* A run removes only files it can prove an earlier run wrote: those listed in ``run.json`` and
+  those recorded with a unit in ``units.json``, every path resolved against ``DIR`` (so a
+  relative ``--out`` is handled like an absolute one); anything else in ``DIR`` is left alone.
 * Every file is written atomically (:mod:`hevptm.studies.io`); temporary files and stages left
   by a killed run are removed when the next run opens the directory.  Wall-clock timings go to
   ``timings.json`` files, so everything else is byte-identical between identical runs.
@@ -45,8 +52,8 @@ Using it in a study
                 continue
             rd.start_unit(name)                      # forget the old unit before rewriting it
             result = compute(inputs)                 # (on Dask: gather results in this process)
-            write(rd.path / name, result)            # through studies.io (atomic)
-            rd.finish_unit(name, key)                # record the key last
+            files = write(rd.path / name, result)    # through studies.io (atomic)
+            rd.finish_unit(name, key, files)         # record the key and the files' hashes last
 
 Only the process that opened the run (and holds the lock) calls :meth:`~RunDir.start_unit` and
 :meth:`~RunDir.finish_unit`; workers may write a unit's files (atomically) but must not.
@@ -301,7 +308,10 @@ class RunDir:
 
     def __init__(self, path: Path, command: str, config: Mapping | None, files: Iterable[Path], staged: bool,
                  option: str):
-        self.path, self.command, self.staged, self.option = Path(path), command, staged, option
+        # absolute, so that every path built from it compares with the files found under it whatever
+        # the working directory (a relative --out once made the pruning remove every result)
+        self.path = Path(os.path.abspath(Path(path).expanduser()))
+        self.command, self.staged, self.option = command, staged, option
         self.config = io.to_plain(dict(config or {}))
         self.files = [Path(f) for f in files]
         self.key = config_key(command, self.config, self.files)
@@ -310,7 +320,9 @@ class RunDir:
         self.created = False
         self._lock_fd: int | None = None
         self._marker: dict = {}
-        self._units: dict[str, str] = {}
+        self._units: dict[str, dict] = {}
+        self._checked: dict[tuple[str, str], bool] = {}  # (unit, key) -> its files are as recorded
+        self._owned: list[str] | None = None  # the result files of this run, once pruned
         self._versions: tuple[str, str] | None = None
 
     # -- opening and closing ------------------------------------------------------------------
@@ -382,7 +394,8 @@ class RunDir:
             if upath.exists():
                 try:
                     units = io.read_json(upath, "unit index")
-                    self._units = {str(k): str(v) for k, v in units.items()} if isinstance(units, dict) else {}
+                    self._units = {str(k): v for k, v in units.items() if _valid_entry(v)} \
+                        if isinstance(units, dict) else {}
                 except io.ResultFileError as exc:
                     print(f"  {exc.args[0].split(';')[0]}; every unit will be recomputed", flush=True)
                     self._units = {}
@@ -421,16 +434,20 @@ class RunDir:
                         break
                     d.rmdir()
         shutil.rmtree(self.work, ignore_errors=True)
+        self._owned = new
 
     def _close(self, ok: bool) -> None:
         try:
             if ok:
                 if self.staged:
                     self._commit_stage()
+                args = self._marker.get("arguments")
                 self._marker = {"format": FORMAT, "command": self.command, "complete": True, "key": self.key,
                                 "config": self.config, "input_files": {str(f): file_digest(f) for f in self.files},
                                 "data_version": data_version(), "code_version": code_version(),
-                                "files": self._result_files()}
+                                "files": self._owned if self._owned is not None else self._result_files()}
+                if args is not None:
+                    self._marker["arguments"] = args
                 io.write_json(self.meta / "run.json", self._marker)
             else:
                 if self.staged:
@@ -463,36 +480,123 @@ class RunDir:
         return fingerprint("unit", name, list(parts), *self._versions)
 
     def unit_done(self, name: str, key: str) -> bool:
-        """True if unit ``name`` was finished with this ``key`` (so its saved files can be reused)."""
-        return self._units.get(name) == key
+        """True if unit ``name`` was finished with this ``key`` and its files still have the content
+        recorded with it (so they can be reused).  A file that is missing, truncated or edited is
+        named in a message and the unit counts as not done (it is recomputed)."""
+        entry = self._units.get(name)
+        if entry is None or entry["key"] != key:
+            return False
+        if (name, key) not in self._checked:
+            why = self._tampered(entry)
+            if why:
+                print(f"  {name}: {why}; recomputing it", flush=True)
+            self._checked[(name, key)] = not why
+        return self._checked[(name, key)]
+
+    def _tampered(self, entry: dict) -> str:
+        """Why the files of a recorded unit are not what was saved ('' if they are)."""
+        files = entry.get("files")
+        if not files:
+            return "saved without a record of its files' content"
+        for rel, digest in sorted(files.items()):
+            f = self.path / rel
+            if not f.is_file():
+                return f"saved file {f} is missing"
+            if file_digest(f) != digest:
+                return f"saved file {f} differs from what was saved (edited or truncated)"
+        return ""
 
     def unit_recorded(self, name: str) -> bool:
         """True if unit ``name`` was finished with some key (reused only if that key matches)."""
         return name in self._units
 
+    def unit_stale(self, name: str, key: str) -> bool:
+        """True if unit ``name`` was finished with another key (another configuration made it)."""
+        return name in self._units and self._units[name]["key"] != key
+
     def start_unit(self, name: str) -> None:
         """Forget unit ``name`` before its files are rewritten (a killed rewrite is then not reused)."""
         if name in self._units:
             del self._units[name]
-            io.write_json(self.meta / "units.json", dict(sorted(self._units.items())))
+            self._write_units()
 
-    def finish_unit(self, name: str, key: str) -> None:
-        """Record unit ``name`` as finished with ``key``; call after its files are written."""
-        self._units[name] = key
+    def finish_unit(self, name: str, key: str, files: Iterable | None = None) -> None:
+        """Record unit ``name`` as finished with ``key`` and the content hashes of its ``files``;
+        call after its files are written.
+
+        ``files`` (absolute, or relative to the current directory as Python opens them) default to
+        every file under ``path / name`` (a unit that is a folder, such as ``cases/baseline``).
+        Wall-clock timings (``timings.json``) are not results and not recorded, so the index is the
+        same for every run of a configuration.
+        """
+        if files is None:
+            top = self.path / name
+            files = [top] if top.is_file() else [p for p in top.rglob("*") if p.is_file() and not io.is_temporary(p.name)]
+        rels = sorted({self._relative(f) for f in files if Path(f).name != io.TIMINGS_FILE})
+        if not rels:
+            raise RunDirError(f"unit {name} has no files to record under {self.path}")
+        self._units[name] = {"key": key, "files": {rel: file_digest(self.path / rel) for rel in rels}}
+        self._checked[(name, key)] = True
+        self._write_units()
+
+    def _write_units(self) -> None:
         io.write_json(self.meta / "units.json", dict(sorted(self._units.items())))
 
-    def prune(self, keep: Iterable, units: Iterable[str] | None = None) -> list[str]:
-        """Make the directory hold exactly this run's files: remove every result file not in ``keep``.
+    def _relative(self, f) -> str:
+        """``f`` (absolute, or relative to the current directory) relative to :attr:`path`, both
+        resolved (symbolic links, ``..``); a file outside the run directory is refused."""
+        p = Path(f).expanduser().resolve()
+        try:
+            return p.relative_to(self.path.resolve()).as_posix()
+        except ValueError:
+            raise RunDirError(f"{p} is not inside the run directory {self.path}") from None
 
-        For resumable runs whose configuration can shrink (fewer vehicles, other scenarios): what an
-        earlier or killed run left and this run neither wrote nor reused goes, so the directory
-        ends as an uninterrupted run of this configuration leaves it.  Call at the end of a
+    def check_arguments(self, arguments: Mapping, refuse: bool = True, what: str = "") -> None:
+        """Record the arguments of this run's study; a directory made with other ones is refused
+        (``refuse``) or its replacement announced.
+
+        Parameters
+        ----------
+        arguments : mapping
+            What a re-run must repeat to resume this directory (not ``--workers``, ``--quiet``,
+            ``--no-plot``, ``--retry-failed``: those may change between runs).
+        refuse : bool
+            Raise :class:`RunDirError` naming the differing arguments; otherwise print a line saying
+            that the results of the other arguments are replaced.
+        what : str
+            The study's name for messages (default: the command).
+        """
+        new = json.loads(io.dumps_json(arguments))
+        old = self._marker.get("arguments")
+        what = what or f"`hevptm {self.command}`"
+        if old is not None and old != new:
+            diff = "; ".join(_differences(old, new)) or "other arguments"
+            if refuse:
+                raise RunDirError(f"{self.option} {self.path} holds a {what} run made with other arguments ({diff}); "
+                                  f"re-run with those arguments to resume it, or choose another {self.option} "
+                                  f"(or delete {self.path}) for this one")
+            print(f"  {what}: {self.path} was made with other arguments ({diff}); its results are replaced",
+                  flush=True)
+        if old != new:
+            self._marker["arguments"] = new
+            io.write_json(self.meta / "run.json", dict(self._marker, complete=False))
+
+    def prune(self, keep: Iterable, units: Iterable[str] | None = None) -> list[str]:
+        """Make the directory hold this run's files: remove the files an earlier run of this
+        directory wrote that are not in ``keep``.
+
+        For resumable runs whose result set can shrink (``--no-plot``, a vehicle that failed, units
+        of an interrupted run): what an earlier run left and this run neither wrote nor reused goes,
+        so the directory ends as an uninterrupted run of this configuration leaves it.  Only files
+        this directory's bookkeeping lists are candidates (the ``files`` of ``run.json`` and the
+        files recorded with a unit); a file nothing recorded is never removed.  Call at the end of a
         successful run, from the process that holds the lock.
 
         Parameters
         ----------
         keep : iterable of paths
-            Files of this run (absolute, or relative to :attr:`path`).
+            Files of this run (absolute, or relative to the current directory as Python opens
+            them); each must lie inside :attr:`path`.
         units : iterable of str, optional
             The units of this run; recorded units not among them are forgotten.
 
@@ -501,12 +605,9 @@ class RunDir:
         list of str
             The removed files (relative to :attr:`path`).
         """
-        root = self.path.resolve()
-        kept = set()
-        for f in keep:
-            f = Path(f)
-            kept.add((f.resolve().relative_to(root) if f.is_absolute() else f).as_posix())
-        removed = [rel for rel in self._result_files() if rel not in kept]
+        kept = {self._relative(f) for f in keep}
+        written = set(self._marker.get("files", [])) | {rel for e in self._units.values() for rel in e.get("files") or {}}
+        removed = sorted(rel for rel in written - kept if (self.path / rel).is_file())
         for rel in removed:
             (self.path / rel).unlink(missing_ok=True)
         for d in sorted({(self.path / rel).parent for rel in removed}, key=lambda p: len(p.parts), reverse=True):
@@ -520,8 +621,31 @@ class RunDir:
             if stale:
                 for n in stale:
                     del self._units[n]
-                io.write_json(self.meta / "units.json", dict(sorted(self._units.items())))
+                self._write_units()
+        self._owned = sorted(rel for rel in kept if (self.path / rel).is_file())
         return removed
+
+
+def _valid_entry(v) -> bool:
+    """A unit record as :meth:`RunDir.finish_unit` writes it (older records are recomputed)."""
+    return isinstance(v, dict) and isinstance(v.get("key"), str) and isinstance(v.get("files") or {}, dict)
+
+
+def _differences(old, new, where: str = "") -> list[str]:
+    """The leaves in which two JSON values differ, as ``name: OLD there, NEW here``."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        out = []
+        for k in sorted(set(old) | set(new)):
+            out += _differences(old.get(k), new.get(k), f"{where}.{k}" if where else k)
+        return out
+    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
+        out = []
+        for i, (a, b) in enumerate(zip(old, new)):
+            out += _differences(a, b, where if len(old) == 1 else f"{where}[{i}]")
+        return out
+    if old == new:
+        return []
+    return [f"{where or 'arguments'}: {json.dumps(old)} there, {json.dumps(new)} here"]
 
 
 @contextmanager

@@ -120,9 +120,9 @@ def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_di
             return _run_cases(rd, eng, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info, progress)
 
 
-def _save_case(out: Path, name: str, res: SimResult) -> None:
+def _save_case(out: Path, name: str, res: SimResult) -> list[Path]:
     summary = dict(res.summary)
-    io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
+    return io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
 
 
 def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info,

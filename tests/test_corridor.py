@@ -134,10 +134,10 @@ from hevptm.studies import corridor as cs, rundir
 finish = rundir.RunDir.finish_unit
 
 
-def killed(self, name, key):  # kill -9 right before or right after the first vehicle is recorded
+def killed(self, name, key, files=None):  # kill -9 right before or right after the first vehicle is recorded
     if sys.argv[3] == "before":
         os.kill(os.getpid(), signal.SIGKILL)
-    finish(self, name, key)
+    finish(self, name, key, files)
     os.kill(os.getpid(), signal.SIGKILL)
 
 

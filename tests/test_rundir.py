@@ -135,8 +135,7 @@ def test_units_are_reused_only_for_their_key(tmp_path):
         k1 = rd.unit_key("u1", {"seed": 1})
         assert not rd.unit_done("u1", k1) and not rd.unit_recorded("u1")
         rd.start_unit("u1")
-        io.write_json(out / "u1.json", {"seed": 1})
-        rd.finish_unit("u1", k1)
+        rd.finish_unit("u1", k1, [io.write_json(out / "u1.json", {"seed": 1})])
     with rundir.open_run(out, "sweep") as rd:
         assert rd.unit_done("u1", rd.unit_key("u1", {"seed": 1}))
         k7 = rd.unit_key("u1", {"seed": 7})
@@ -149,7 +148,7 @@ def test_units_are_reused_only_for_their_key(tmp_path):
 def test_corrupted_unit_index_recomputes(tmp_path, capsys):
     out = tmp_path / "o"
     with rundir.open_run(out, "sweep") as rd:
-        rd.finish_unit("u1", rd.unit_key("u1"))
+        rd.finish_unit("u1", rd.unit_key("u1"), [io.write_json(out / "u1.json", {})])
     (out / ".hevptm" / "units.json").write_text("{oops")
     with rundir.open_run(out, "sweep") as rd:
         assert not rd.unit_recorded("u1")
@@ -236,6 +235,62 @@ def test_corrupted_saved_case_is_recomputed(uninterrupted, tmp_path, capsys):
     (c / "cases" / "speed" / "summary.json").write_text('{"fuel_g": 12')
     s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, SC, progress=True)
     out = capsys.readouterr().out
-    assert f"saved case {c / 'cases' / 'speed' / 'summary.json'} is corrupted" in out
+    assert f"saved file {c / 'cases' / 'speed' / 'summary.json'} differs from what was saved" in out
     assert "case speed ..." in out and out.count("loaded from") == len(CASES) - 1
     assert s2 == s and _tree(c) == _tree(a)
+
+
+@pytest.mark.parametrize("tamper", ["truncated", "edited", "deleted"])
+def test_a_unit_whose_files_changed_is_recomputed(uninterrupted, tmp_path, capsys, tamper):
+    """The content hash recorded with each case: a truncated time series or an edited summary is named
+    and that case alone recomputed; the directory ends as the uninterrupted run left it."""
+    a, s = uninterrupted
+    c = tmp_path / "c"
+    subprocess.run(["cp", "-a", str(a), str(c)], check=True)
+    ts, summ = c / "cases" / "speed" / "timeseries.csv", c / "cases" / "speed" / "summary.json"
+    if tamper == "truncated":
+        ts.write_text("".join(ts.read_text().splitlines(keepends=True)[:10]))  # still a valid CSV
+    elif tamper == "edited":
+        summ.write_text(json.dumps(dict(json.loads(summ.read_text()), fuel_g=1.0), indent=2) + "\n")
+    else:
+        ts.unlink()
+    s2 = run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), c, SC, progress=True)
+    out = capsys.readouterr().out
+    named = {"truncated": f"saved file {ts} differs", "edited": f"saved file {summ} differs",
+             "deleted": f"saved file {ts} is missing"}[tamper]
+    assert named in out and "case speed ..." in out and out.count("loaded from") == len(CASES) - 1
+    assert "made by another configuration" not in out
+    assert s2 == s and _tree(c) == _tree(a)
+
+
+def test_prune_removes_only_recorded_files_whatever_the_working_directory(tmp_path, monkeypatch):
+    """A relative run directory: the files of the run are kept (paths compared resolved), a file of an
+    earlier run that this one did not write goes, and a file no run wrote stays."""
+    monkeypatch.chdir(tmp_path)
+    with rundir.open_run("rel", "sweep") as rd:
+        assert rd.path == tmp_path / "rel"
+        rd.finish_unit("u1", rd.unit_key("u1"), [io.write_json(Path("rel") / "u" / "u1.json", {})])
+        rd.prune([Path("rel") / "u" / "u1.json", io.write_json(Path("rel") / "old.json", {})], units={"u1"})
+    (tmp_path / "rel" / "mine.txt").write_text("a note of the user")
+    with rundir.open_run("./rel/../rel", "sweep") as rd:
+        removed = rd.prune([io.write_json(Path("rel") / "summary.json", {})], units=set())
+    assert removed == ["old.json", "u/u1.json"]
+    assert sorted(p.relative_to(tmp_path / "rel").as_posix() for p in (tmp_path / "rel").rglob("*")
+                  if p.is_file() and rundir.META_DIR not in p.parts) == ["mine.txt", "summary.json"]
+    marker = json.loads((tmp_path / "rel" / rundir.META_DIR / "run.json").read_text())
+    assert marker["files"] == ["summary.json"] and _units(tmp_path / "rel") == {}
+
+
+def test_other_arguments_are_refused_or_replaced(tmp_path, capsys):
+    out = tmp_path / "o"
+    with rundir.open_run(out, "corridor") as rd:
+        rd.check_arguments({"n_vehicles": 2, "seed": 0})
+    with pytest.raises(rundir.RunDirError, match=r"other arguments \(n_vehicles: 2 there, 1 here; seed: 0 there, 3 here\)"):
+        with rundir.open_run(out, "corridor") as rd:
+            rd.check_arguments({"n_vehicles": 1, "seed": 3})
+    with rundir.open_run(out, "corridor") as rd:  # the same arguments resume it
+        rd.check_arguments({"seed": 0, "n_vehicles": 2})
+    with rundir.open_run(out, "corridor") as rd:
+        rd.check_arguments({"n_vehicles": 2, "seed": 5}, refuse=False)
+    assert "seed: 0 there, 5 here); its results are replaced" in capsys.readouterr().out
+    assert json.loads((out / rundir.META_DIR / "run.json").read_text())["arguments"] == {"n_vehicles": 2, "seed": 5}
