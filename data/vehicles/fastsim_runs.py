@@ -14,7 +14,9 @@ cycle x aux setting).  What is run:
 
 * the vehicle file as shipped here (``catalog.yaml``), with the A/C off: FASTSim 3's cabin, HVAC
   and thermal models are removed (hot engine and battery, no HVAC load: the plant has no engine or
-  battery thermal model), FASTSim 2 has none;
+  battery thermal model), FASTSim 2 has none; a battery efficiency tabulated over C-rate and
+  temperature (the Sonata's) needs the removed thermal model and is replaced by a constant 0.98
+  (the table's value near 1 C at 23-30 degC);
 * the cycle FASTSim ships (``udds``, ``hwfet``), no grade;
 * the auxiliary load twice: as the file gives it (``aux = file``) and set to the plant's electrical
   auxiliary load (``aux = plant``, ``battery_ecm.aux_w`` of data/battery_ecm.yaml), so that the
