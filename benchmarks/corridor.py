@@ -25,7 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from hevptm.solvers.sumo import CorridorSimulation
+from hevptm.sim.sumo import CorridorSimulation
 from hevptm.studies import corridor as cs
 
 

@@ -17,7 +17,8 @@ import time
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads, solve_mip
+from hevptm.sim.replay import baseline_loads
+from hevptm.solvers.mip import solve_mip
 
 
 def bench(L, sc, repeat, **kw):

@@ -29,7 +29,8 @@ import numpy as np
 import pandas as pd
 
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
+from hevptm.sim.replay import repair_and_replay
+from hevptm.solvers.joint import solve_joint, solve_stage1
 from hevptm.studies.joint import corridor_case, cycle_case, drive, scenario_for, stage2_ac
 from hevptm.studies.options import batteries_of
 

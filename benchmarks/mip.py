@@ -29,10 +29,11 @@ import time
 
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC, ScheduleController
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads, solve_mip
-from hevptm.solvers.simulate import simulate
+from hevptm.solvers.mip import solve_mip
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import simulate
 
 TARGET_S = 20.0
 GAP = 0.005
@@ -67,7 +68,7 @@ def bench_cycle(name: str, sc, reference_time_limit_s: float, previous: bool) ->
             out.update({f"{key}_s": t_gap0, f"{key}_outcome": r0.outcome(), f"{key}_gap_reached": r0.gap_reached})
     r, t_all, c_all = _timed(solve_mip, L["p_trac_w"], L["p_ac_w"], plant, soc0, rel_gap=GAP, time_limit_s=60.0)
     t_gap = r.build_time_s + r.solve_time_s
-    rep = simulate(trace, ConstantSetpointAC.from_scenario(sc), r.controller(), sc)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(sc), ScheduleController.of(r), sc)
     soc_end = rep.summary["soc_end_pct"]
     inside = abs(soc_end - soc0) <= SOC_TOL_PCT
     c = r.info["correction"]

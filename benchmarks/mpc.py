@@ -21,9 +21,9 @@ import numpy as np
 import hevptm.solvers  # noqa: F401
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import RuleBasedSplit
+from hevptm.control.hmpc import HMPCController
+from hevptm.sim.simulate import simulate
 
 
 def bench(trace, sc, piloting, sched_period):

@@ -1,5 +1,5 @@
 # Two-layer (hierarchical) A/C MPC for eco-cooling, paper §IV-B, Eqs. (5)-(6)
-# (formulations/ac_mpc.py, solvers/hmpc.py).  "Paper" = value stated in the paper; "chosen" =
+# (formulations/ac_mpc.py, control/hmpc.py).  "Paper" = value stated in the paper; "chosen" =
 # picked by us (the paper does not publish B, D, lambda, w_c); "tuned" = chosen by closed-loop
 # runs on UDDS at 35 °C ambient / 800 W solar, cabin at 30 °C at the start, rule-based power split.
 #

@@ -5,7 +5,7 @@ Both layers are Pyomo models over the 4-state cabin model of :mod:`hevptm.formul
 time sets (:class:`hevptm.formulations.blocks.Horizon`) on the cabin block
 :func:`hevptm.formulations.blocks.cabin.add_cabin_block`, so that a larger model can compose them
 (joint co-optimization), and as stand-alone models (the model owns the sets ``K`` = nodes and
-``U`` = steps; block plus objective) for the receding-horizon loop of :mod:`hevptm.solvers.hmpc`
+``U`` = steps; block plus objective) for the receding-horizon loop of :mod:`hevptm.control.hmpc`
 and for export.
 
 Everything that changes between receding-horizon solves is a Pyomo ``Var`` whose lower and upper

@@ -39,7 +39,7 @@ class ParameterError(ValueError):
     """A parameter or input is missing, malformed or outside its allowed range."""
 
 
-def _p(lo: float, hi: float, unit: str, doc: str = "", length: int | None = None):
+def param(lo: float, hi: float, unit: str, doc: str = "", length: int | None = None):
     """Declare a dataclass field with an allowed closed range ``[lo, hi]`` and a unit."""
     return field(metadata={"lo": lo, "hi": hi, "unit": unit, "doc": doc, "length": length})
 
@@ -56,7 +56,7 @@ def check_range(name: str, value: Any, lo: float, hi: float, unit: str = "") -> 
             raise ParameterError(f"{name} = {v}{u} is outside the allowed range [{lo}, {hi}]{u}")
 
 
-class _Validated:
+class Validated:
     """Mixin: validate every declared field against its metadata after construction."""
 
     def __post_init__(self) -> None:
@@ -82,21 +82,21 @@ class _Validated:
 
 
 @dataclass(frozen=True)
-class VehicleParams(_Validated):
+class VehicleParams(Validated):
     """Chassis and road-load parameters."""
 
     SECTION = "vehicle"
-    mass_kg: float = _p(500.0, 5000.0, "kg", "test mass")
-    wheel_inertia_kgm2: float = _p(0.0, 10.0, "kg m^2", "rotational inertia per wheel")
-    n_wheels: int = _p(2, 8, "-")
-    wheel_radius_m: float = _p(0.1, 1.0, "m")
-    drag_coef: float = _p(0.1, 1.5, "-")
-    frontal_area_m2: float = _p(0.5, 10.0, "m^2")
-    rr_coef: float = _p(0.0, 0.05, "-", "rolling-resistance coefficient")
-    air_density_kgpm3: float = _p(0.8, 1.5, "kg/m^3")
-    gravity_mps2: float = _p(9.7, 9.9, "m/s^2")
-    trans_eff: float = _p(0.5, 1.0, "-", "driveline efficiency")
-    speed_limit_mps: float = _p(1.0, 80.0, "m/s", "largest speed accepted in a trace")
+    mass_kg: float = param(500.0, 5000.0, "kg", "test mass")
+    wheel_inertia_kgm2: float = param(0.0, 10.0, "kg m^2", "rotational inertia per wheel")
+    n_wheels: int = param(2, 8, "-")
+    wheel_radius_m: float = param(0.1, 1.0, "m")
+    drag_coef: float = param(0.1, 1.5, "-")
+    frontal_area_m2: float = param(0.5, 10.0, "m^2")
+    rr_coef: float = param(0.0, 0.05, "-", "rolling-resistance coefficient")
+    air_density_kgpm3: float = param(0.8, 1.5, "kg/m^3")
+    gravity_mps2: float = param(9.7, 9.9, "m/s^2")
+    trans_eff: float = param(0.5, 1.0, "-", "driveline efficiency")
+    speed_limit_mps: float = param(1.0, 80.0, "m/s", "largest speed accepted in a trace")
 
     @property
     def mass_eff_kg(self) -> float:
@@ -105,21 +105,21 @@ class VehicleParams(_Validated):
 
 
 @dataclass(frozen=True)
-class EngineParams(_Validated):
+class EngineParams(Validated):
     """Engine on its optimal operating line."""
 
     SECTION = "engine"
-    p_max_w: float = _p(1e3, 5e5, "W")
-    p_min_on_w: float = _p(0.0, 5e4, "W")
-    fuel_a0_w: float = _p(0.0, 2e4, "W", "fuel power at zero output (on)")
-    fuel_a1: float = _p(1.0, 10.0, "-")
-    fuel_a2_per_w: float = _p(0.0, 1e-3, "1/W")
-    eff_curve_frac: tuple = _p(0.0, 1.0, "-")
-    eff_curve_eff: tuple = _p(0.0, 0.6, "-")
-    speed_idle_rpm: float = _p(300.0, 3000.0, "rpm")
-    speed_max_rpm: float = _p(1000.0, 10000.0, "rpm")
-    fuel_lhv_jpkg: float = _p(3e7, 5e7, "J/kg")
-    fuel_density_kgpl: float = _p(0.6, 0.9, "kg/L")
+    p_max_w: float = param(1e3, 5e5, "W")
+    p_min_on_w: float = param(0.0, 5e4, "W")
+    fuel_a0_w: float = param(0.0, 2e4, "W", "fuel power at zero output (on)")
+    fuel_a1: float = param(1.0, 10.0, "-")
+    fuel_a2_per_w: float = param(0.0, 1e-3, "1/W")
+    eff_curve_frac: tuple = param(0.0, 1.0, "-")
+    eff_curve_eff: tuple = param(0.0, 0.6, "-")
+    speed_idle_rpm: float = param(300.0, 3000.0, "rpm")
+    speed_max_rpm: float = param(1000.0, 10000.0, "rpm")
+    fuel_lhv_jpkg: float = param(3e7, 5e7, "J/kg")
+    fuel_density_kgpl: float = param(0.6, 0.9, "kg/L")
 
     def _check(self) -> None:
         if self.p_min_on_w >= self.p_max_w:
@@ -130,19 +130,19 @@ class EngineParams(_Validated):
 
 
 @dataclass(frozen=True)
-class MotorParams(_Validated):
+class MotorParams(Validated):
     """Combined motor/generator (electric propulsion, ``P_M/G``)."""
 
     SECTION = "motor"
-    p_max_w: float = _p(1e3, 5e5, "W", "largest motoring power (mechanical)")
-    p_regen_max_w: float = _p(0.0, 5e5, "W", "largest generating power (mechanical, magnitude)")
-    eff_curve_frac: tuple = _p(0.0, 1.0, "-")
-    eff_curve_eff: tuple = _p(0.3, 1.0, "-")
-    loss_c0_w: float = _p(0.0, 5e3, "W", "smooth loss model: saturating no-load loss")
-    loss_c1: float = _p(0.0, 0.5, "-", "smooth loss model: loss proportional to |P|")
-    loss_c2_per_w: float = _p(0.0, 1e-4, "1/W", "smooth loss model: loss proportional to P^2")
-    loss_knee_w: float = _p(1.0, 1e5, "W", "power at which the no-load loss reaches half of c0")
-    loss_smooth_w: float = _p(1.0, 1e4, "W", "width of the smooth |P|")
+    p_max_w: float = param(1e3, 5e5, "W", "largest motoring power (mechanical)")
+    p_regen_max_w: float = param(0.0, 5e5, "W", "largest generating power (mechanical, magnitude)")
+    eff_curve_frac: tuple = param(0.0, 1.0, "-")
+    eff_curve_eff: tuple = param(0.3, 1.0, "-")
+    loss_c0_w: float = param(0.0, 5e3, "W", "smooth loss model: saturating no-load loss")
+    loss_c1: float = param(0.0, 0.5, "-", "smooth loss model: loss proportional to |P|")
+    loss_c2_per_w: float = param(0.0, 1e-4, "1/W", "smooth loss model: loss proportional to P^2")
+    loss_knee_w: float = param(1.0, 1e5, "W", "power at which the no-load loss reaches half of c0")
+    loss_smooth_w: float = param(1.0, 1e4, "W", "width of the smooth |P|")
 
     def _check(self) -> None:
         if len(self.eff_curve_frac) != len(self.eff_curve_eff):
@@ -150,17 +150,17 @@ class MotorParams(_Validated):
 
 
 @dataclass(frozen=True)
-class BatteryParams(_Validated):
+class BatteryParams(Validated):
     """Battery SOC model of the paper, Eq. (3), and its operating window."""
 
     SECTION = "battery"
-    xi: tuple = _p(-1.0, 1.0, "mixed", "the nine coefficients of Eq. (3)", length=9)
-    dt_s: float = _p(1.0, 1.0, "s", "Eq. (3) is identified at 1 s")
-    soc_min_pct: float = _p(0.0, 100.0, "%")
-    soc_max_pct: float = _p(0.0, 100.0, "%")
-    p_dis_max_w: float = _p(1e3, 5e5, "W")
-    p_chg_max_w: float = _p(1e3, 5e5, "W")
-    capacity_j: float = _p(1e5, 1e9, "J")
+    xi: tuple = param(-1.0, 1.0, "mixed", "the nine coefficients of Eq. (3)", length=9)
+    dt_s: float = param(1.0, 1.0, "s", "Eq. (3) is identified at 1 s")
+    soc_min_pct: float = param(0.0, 100.0, "%")
+    soc_max_pct: float = param(0.0, 100.0, "%")
+    p_dis_max_w: float = param(1e3, 5e5, "W")
+    p_chg_max_w: float = param(1e3, 5e5, "W")
+    capacity_j: float = param(1e5, 1e9, "J")
 
     def _check(self) -> None:
         if not self.soc_min_pct < self.soc_max_pct:
@@ -174,45 +174,45 @@ class BatteryParams(_Validated):
 
 
 @dataclass(frozen=True)
-class AccountingParams(_Validated):
+class AccountingParams(Validated):
     """How a net SOC change is charged in the equivalent energy."""
 
     SECTION = "accounting"
-    eta_engine_ref: float = _p(0.1, 0.6, "-")
-    eta_engine_to_battery: float = _p(0.3, 1.0, "-")
-    aux_base_w: float = _p(0.0, 5e3, "W")
+    eta_engine_ref: float = param(0.1, 0.6, "-")
+    eta_engine_to_battery: float = param(0.3, 1.0, "-")
+    aux_base_w: float = param(0.0, 5e3, "W")
 
 
 @dataclass(frozen=True)
-class CabinParams(_Validated):
+class CabinParams(Validated):
     """Control-oriented 4-state A/C and cabin model (see :mod:`hevptm.formulations.cabin`)."""
 
     SECTION = "cabin"
-    c_cab_jpk: float = _p(1e3, 1e6, "J/K", "cabin air and light trim")
-    c_int_jpk: float = _p(1e3, 1e7, "J/K", "interior mass (seats, panels)")
-    c_shell_jpk: float = _p(1e3, 1e7, "J/K", "body shell and glazing")
-    ua_cab_int_wpk: float = _p(1.0, 2e3, "W/K")
-    ua_cab_shell_wpk: float = _p(1.0, 2e3, "W/K")
-    ua_shell_amb_wpk: float = _p(1.0, 2e3, "W/K")
-    solar_frac_int: float = _p(0.0, 1.0, "-", "share of solar load absorbed by the interior")
-    q_occupant_w: float = _p(0.0, 1e3, "W")
-    recirc_frac: float = _p(0.0, 1.0, "-", "recirculated share of the blower air")
-    ua_evap_wpk: float = _p(10.0, 5e3, "W/K", "evaporator air-side conductance")
-    cp_air_jpkgk: float = _p(1000.0, 1010.0, "J/(kg K)")
-    latent_factor: float = _p(1.0, 2.0, "-", "total/sensible evaporator load (1/SHR)")
-    tau_evap_s: float = _p(1.0, 120.0, "s", "evaporator wall time constant")
-    carnot_frac: float = _p(0.05, 0.8, "-", "compressor COP / Carnot COP")
-    dt_cond_k: float = _p(0.0, 40.0, "K", "condensing temperature above ambient")
-    bl_p0_w: float = _p(0.0, 200.0, "W")
-    bl_k_w_per_kgps3: float = _p(0.0, 1e7, "W/(kg/s)^3")
-    eta_ac_gain: float = _p(0.0, 1.0, "-", "eta_AC(v) saturation gain")
-    eta_ac_v0_mps: float = _p(0.5, 50.0, "m/s", "eta_AC(v) speed scale")
-    w_bl_min_kgps: float = _p(0.0, 1.0, "kg/s")
-    w_bl_max_kgps: float = _p(0.0, 1.0, "kg/s")
-    t_evap_sp_min_c: float = _p(-10.0, 30.0, "°C")
-    t_evap_sp_max_c: float = _p(-10.0, 30.0, "°C")
-    t_evap_min_c: float = _p(-10.0, 30.0, "°C")
-    t_evap_max_c: float = _p(-10.0, 30.0, "°C")
+    c_cab_jpk: float = param(1e3, 1e6, "J/K", "cabin air and light trim")
+    c_int_jpk: float = param(1e3, 1e7, "J/K", "interior mass (seats, panels)")
+    c_shell_jpk: float = param(1e3, 1e7, "J/K", "body shell and glazing")
+    ua_cab_int_wpk: float = param(1.0, 2e3, "W/K")
+    ua_cab_shell_wpk: float = param(1.0, 2e3, "W/K")
+    ua_shell_amb_wpk: float = param(1.0, 2e3, "W/K")
+    solar_frac_int: float = param(0.0, 1.0, "-", "share of solar load absorbed by the interior")
+    q_occupant_w: float = param(0.0, 1e3, "W")
+    recirc_frac: float = param(0.0, 1.0, "-", "recirculated share of the blower air")
+    ua_evap_wpk: float = param(10.0, 5e3, "W/K", "evaporator air-side conductance")
+    cp_air_jpkgk: float = param(1000.0, 1010.0, "J/(kg K)")
+    latent_factor: float = param(1.0, 2.0, "-", "total/sensible evaporator load (1/SHR)")
+    tau_evap_s: float = param(1.0, 120.0, "s", "evaporator wall time constant")
+    carnot_frac: float = param(0.05, 0.8, "-", "compressor COP / Carnot COP")
+    dt_cond_k: float = param(0.0, 40.0, "K", "condensing temperature above ambient")
+    bl_p0_w: float = param(0.0, 200.0, "W")
+    bl_k_w_per_kgps3: float = param(0.0, 1e7, "W/(kg/s)^3")
+    eta_ac_gain: float = param(0.0, 1.0, "-", "eta_AC(v) saturation gain")
+    eta_ac_v0_mps: float = param(0.5, 50.0, "m/s", "eta_AC(v) speed scale")
+    w_bl_min_kgps: float = param(0.0, 1.0, "kg/s")
+    w_bl_max_kgps: float = param(0.0, 1.0, "kg/s")
+    t_evap_sp_min_c: float = param(-10.0, 30.0, "°C")
+    t_evap_sp_max_c: float = param(-10.0, 30.0, "°C")
+    t_evap_min_c: float = param(-10.0, 30.0, "°C")
+    t_evap_max_c: float = param(-10.0, 30.0, "°C")
 
     def _check(self) -> None:
         for lo, hi in (("w_bl_min_kgps", "w_bl_max_kgps"), ("t_evap_sp_min_c", "t_evap_sp_max_c"),
@@ -250,7 +250,8 @@ class PlantParams:
         return dataclasses.replace(self, **changes)
 
 
-def _data_path(name: str) -> Path:
+def data_path(name: str) -> Path:
+    """The path of ``data/<name>`` in the installed package."""
     return Path(str(resources.files("hevptm.data").joinpath(name)))
 
 
@@ -294,7 +295,10 @@ def read_param_file(path: str | Path) -> dict[str, dict[str, dict]]:
     return doc
 
 
-def _build(cls, section: Mapping[str, Any], where: str):
+def build_section(cls, section: Mapping[str, Any], where: str):
+    """A :class:`Validated` class ``cls`` from a file's section ``{name: {value, unit, source}}``:
+    every field present with its unit and source, no unknown name; ``where`` (the file) prefixes
+    every message."""
     if not isinstance(section, Mapping):
         raise ParameterError(f"{where}: section '{cls.SECTION}' missing or malformed")
     names = {f.name for f in fields(cls)}
@@ -316,11 +320,11 @@ def _build(cls, section: Mapping[str, Any], where: str):
 
 
 def load_section(cls, path: str | Path | None, default_name: str, **overrides):
-    """Read section ``cls.SECTION`` of a parameter file into ``cls`` (a :class:`_Validated` class),
+    """Read section ``cls.SECTION`` of a parameter file into ``cls`` (a :class:`Validated` class),
     from ``path`` or by default ``data/<default_name>``; ``overrides`` replace single values
     (validated like the file's)."""
-    f = Path(path) if path else _data_path(default_name)
-    params = _build(cls, read_param_file(f).get(cls.SECTION), str(f))
+    f = Path(path) if path else data_path(default_name)
+    params = build_section(cls, read_param_file(f).get(cls.SECTION), str(f))
     return params.replace(**overrides) if overrides else params
 
 
@@ -334,16 +338,16 @@ def load_plant(vehicle_file: str | Path | None = None, cabin_file: str | Path | 
     cabin_file : path, optional
         Cabin/A/C file (default ``data/cabin.yaml``).
     """
-    vf = Path(vehicle_file) if vehicle_file else _data_path("prius.yaml")
-    cf = Path(cabin_file) if cabin_file else _data_path("cabin.yaml")
+    vf = Path(vehicle_file) if vehicle_file else data_path("prius.yaml")
+    cf = Path(cabin_file) if cabin_file else data_path("cabin.yaml")
     vdoc, cdoc = read_param_file(vf), read_param_file(cf)
     return PlantParams(
-        vehicle=_build(VehicleParams, vdoc.get("vehicle"), str(vf)),
-        engine=_build(EngineParams, vdoc.get("engine"), str(vf)),
-        motor=_build(MotorParams, vdoc.get("motor"), str(vf)),
-        battery=_build(BatteryParams, vdoc.get("battery"), str(vf)),
-        accounting=_build(AccountingParams, vdoc.get("accounting"), str(vf)),
-        cabin=_build(CabinParams, cdoc.get("cabin"), str(cf)),
+        vehicle=build_section(VehicleParams, vdoc.get("vehicle"), str(vf)),
+        engine=build_section(EngineParams, vdoc.get("engine"), str(vf)),
+        motor=build_section(MotorParams, vdoc.get("motor"), str(vf)),
+        battery=build_section(BatteryParams, vdoc.get("battery"), str(vf)),
+        accounting=build_section(AccountingParams, vdoc.get("accounting"), str(vf)),
+        cabin=build_section(CabinParams, cdoc.get("cabin"), str(cf)),
     )
 
 
@@ -354,12 +358,12 @@ SCENARIO_FILE = "scenario.yaml"
 
 
 @dataclass(frozen=True)
-class Ambient(_Validated):
+class Ambient(Validated):
     """Ambient conditions of a run (``data/scenario.yaml``, section ``ambient``)."""
 
     SECTION = "ambient"
-    t_amb_c: float = _p(-30.0, 55.0, "°C", "ambient air temperature")
-    q_solar_w: float = _p(0.0, 3000.0, "W", "solar load on the cabin")
+    t_amb_c: float = param(-30.0, 55.0, "°C", "ambient air temperature")
+    q_solar_w: float = param(0.0, 3000.0, "W", "solar load on the cabin")
 
 
 #: The cabin states of :class:`InitialState`, in the order of the cabin model.
@@ -367,7 +371,7 @@ CABIN_STATES = ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")
 
 
 @dataclass(frozen=True)
-class InitialState(_Validated):
+class InitialState(Validated):
     """State of the plant when a run starts (``data/scenario.yaml``, section ``initial_state``).
 
     The SOC is checked against the plant's SOC window by the scenario
@@ -375,11 +379,11 @@ class InitialState(_Validated):
     """
 
     SECTION = "initial_state"
-    soc_pct: float = _p(0.0, 100.0, "%", "state of charge")
-    t_cab_c: float = _p(-30.0, 80.0, "°C", "cabin air")
-    t_int_c: float = _p(-30.0, 80.0, "°C", "interior mass")
-    t_shell_c: float = _p(-30.0, 80.0, "°C", "body shell")
-    t_evap_c: float = _p(-30.0, 80.0, "°C", "evaporator wall")
+    soc_pct: float = param(0.0, 100.0, "%", "state of charge")
+    t_cab_c: float = param(-30.0, 80.0, "°C", "cabin air")
+    t_int_c: float = param(-30.0, 80.0, "°C", "interior mass")
+    t_shell_c: float = param(-30.0, 80.0, "°C", "body shell")
+    t_evap_c: float = param(-30.0, 80.0, "°C", "evaporator wall")
 
     @property
     def cabin(self) -> dict:
@@ -388,7 +392,7 @@ class InitialState(_Validated):
 
 
 @dataclass(frozen=True)
-class ComfortParams(_Validated):
+class ComfortParams(Validated):
     """The comfort band of the cabin (``data/scenario.yaml``, section ``comfort``): the one source of
     the set-point ``T_sp``, the limits ``T_LL`` and ``T_UL`` and the cool-down ramp of ``T_UL``.
 
@@ -396,10 +400,10 @@ class ComfortParams(_Validated):
     """
 
     SECTION = "comfort"
-    t_sp_c: float = _p(16.0, 32.0, "°C", "requested cabin set-point T_sp")
-    t_ll_c: float = _p(10.0, 32.0, "°C", "comfort lower limit T_LL")
-    t_ul_c: float = _p(16.0, 37.0, "°C", "comfort upper limit T_UL (steady)")
-    cooldown_rate_c_per_s: float = _p(0.0, 1.0, "K/s", "cool-down ramp of the comfort upper limit (0: constant)")
+    t_sp_c: float = param(16.0, 32.0, "°C", "requested cabin set-point T_sp")
+    t_ll_c: float = param(10.0, 32.0, "°C", "comfort lower limit T_LL")
+    t_ul_c: float = param(16.0, 37.0, "°C", "comfort upper limit T_UL (steady)")
+    cooldown_rate_c_per_s: float = param(0.0, 1.0, "K/s", "cool-down ramp of the comfort upper limit (0: constant)")
 
     def _check(self) -> None:
         for name in ("t_sp_c", "t_ul_c"):
@@ -433,17 +437,17 @@ class ComfortParams(_Validated):
 
 def load_run_conditions(path: str | Path | None = None) -> tuple[Ambient, InitialState, ComfortParams]:
     """Ambient, initial state and comfort band (default ``data/scenario.yaml``)."""
-    f = Path(path) if path else _data_path(SCENARIO_FILE)
+    f = Path(path) if path else data_path(SCENARIO_FILE)
     doc = read_param_file(f)
-    return (_build(Ambient, doc.get("ambient"), str(f)), _build(InitialState, doc.get("initial_state"), str(f)),
-            _build(ComfortParams, doc.get("comfort"), str(f)))
+    return (build_section(Ambient, doc.get("ambient"), str(f)), build_section(InitialState, doc.get("initial_state"), str(f)),
+            build_section(ComfortParams, doc.get("comfort"), str(f)))
 
 
 def param_table(files: tuple[str, ...] = ("prius.yaml", "cabin.yaml")):
     """All parameters as a pandas frame with columns ``section, name, value, unit, source``."""
     rows = []
     for fname in files:
-        for sec, entries in read_param_file(_data_path(fname)).items():
+        for sec, entries in read_param_file(data_path(fname)).items():
             for name, e in entries.items():
                 rows.append({"section": sec, "name": name, "value": e["value"], "unit": e["unit"],
                              "source": e["source"]})
@@ -451,22 +455,22 @@ def param_table(files: tuple[str, ...] = ("prius.yaml", "cabin.yaml")):
 
 
 @dataclass(frozen=True)
-class RuleSplitParams(_Validated):
+class RuleSplitParams(Validated):
     """Rule-based, load-leveling, charge-sustaining power split (``data/controllers.yaml``)."""
 
     SECTION = "rule_split"
-    soc_target_pct: float = _p(0.0, 100.0, "%")
-    p_on_w: float = _p(0.0, 2e5, "W")
-    p_off_w: float = _p(0.0, 2e5, "W")
-    v_ev_max_mps: float = _p(0.0, 60.0, "m/s")
-    soc_on_band_pct: float = _p(0.0, 50.0, "%")
-    soc_off_band_pct: float = _p(0.0, 50.0, "%")
-    soc_idle_on_band_pct: float = _p(0.0, 50.0, "%", "engine forced on at standstill this far below the SOC reference")
-    v_standstill_mps: float = _p(0.0, 5.0, "m/s", "at most this speed the car counts as standing (idle band)")
-    k_charge_w_per_pct: float = _p(0.0, 1e5, "W/%")
-    p_charge_max_w: float = _p(0.0, 1e5, "W")
-    min_on_s: float = _p(0.0, 600.0, "s")
-    ke_buffer_frac: float = _p(0.0, 1.0, "-", "share of kinetic energy reserved for regeneration")
+    soc_target_pct: float = param(0.0, 100.0, "%")
+    p_on_w: float = param(0.0, 2e5, "W")
+    p_off_w: float = param(0.0, 2e5, "W")
+    v_ev_max_mps: float = param(0.0, 60.0, "m/s")
+    soc_on_band_pct: float = param(0.0, 50.0, "%")
+    soc_off_band_pct: float = param(0.0, 50.0, "%")
+    soc_idle_on_band_pct: float = param(0.0, 50.0, "%", "engine forced on at standstill this far below the SOC reference")
+    v_standstill_mps: float = param(0.0, 5.0, "m/s", "at most this speed the car counts as standing (idle band)")
+    k_charge_w_per_pct: float = param(0.0, 1e5, "W/%")
+    p_charge_max_w: float = param(0.0, 1e5, "W")
+    min_on_s: float = param(0.0, 600.0, "s")
+    ke_buffer_frac: float = param(0.0, 1.0, "-", "share of kinetic energy reserved for regeneration")
 
     def _check(self) -> None:
         if self.p_off_w > self.p_on_w:
@@ -474,44 +478,44 @@ class RuleSplitParams(_Validated):
 
 
 @dataclass(frozen=True)
-class ACBaselineParams(_Validated):
+class ACBaselineParams(Validated):
     """Gains of the constant set-point A/C controller (``data/controllers.yaml``); its set-point is
     the comfort band's :attr:`ComfortParams.t_sp_c`."""
 
     SECTION = "ac_baseline"
-    kp_per_k: float = _p(0.0, 10.0, "1/K")
-    ki_per_ks: float = _p(0.0, 1.0, "1/(K s)")
+    kp_per_k: float = param(0.0, 10.0, "1/K")
+    ki_per_ks: float = param(0.0, 1.0, "1/(K s)")
 
 
 def load_controllers(path: str | Path | None = None) -> tuple[RuleSplitParams, ACBaselineParams]:
     """Load the baseline controller settings (default ``data/controllers.yaml``)."""
-    f = Path(path) if path else _data_path("controllers.yaml")
+    f = Path(path) if path else data_path("controllers.yaml")
     doc = read_param_file(f)
-    return _build(RuleSplitParams, doc.get("rule_split"), str(f)), _build(ACBaselineParams, doc.get("ac_baseline"), str(f))
+    return build_section(RuleSplitParams, doc.get("rule_split"), str(f)), build_section(ACBaselineParams, doc.get("ac_baseline"), str(f))
 
 
 @dataclass(frozen=True)
-class ACMPCParams(_Validated):
+class ACMPCParams(Validated):
     """Weights, horizons and solver settings of the two-layer A/C MPC (``data/ac_mpc.yaml``;
     models in :mod:`hevptm.formulations.ac_mpc`).  The comfort band it works in is
     :class:`ComfortParams`."""
 
     SECTION = "ac_mpc"
-    eps_max_c: float = _p(0.0, 10.0, "K", "upper bound of the slack eps")
-    h_long_s: float = _p(5.0, 1800.0, "s", "scheduling horizon H_l")
-    h_short_s: float = _p(2.0, 600.0, "s", "piloting horizon H_s")
-    dt_sched_s: float = _p(1.0, 30.0, "s", "scheduling model step")
-    b_ioch_wk: float = _p(0.0, 1e6, "W K", "IOCH weight B")
-    d_ioch_k: float = _p(1e-3, 100.0, "K", "IOCH constant D")
-    lambda_sp_w_per_k2: float = _p(0.0, 1e7, "W/K^2", "set-point weight lambda")
-    rho_eps_w_per_k: float = _p(0.0, 1e4, "W/K", "regularization of eps")
-    w_viol_w_per_k: float = _p(0.0, 1e8, "W/K", "comfort violation penalty")
-    w_c_w_per_k2: float = _p(0.0, 1e9, "W/K^2", "piloting tracking weight w_c")
-    qp_r_wbl_w_per_kgps2: float = _p(0.0, 1e10, "W/(kg/s)^2")
-    qp_r_tsp_w_per_k2: float = _p(0.0, 1e6, "W/K^2")
-    ipopt_max_iter: int = _p(1, 10000, "-")
-    ipopt_tol: float = _p(1e-12, 1e-2, "-")
-    fallback_after_failed_steps: int = _p(1, 1000, "-", "consecutive failed steps before the constant set-point PI takes over")
+    eps_max_c: float = param(0.0, 10.0, "K", "upper bound of the slack eps")
+    h_long_s: float = param(5.0, 1800.0, "s", "scheduling horizon H_l")
+    h_short_s: float = param(2.0, 600.0, "s", "piloting horizon H_s")
+    dt_sched_s: float = param(1.0, 30.0, "s", "scheduling model step")
+    b_ioch_wk: float = param(0.0, 1e6, "W K", "IOCH weight B")
+    d_ioch_k: float = param(1e-3, 100.0, "K", "IOCH constant D")
+    lambda_sp_w_per_k2: float = param(0.0, 1e7, "W/K^2", "set-point weight lambda")
+    rho_eps_w_per_k: float = param(0.0, 1e4, "W/K", "regularization of eps")
+    w_viol_w_per_k: float = param(0.0, 1e8, "W/K", "comfort violation penalty")
+    w_c_w_per_k2: float = param(0.0, 1e9, "W/K^2", "piloting tracking weight w_c")
+    qp_r_wbl_w_per_kgps2: float = param(0.0, 1e10, "W/(kg/s)^2")
+    qp_r_tsp_w_per_k2: float = param(0.0, 1e6, "W/K^2")
+    ipopt_max_iter: int = param(1, 10000, "-")
+    ipopt_tol: float = param(1e-12, 1e-2, "-")
+    fallback_after_failed_steps: int = param(1, 1000, "-", "consecutive failed steps before the constant set-point PI takes over")
 
     def _check(self) -> None:
         if self.h_short_s > self.h_long_s:
@@ -540,21 +544,21 @@ def load_ac_mpc(path: str | Path | None = None) -> ACMPCParams:
 
 
 @dataclass(frozen=True)
-class EquivalentCircuitParams(_Validated):
+class EquivalentCircuitParams(Validated):
     """Equivalent-circuit (open-circuit voltage + internal resistance) battery pack
     (``data/battery_ecm.yaml``; model in :mod:`hevptm.formulations.battery`)."""
 
     SECTION = "battery_ecm"
-    n_series: int = _p(1, 1000, "-", "cells in series")
-    capacity_ah: float = _p(0.1, 500.0, "A h", "cell (and pack) capacity")
-    soc_table_pct: tuple = _p(0.0, 100.0, "%", "SOC grid of the cell tables")
-    ocv_cell_v: tuple = _p(1.0, 5.0, "V", "cell open-circuit voltage on the SOC grid")
-    r_cell_ohm: tuple = _p(1e-5, 1.0, "Ohm", "cell internal (DC) resistance on the SOC grid")
-    r_pack_extra_ohm: float = _p(0.0, 1.0, "Ohm", "bus bars, cables and contactors")
-    coulombic_eff: float = _p(0.9, 1.0, "-", "charge efficiency (charging current counts this much)")
-    aux_w: float = _p(0.0, 5e3, "W", "auxiliary (12-V) electrical load on the pack")
-    fit_degree: int = _p(1, 8, "-", "degree of the polynomial fits of OCV and R in SOC")
-    fit_soc_min_pct: float = _p(0.0, 100.0, "%", "lower end of the SOC range of the fits")
+    n_series: int = param(1, 1000, "-", "cells in series")
+    capacity_ah: float = param(0.1, 500.0, "A h", "cell (and pack) capacity")
+    soc_table_pct: tuple = param(0.0, 100.0, "%", "SOC grid of the cell tables")
+    ocv_cell_v: tuple = param(1.0, 5.0, "V", "cell open-circuit voltage on the SOC grid")
+    r_cell_ohm: tuple = param(1e-5, 1.0, "Ohm", "cell internal (DC) resistance on the SOC grid")
+    r_pack_extra_ohm: float = param(0.0, 1.0, "Ohm", "bus bars, cables and contactors")
+    coulombic_eff: float = param(0.9, 1.0, "-", "charge efficiency (charging current counts this much)")
+    aux_w: float = param(0.0, 5e3, "W", "auxiliary (12-V) electrical load on the pack")
+    fit_degree: int = param(1, 8, "-", "degree of the polynomial fits of OCV and R in SOC")
+    fit_soc_min_pct: float = param(0.0, 100.0, "%", "lower end of the SOC range of the fits")
 
     def _check(self) -> None:
         n = len(self.soc_table_pct)
@@ -570,8 +574,8 @@ class EquivalentCircuitParams(_Validated):
 
 def load_battery_ecm(path: str | Path | None = None) -> EquivalentCircuitParams:
     """Load the equivalent-circuit battery parameters (default ``data/battery_ecm.yaml``)."""
-    f = Path(path) if path else _data_path("battery_ecm.yaml")
-    return _build(EquivalentCircuitParams, read_param_file(f).get("battery_ecm"), str(f))
+    f = Path(path) if path else data_path("battery_ecm.yaml")
+    return build_section(EquivalentCircuitParams, read_param_file(f).get("battery_ecm"), str(f))
 
 
 def with_battery(plant: PlantParams, model: str, ecm: EquivalentCircuitParams | None = None) -> PlantParams:

@@ -3,7 +3,7 @@
 Pure Python: nothing here knows SUMO.  The inputs are message records — :class:`BSM` (basic
 safety message of one vehicle) and :class:`SPaT` (signal phase and timing of one movement) — so
 the predictor can be tested with hand-made data and fed by any traffic simulator
-(:mod:`hevptm.solvers.sumo` builds the records from SUMO).
+(:mod:`hevptm.sim.sumo` builds the records from SUMO).
 
 * :func:`predict_queue` — the modified shockwave profile model: from the BSMs of the vehicles
   ahead of an eco vehicle and the SPaT of its movement, the front vehicle's stop ``t1``, launch
@@ -33,7 +33,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from .params import ParameterError, _p, _Validated, load_section
+from .params import ParameterError, Validated, load_section, param
 
 __all__ = [
     "SpatHorizonError",
@@ -267,7 +267,7 @@ def spat_from_plan(
 
 
 @dataclass(frozen=True)
-class QueueModelParams(_Validated):
+class QueueModelParams(Validated):
     """Calibration constants of the queue-profile prediction (``data/corridor/queue_model.yaml``).
 
     Attributes
@@ -296,15 +296,15 @@ class QueueModelParams(_Validated):
     """
 
     SECTION = "queue_model"
-    jam_spacing_m: float = _p(1.0, 50.0, "m")
-    sat_headway_s: float = _p(0.5, 10.0, "s")
-    sat_speed_mps: float = _p(1.0, 40.0, "m/s")
-    start_delay_s: float = _p(0.0, 10.0, "s")
-    launch_accel_mps2: float = _p(0.1, 10.0, "m/s^2")
-    approach_decel_mps2: float = _p(0.1, 10.0, "m/s^2")
-    free_speed_mps: float = _p(1.0, 60.0, "m/s")
-    stopped_speed_mps: float = _p(0.01, 5.0, "m/s")
-    lane_change_gain_veh: float = _p(1.0, 1e6, "veh")
+    jam_spacing_m: float = param(1.0, 50.0, "m")
+    sat_headway_s: float = param(0.5, 10.0, "s")
+    sat_speed_mps: float = param(1.0, 40.0, "m/s")
+    start_delay_s: float = param(0.0, 10.0, "s")
+    launch_accel_mps2: float = param(0.1, 10.0, "m/s^2")
+    approach_decel_mps2: float = param(0.1, 10.0, "m/s^2")
+    free_speed_mps: float = param(1.0, 60.0, "m/s")
+    stopped_speed_mps: float = param(0.01, 5.0, "m/s")
+    lane_change_gain_veh: float = param(1.0, 1e6, "veh")
 
     def _check(self) -> None:
         if 1.0 / self.sat_headway_s >= self.sat_speed_mps / self.jam_spacing_m:
@@ -530,7 +530,7 @@ def predict_queue(
     t3 error worse (``data/corridor/queue_model.yaml``), and it is off by default; so are turn
     signals (SUMO's blinkers announced few of the changes and misled more).  Lane changes after
     the prediction are handled by predicting again when the vehicle ahead changes
-    (:mod:`hevptm.solvers.ecodrive`), and the error of a prediction is measured against the
+    (:mod:`hevptm.control.ecodrive`), and the error of a prediction is measured against the
     vehicle that actually crossed ahead (:func:`prediction_errors`).
 
     **Traffic states** (Wu & Liu 2011): jam density k_j = 1/L [veh/m] with L the jam spacing,
@@ -719,7 +719,7 @@ PREDICTION_COLUMNS = [
     "n_queue_pred", "n_lane_changes", "t1_pred_s", "t2_pred_s", "t3_pred_s", "front_cross_pred_s",
     "window_start_s", "window_end_s", "cycle_failure",
 ]
-#: One row per stop-bar crossing (:meth:`hevptm.solvers.sumo.CorridorSimulation.crossings`).
+#: One row per stop-bar crossing (:meth:`hevptm.sim.sumo.CorridorSimulation.crossings`).
 CROSSING_COLUMNS = ["vehicle_id", "tls_id", "lane_id", "link_index", "t_cross_s", "v_cross_mps", "signal_state"]
 #: Columns :func:`prediction_errors` adds.
 ERROR_COLUMNS = ["eco_cross_s", "actual_front_id", "front_cross_act_s", "front_match", "status", "t3_err_s",

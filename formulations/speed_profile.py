@@ -15,7 +15,7 @@ distance, peaks and cost, the ``stop`` and ``departure`` members of the family
 (:func:`stop_params`, :func:`departure_params`) and a checked :class:`SpeedPlan`
 (:func:`make_plan`).  Solving the fit and choosing among the paper's four profile types —
 ``cruise``, ``speed_up``, ``slow_down`` and ``stop`` — is the planner's job
-(:mod:`hevptm.solvers.speed_plan`).  The driving limits' defaults are read from
+(:mod:`hevptm.control.speed_plan`).  The driving limits' defaults are read from
 ``data/corridor/ecodrive.yaml``.
 
 Continuity (derived here; the paper states the profile only)
@@ -95,7 +95,7 @@ import pandas as pd
 import pyomo.environ as pyo
 
 from . import ops
-from .params import ParameterError, PlantParams, _data_path, load_plant, read_param_file
+from .params import ParameterError, PlantParams, data_path, load_plant, read_param_file
 from .powertrain import engine_fuel_power_w
 from .vehicle import traction_power_w, wheel_power_w
 
@@ -132,7 +132,7 @@ def read_limit_defaults(path=None) -> dict[str, float]:
     Returns ``{a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac}``; each value is checked
     against the range of :class:`DrivingLimits`.
     """
-    f = Path(path) if path else _data_path(ECODRIVE_FILE)
+    f = Path(path) if path else data_path(ECODRIVE_FILE)
     section = read_param_file(f).get("driving_limits")
     names = ("a_max_mps2", "b_max_mps2", "j_max_mps3", "min_cruise_frac")
     if not isinstance(section, dict) or set(section) != set(names):

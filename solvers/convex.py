@@ -4,7 +4,7 @@ QP (:func:`solve_qp_cvxpy`)
 ---------------------------
 ``min ½ zᵀPz + qᵀz  s.t.  l ≤ Az ≤ u`` — the form OSQP takes — handed to any installed cvxpy
 solver (OSQP, Clarabel, ...), so a problem solved by OSQP directly and through cvxpy uses the
-same matrices (the A/C piloting QP, :class:`hevptm.solvers.hmpc.PilotingQP`).
+same matrices (the A/C piloting QP, :class:`hevptm.control.hmpc.PilotingQP`).
 
 Convex power split (:func:`solve_convex_split`)
 -----------------------------------------------
@@ -49,7 +49,6 @@ import scipy.sparse as sp
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.params import ParameterError, PlantParams, check_range
 from hevptm.formulations.powersplit_mip import powersplit_data
-from hevptm.solvers.baseline import ScheduleController
 
 KW = 1e3
 
@@ -180,9 +179,10 @@ class ConvexResult:
     solver: str
     info: dict = field(default_factory=dict)
 
-    def controller(self):
-        """Open-loop engine-power schedule for the simulator."""
-        return ScheduleController(np.where(self.engine_on, self.p_eng_w, 0.0))
+    def engine_schedule_w(self) -> np.ndarray:
+        """Engine power to replay [W] (0 = off); :class:`hevptm.control.baseline.ScheduleController`
+        replays it."""
+        return np.where(self.engine_on, self.p_eng_w, 0.0)
 
 
 def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: float, *, solver: str = "CLARABEL", terminal: str = "equal",

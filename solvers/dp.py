@@ -514,7 +514,7 @@ class DPSolution:
 
 
 class DPController:
-    """Power-split controller for :func:`hevptm.solvers.simulate.simulate`: closed-loop lookup.
+    """Power-split controller for :func:`hevptm.sim.simulate.simulate`: closed-loop lookup.
 
     At step ``k`` it minimizes ``W_f(u) + J_{k+1}(SOC + ΔSOC(u))`` over the DP's control set at the
     plant's SOC, with the plant's ``p_trac_w``/``p_ac_w`` from ``obs`` (identical to the loads

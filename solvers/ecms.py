@@ -38,7 +38,7 @@ minimum is the clipped vertex of a convex parabola — exact, no grid.
   of one percent at the start SOC (the OCV integral); the bisection absorbs its scale.
 
 The tuning rollouts use the simulator's split rule for an admissible command (engine power in
-``[L_k, U_k]``, or off where the motor alone meets the demand; :func:`hevptm.solvers.simulate.
+``[L_k, U_k]``, or off where the motor alone meets the demand; :func:`hevptm.sim.simulate.
 split_step` leaves such commands unchanged), so the replay on the plant reproduces them.
 
 References
@@ -136,7 +136,7 @@ def _ecms_levels(d, p_ac, lam, plant, model, soc_pct):
 
 
 class ECMSController:
-    """ECMS as a power-split controller of :func:`hevptm.solvers.simulate.simulate`.
+    """ECMS as a power-split controller of :func:`hevptm.sim.simulate.simulate`.
 
     Parameters
     ----------

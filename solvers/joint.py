@@ -1,5 +1,6 @@
-"""Solving the joint model and its Stage I companion on the blocks; repair of the relaxed engine
-mode by DP on the joint's loads; replay on the plant.
+"""Solving the joint model and its Stage I companion on the blocks; the relaxed engine mode is
+repaired by DP on the plant's loads and scored on the plant by
+:func:`hevptm.sim.replay.repair_and_replay`.
 
 Data flow (model → optimizer → simulator):
 
@@ -8,9 +9,9 @@ Data flow (model → optimizer → simulator):
 2. :func:`solve_joint` — the joint NLP (:func:`hevptm.formulations.blocks.joint.build_joint_model`)
    through ``SolverFactory("hevptm_ipopt")``, scaled at the solver interface
    (:mod:`hevptm.solvers.scaling`); returns its speed trace, A/C commands and relaxed split;
-3. :func:`repair_and_replay` — the A/C commands replayed on the plant give the exact loads, the DP
-   on them repairs the engine mode (the relaxed ``u`` is not used), and the plant scores the
-   result.  Nothing here is scored by an optimizer's objective.
+3. :func:`hevptm.sim.replay.repair_and_replay` — the A/C commands replayed on the plant give the
+   exact loads, the DP on them repairs the engine mode (the relaxed ``u`` is not used), and the
+   plant scores the result.  Nothing is scored by an optimizer's objective.
 """
 
 from __future__ import annotations
@@ -19,25 +20,18 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 import pyomo.environ as pyo
 from pyomo.opt import TerminationCondition
 
 from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
 
-from hevptm.formulations.battery import SocWindowError
 from hevptm.formulations.blocks import add_horizon, set_scaling
 from hevptm.formulations.blocks.joint import JointScenario, build_joint_model
 from hevptm.formulations.blocks.longitudinal import DrivingTask, add_longitudinal_block, speed_trace
 from hevptm.formulations.params import PlantParams
-from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
-from hevptm.solvers.baseline import ReplayAC
-from hevptm.solvers.dp import DPSolution, solve_dp
 from hevptm.solvers.scaling import factor, scale_in_place
-from hevptm.solvers.simulate import SimResult, simulate
 
-__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "IPOPT_OPTIONS",
+__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "IPOPT_OPTIONS",
            "CONVEX_MAX_ITER"]
 
 #: IPOPT options of the joint and Stage I solves (chosen: tolerances of a planning problem).
@@ -198,55 +192,3 @@ def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOut
                       res.problem.number_of_variables, res.problem.number_of_constraints,
                       info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time),
                             "mg_loss": m.mg_loss})
-
-
-def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,
-                      dp_kwargs: dict | None = None) -> tuple[SimResult, DPSolution]:
-    """Score a (speed, A/C commands) policy on the plant of ``scenario`` (from its ambient and
-    initial state) with the power split repaired by DP.
-
-    The A/C commands are replayed on the plant (cabin states and A/C load as the plant computes
-    them), the DP is solved on the plant's traction and A/C loads (charge-sustaining within its
-    terminal tolerance), and the run is replayed with the DP's closed-loop policy.
-
-    Returns
-    -------
-    (SimResult of the replay, DPSolution)
-
-    Raises
-    ------
-    TerminalInfeasibleError, InfeasibleDemandError
-        The DP finds no admissible split that holds the SOC window/terminal condition.
-    SocWindowError
-        The DP's replay leaves the SOC window (names the second, the SOC and the limit): the window
-        cannot be held on this task.
-    """
-    v = np.asarray(v_mps, dtype=float)
-    trace = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
-    cmds = pd.DataFrame({"w_bl_kgps": np.asarray(w_bl_kgps, float), "t_evap_sp_c": np.asarray(t_evap_sp_c, float)})
-    plant = scenario.plant
-    ac_only = simulate(trace, ReplayAC(cmds), _HoldCharge(), scenario, soc_window="flag")
-    loads = trace_traction(v, plant.vehicle, plant.motor)
-    p_ac = ac_only.timeseries["p_ac_w"].to_numpy()
-    sol = solve_dp(loads["p_trac_w"], p_ac, plant, scenario.initial.soc_pct, **(dp_kwargs or {}))
-    ctl = sol.controller()
-    res = simulate(trace, ReplayAC(cmds), ctl, scenario, soc_window="flag")
-    v = res.summary["soc_window_violation"]
-    if v is not None:
-        b = plant.battery
-        raise SocWindowError(v["step"], v["t_s"], v["soc_pct"], v["limit"], v["limit_pct"], context=(
-            f"the SOC window [{b.soc_min_pct:g}, {b.soc_max_pct:g}] % cannot be held on this task "
-            f"({len(ctl.infeasible_steps)} s without an admissible control in the DP's replay)"))
-    return res, sol
-
-
-class _HoldCharge:
-    """Engine covers the positive demand (any admissible split; only the A/C loads are wanted)."""
-
-    name = "hold"
-
-    def reset(self, plant, soc_pct):
-        pass
-
-    def act(self, k, obs):
-        return max(obs["p_trac_w"], 0.0) + obs["p_ac_w"]

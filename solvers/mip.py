@@ -58,7 +58,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import highspy
-import pandas as pd
 import pyomo.environ as pyo
 from pyomo.common.collections import ComponentMap
 from pyomo.common.timing import HierarchicalTimer
@@ -69,12 +68,8 @@ from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
 from hevptm.formulations.params import PlantParams
-from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
 from hevptm.solvers import convex
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit, ScheduleController
 from hevptm.solvers.scaling import factor, scale_in_place, unscaled_value
-from hevptm.solvers.simulate import simulate
 
 #: The exact correction aims at the terminal window shrunk by this much on each side [%].
 CORRECTION_MARGIN_PCT = 1e-3
@@ -82,22 +77,6 @@ CORRECTION_MARGIN_PCT = 1e-3
 
 class MIPSolveError(RuntimeError):
     """HiGHS returned no usable solution (status named in the message)."""
-
-
-def baseline_loads(trace: pd.DataFrame, scenario: Scenario, ac_controller=None, **sim_kw) -> dict:
-    """Loads of the power-split problem from the baseline run of ``scenario`` (constant set-point
-    A/C unless ``ac_controller`` is given, rule split).
-
-    Returns dict with arrays ``t_s``, ``p_trac_w``, ``p_ac_w`` [W] and the baseline ``result``.
-    ``p_trac_w`` is the regen-limited demand the simulator passes to the split controller (the
-    logged ``p_trac_w`` after brake blending may differ where the battery limits braking).
-    """
-    plant = scenario.plant
-    ac = ac_controller or ConstantSetpointAC.from_scenario(scenario)
-    res = simulate(trace, ac, RuleBasedSplit.from_scenario(scenario), scenario, **sim_kw)
-    tr = trace_traction(trace["v_mps"].to_numpy(float), plant.vehicle, plant.motor)
-    return {"t_s": res.timeseries["t_s"].to_numpy(), "p_trac_w": tr["p_trac_w"],
-            "p_ac_w": res.timeseries["p_ac_w"].to_numpy(), "result": res}
 
 
 def mip_gap(incumbent: float, bound: float) -> float:
@@ -169,9 +148,10 @@ class MIPResult:
             return f"time_limit ({self.time_limit_s:g} s; {gap}, {bound})"
         return f"{self.termination} ({gap}, {bound})"
 
-    def controller(self, threshold: float = 0.5) -> ScheduleController:
-        """Replay controller; the engine runs where ``u > threshold`` (rounds a relaxed solution)."""
-        return ScheduleController(np.where(self.u > threshold, np.maximum(self.p_eng_w, 0.0), 0.0))
+    def engine_schedule_w(self, threshold: float = 0.5) -> np.ndarray:
+        """Engine power to replay [W] (0 = off): the engine runs where ``u > threshold`` (rounds a
+        relaxed solution); :class:`hevptm.control.baseline.ScheduleController` replays it."""
+        return np.where(self.u > threshold, np.maximum(self.p_eng_w, 0.0), 0.0)
 
 
 def _highs():

@@ -11,8 +11,9 @@ rounding, fixed-mode re-solve.
    line up to its ``eps``), so the schedule meets the exact SOC dynamics and the terminal window
    (shrunk by :data:`~hevptm.solvers.mip.CORRECTION_MARGIN_PCT` on each side, as the MILP's
    correction, so that IPOPT's tolerance cannot carry the replay across its edge).
-3. The fixed-mode schedule is replayed on the plant by the caller (:class:`~hevptm.solvers.mip.
-   ScheduleController`); nothing here is scored by an optimizer's objective.
+3. The fixed-mode schedule is replayed on the plant by the caller
+   (:class:`~hevptm.control.baseline.ScheduleController`); nothing here is scored by an
+   optimizer's objective.
 """
 
 from __future__ import annotations
@@ -27,7 +28,6 @@ from pyomo.opt import TerminationCondition
 from hevptm.formulations.blocks.powersplit import build_powersplit_nlp_model
 from hevptm.formulations.params import PlantParams
 from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
-from hevptm.solvers.baseline import ScheduleController
 from hevptm.solvers.mip import CORRECTION_MARGIN_PCT
 from hevptm.solvers.scaling import factor, scale_in_place
 
@@ -58,9 +58,10 @@ class SplitNlpResult:
     soc_model_pct: np.ndarray
     info: dict = field(default_factory=dict)
 
-    def controller(self) -> ScheduleController:
-        """Open-loop engine-power schedule for the simulator (the fixed-mode solution)."""
-        return ScheduleController(np.where(self.engine_on, np.maximum(self.p_eng_w, 0.0), 0.0))
+    def engine_schedule_w(self) -> np.ndarray:
+        """Engine power to replay [W] (0 = off), the fixed-mode solution;
+        :class:`hevptm.control.baseline.ScheduleController` replays it."""
+        return np.where(self.engine_on, np.maximum(self.p_eng_w, 0.0), 0.0)
 
 
 def _solve(m, options: dict, backend: str):

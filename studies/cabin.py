@@ -2,7 +2,7 @@
 
 ``hevptm cabin --cycle {udds,hwfet,PATH.csv} --controller {constant,hmpc} [--piloting {nlp,qp}] --out DIR``
 
-Both A/C controllers drive the same plant through :func:`hevptm.solvers.simulate.simulate` with the
+Both A/C controllers drive the same plant through :func:`hevptm.sim.simulate.simulate` with the
 rule-based power split; the simulator scores them.  Writes into ``DIR``:
 
 * ``summary.json`` — the simulator's summary keys plus ``controller``, ``piloting``,
@@ -34,9 +34,9 @@ import pandas as pd
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.params import ComfortParams, ParameterError
 from hevptm.formulations.scenario import Scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, check_mpc_comfort
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.control.hmpc import HMPCController, check_mpc_comfort
+from hevptm.sim.simulate import simulate
 
 from . import io, plots
 from .options import (add_ambient_arguments, add_battery_argument, add_comfort_arguments, add_cycle_argument,

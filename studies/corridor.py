@@ -6,10 +6,10 @@
 Each of the ``N`` study vehicles is released at a random time and lane into the corridor's
 background traffic.  Its saving compares two SUMO runs with the same seed: its **baseline** run
 (SUMO's own driver — the *twin*) and its **eco** run (the eco-driving controller,
-:class:`hevptm.solvers.ecodrive.EcoDriver`: an Eq. (4) approach plan from entry into communication
+:class:`hevptm.control.ecodrive.EcoDriver`: an Eq. (4) approach plan from entry into communication
 range to each stop bar, gentle Eq. (4) departures, cruise at the speed limit in between).  Both
 trajectories (0.1 s) are resampled to 1 s, written to ``traces/`` and scored by the plant
-simulator (:func:`hevptm.solvers.simulate.simulate` with the constant set-point A/C at 26 °C and
+simulator (:func:`hevptm.sim.simulate.simulate` with the constant set-point A/C at 26 °C and
 the rule-based split of the settings' scenario, on the ``--battery`` model): the score is computed from exactly the saved
 file's bytes.
 
@@ -102,11 +102,11 @@ from hevptm.formulations.cycles import resample_trace
 from hevptm.formulations.params import (
     BATTERY_MODELS,
     ParameterError,
-    _build,
-    _data_path,
-    _p,
-    _Validated,
+    Validated,
+    build_section,
     check_range,
+    data_path,
+    param,
     read_param_file,
 )
 from hevptm.formulations.queue import (
@@ -119,17 +119,17 @@ from hevptm.formulations.queue import (
 )
 from hevptm.formulations.scenario import Scenario, load_scenario
 from hevptm.formulations.speed_profile import DrivingLimits, min_stopping_distance_m, read_limit_defaults
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.corridor_network import (
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.corridor_network import (
     CORRIDOR_DIR,
     CorridorFiles,
     TrafficError,
     corridor_files,
     route_speed_limit_mps,
 )
-from hevptm.solvers.ecodrive import PLAN_COLUMNS, EcoDriveParams, EcoDriver, load_ecodrive_params
-from hevptm.solvers.simulate import simulate
-from hevptm.solvers.sumo import CorridorSimulation, DriverParams, GridlockError, SimulationTimeLimitError
+from hevptm.control.ecodrive import PLAN_COLUMNS, EcoDriveParams, EcoDriver, load_ecodrive_params
+from hevptm.sim.simulate import simulate
+from hevptm.sim.sumo import CorridorSimulation, DriverParams, GridlockError, SimulationTimeLimitError
 
 from . import engine as engines
 from . import io, progress, rundir
@@ -205,7 +205,7 @@ TABLE_FILES = ("vehicles.csv", "crossings.csv", "overrides.csv", "plans.csv", "q
 class CorridorRunFailed(TrafficError):
     """No vehicle of a study finished (every attempt failed); the message says why and what to do.
 
-    A :class:`~hevptm.solvers.corridor_network.TrafficError`, so a ``ValueError``: the command
+    A :class:`~hevptm.sim.corridor_network.TrafficError`, so a ``ValueError``: the command
     line prints its one line (a command line that tells failed runs apart can catch this class).
     """
 
@@ -263,7 +263,7 @@ class CorridorConfig:
         vehicle switched to the controller; ``"batched"``: one eco run carries the whole batch
         (the eco vehicles change the traffic for each other).  See the module docstring.
     controller : str
-        ``"ecodrive"`` (default): :class:`~hevptm.solvers.ecodrive.EcoDriver`; ``"sumo"``: the
+        ``"ecodrive"`` (default): :class:`~hevptm.control.ecodrive.EcoDriver`; ``"sumo"``: the
         null controller — the "eco" vehicle keeps the twin's SUMO driver, so every saving of
         the isolated design is exactly 0 (a check of the design).
     battery : str
@@ -308,7 +308,7 @@ class CorridorConfig:
     @classmethod
     def defaults(cls, path: str | Path | None = None, **overrides) -> "CorridorConfig":
         """The defaults of ``study.yaml`` (section ``study``), with ``overrides`` applied."""
-        f = Path(path) if path else _data_path(STUDY_FILE)
+        f = Path(path) if path else data_path(STUDY_FILE)
         section = read_param_file(f).get("study")
         names = [fl.name for fl in fields(cls)]
         if not isinstance(section, dict) or set(section) != set(names):
@@ -330,15 +330,15 @@ class CorridorConfig:
 
 
 @dataclass(frozen=True)
-class ScoringParams(_Validated):
+class ScoringParams(Validated):
     """Stop detection on the 0.1-s trajectories (``study.yaml``, section ``scoring``).
 
     A stop starts below ``stop_speed_mps`` and ends above ``go_speed_mps`` (hysteresis) [m/s].
     """
 
     SECTION = "scoring"
-    stop_speed_mps: float = _p(0.0, 5.0, "m/s")
-    go_speed_mps: float = _p(0.0, 10.0, "m/s")
+    stop_speed_mps: float = param(0.0, 5.0, "m/s")
+    go_speed_mps: float = param(0.0, 10.0, "m/s")
 
     def _check(self) -> None:
         if not self.stop_speed_mps < self.go_speed_mps:
@@ -393,7 +393,7 @@ def _driver(section, where: str) -> DriverParams:
 def load_settings(study_file: str | Path | None = None, plain_dir: Path | str = CORRIDOR_DIR,
                   files: CorridorFiles | None = None, direction: str = "eb") -> CorridorSettings:
     """Build :class:`CorridorSettings` from ``data/`` (or the files given)."""
-    f = Path(study_file) if study_file else _data_path(STUDY_FILE)
+    f = Path(study_file) if study_file else data_path(STUDY_FILE)
     doc = read_param_file(f)
     v_lim = route_speed_limit_mps(direction, plain_dir)
     lim = read_limit_defaults()
@@ -403,7 +403,7 @@ def load_settings(study_file: str | Path | None = None, plain_dir: Path | str = 
         limits=DrivingLimits(v_lim, lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"]),
         scenario=load_scenario(),
         twin_drivers={name: _driver(doc.get(f"twin_{name}"), f"{f}: twin_{name}") for name in TWIN_DRIVERS},
-        scoring=_build(ScoringParams, doc.get("scoring"), str(f)),
+        scoring=build_section(ScoringParams, doc.get("scoring"), str(f)),
         speed_limit_mps=v_lim,
         files=files if files is not None else corridor_files(plain_dir),  # built (or checked) before any run
     )
@@ -469,7 +469,7 @@ class VehicleRun:
     crossings : list of dict
         One per stop bar (:data:`CROSSING_COLUMNS`).
     plans, predictions : list of dict
-        Plans made (:data:`~hevptm.solvers.ecodrive.PLAN_COLUMNS`) and the prediction at each
+        Plans made (:data:`~hevptm.control.ecodrive.PLAN_COLUMNS`) and the prediction at each
         entry into range with its error (:data:`PREDICTION_RECORD_COLUMNS`); eco runs only.
     """
 
@@ -488,7 +488,7 @@ def simulate_run(sumo_seed: int, releases, eco_ids=(), cfg: CorridorConfig | Non
     Every vehicle of ``releases`` is released, in the order given, exactly as in the batch's
     baseline run (same SUMO seed, ids, times, lanes; twins with ``cfg.twin_driver``'s driver);
     the vehicles of ``eco_ids`` are the only difference: they are driven by
-    :class:`~hevptm.solvers.ecodrive.EcoDriver` (``cfg.controller == "ecodrive"``) or keep the
+    :class:`~hevptm.control.ecodrive.EcoDriver` (``cfg.controller == "ecodrive"``) or keep the
     twin's SUMO driver (``"sumo"``, the null controller).
 
     Parameters
@@ -514,7 +514,7 @@ def simulate_run(sumo_seed: int, releases, eco_ids=(), cfg: CorridorConfig | Non
 
     Raises
     ------
-    hevptm.solvers.sumo.GridlockError, SimulationTimeLimitError
+    hevptm.sim.sumo.GridlockError, SimulationTimeLimitError
         The run jammed, or a vehicle did not finish within ``trip_budget_s`` of the last release.
     """
     releases = [(str(v), float(r), int(lane)) for v, r, lane in releases]
@@ -667,7 +667,7 @@ def _baseline_run(trace: pd.DataFrame, scenario: Scenario):
 def score_trace(trace: pd.DataFrame, scenario: Scenario) -> dict:
     """Score a 1-s speed trace with the plant simulator (Stage I setting of the paper §V).
 
-    Runs :func:`hevptm.solvers.simulate.simulate` on ``scenario`` with the constant set-point A/C
+    Runs :func:`hevptm.sim.simulate.simulate` on ``scenario`` with the constant set-point A/C
     (26 °C) and the rule-based split; returns the simulator's summary (``energy_equiv_mj`` [MJ],
     ``fuel_g`` [g], ``soc_end_pct`` [%], ...).
     """
@@ -1426,7 +1426,7 @@ def engine_factory(args, default_workers: int | None = 1):
     a = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
     workers = a["workers"] if "workers" in a else default_workers
     if workers is not None:
-        engines._check_workers(workers)  # refused before anything is computed
+        engines.check_workers(workers)  # refused before anything is computed
     return lambda: engines.open_engine(workers, a.get("scheduler"))
 
 

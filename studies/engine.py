@@ -404,7 +404,7 @@ class LazyEngine(Engine):
 # opening
 
 
-def _check_workers(n) -> int:
+def check_workers(n) -> int:
     if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_LOCAL_WORKERS:
         raise EngineError(f"--workers: expected an integer in the allowed range [1, {MAX_LOCAL_WORKERS}], got {n!r}")
     return n
@@ -457,7 +457,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
         ``workers`` out of range, or the cluster cannot be reached or runs other code.
     """
     if workers is not None and not scheduler:
-        _check_workers(workers)
+        check_workers(workers)
     if lazy:
         eng = LazyEngine(lambda: open_engine(workers, scheduler))
         try:
@@ -469,7 +469,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
         client = _connect(str(scheduler))
         eng: Engine = DaskEngine(client, None, f"Dask scheduler {client.scheduler.address}")
     else:
-        n = default_workers() if workers is None else _check_workers(workers)
+        n = default_workers() if workers is None else check_workers(workers)
         if n == 1:
             eng = Engine()
         else:

@@ -12,7 +12,7 @@ Stage II (``T_LL``, ``T_UL(t)`` with the cool-down ramp), the same start SOC and
 Sequential (on the blocks)
     I   speed: the longitudinal block alone, Stage I's traction-fuel proxy
         (:func:`hevptm.solvers.joint.solve_stage1`);
-    II  A/C: the two-layer H-MPC in closed loop on that speed (:class:`hevptm.solvers.hmpc.HMPCController`);
+    II  A/C: the two-layer H-MPC in closed loop on that speed (:class:`hevptm.control.hmpc.HMPCController`);
     III power split: DP on the resulting loads, replayed on the plant.
 Joint
     speed + A/C + power split in one Pyomo model (:func:`hevptm.formulations.blocks.joint.build_joint_model`)
@@ -32,12 +32,12 @@ A plan that knows the green windows but not the vehicles around it is credited o
 traffic allows.  On the corridor every plan — Stage I's on the blocks, the joint model's, each
 frozen-coupling solution — passes through :func:`drive`: it is driven through SUMO in the traffic
 of Stage I's run of the vehicle (same SUMO seed, release time, lane and demand) by
-:class:`~hevptm.solvers.plan_follow.PlanFollower`, commanded the way the eco controller commands
+:class:`~hevptm.sim.plan_follow.PlanFollower`, commanded the way the eco controller commands
 its plans (comfort cap behind the leader, acceleration limit, SUMO's safety checks on, overrides
 logged), and the **as-driven** 1-s trace is scored: the plan's A/C commands are replayed on it (the
 cabin does not depend on the speed; the A/C power does, through η_AC) and the power split is
 repaired by DP on its loads, for both sides alike.  The planned replays are reported beside them,
-with how far each drive departs from its plan (:func:`hevptm.solvers.plan_follow.plan_departure`:
+with how far each drive departs from its plan (:func:`hevptm.sim.plan_follow.plan_departure`:
 RMS speed difference, arrival delay at every stop bar, seconds overridden by SUMO and capped behind
 a leader).  Stage II plans on Stage I's plan (the preview it would have).  The joint model's start
 is chosen by the planned replay, as a planner would.  The main study's sequential chain on the eco
@@ -74,11 +74,12 @@ from hevptm.formulations.cycles import TraceError, load_trace
 from hevptm.formulations.params import ComfortParams, ParameterError, PlantParams, check_range
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
-from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, check_mpc_comfort
-from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
-from hevptm.solvers.plan_follow import PlanDrive, drive_plan, plan_departure
-from hevptm.solvers.simulate import SimResult, simulate
+from hevptm.control.baseline import RuleBasedSplit
+from hevptm.control.hmpc import HMPCController, check_mpc_comfort
+from hevptm.solvers.joint import solve_joint, solve_stage1
+from hevptm.sim.plan_follow import PlanDrive, drive_plan, plan_departure
+from hevptm.sim.replay import repair_and_replay
+from hevptm.sim.simulate import SimResult, simulate
 
 from . import io, plots
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
@@ -228,7 +229,7 @@ def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces
 class DrivenPlan:
     """A speed plan and the trace it is scored on.
 
-    On the corridor the plan is driven through SUMO (:func:`hevptm.solvers.plan_follow.drive_plan`)
+    On the corridor the plan is driven through SUMO (:func:`hevptm.sim.plan_follow.drive_plan`)
     and ``trace`` is the as-driven 1-s trace; on a drive-cycle window there is no traffic and the
     trace is the plan (``drive`` None, ``departure`` empty).
     """
@@ -251,7 +252,7 @@ def _trace(v_mps) -> pd.DataFrame:
 def drive(v_mps, case: JointCase, memo: dict | None = None, label: str = "", progress: bool = False) -> DrivenPlan:
     """The trace a plan is scored on: on the corridor the plan driven through SUMO in the traffic of
     Stage I's run of the vehicle (same SUMO seed, release time, lane and demand; commanded like the
-    eco controller's plans, SUMO's overrides logged; :mod:`hevptm.solvers.plan_follow`), on a
+    eco controller's plans, SUMO's overrides logged; :mod:`hevptm.sim.plan_follow`), on a
     drive-cycle window the plan itself.  Both sides of the comparison pass through here.
 
     ``memo`` (a dict) reuses the drive of an identical plan.

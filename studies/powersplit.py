@@ -4,7 +4,7 @@ Data flow: baseline simulation (constant set-point A/C, rule-based split) → it
 power → optimize the split → **replay** on the plant simulator with the same A/C controller (so
 the loads are identical) and the optimized split: DP as a closed-loop policy lookup on the
 plant's SOC (:class:`hevptm.solvers.dp.DPController`), MILP/relaxation as an open-loop
-engine-power schedule (:class:`hevptm.solvers.baseline.ScheduleController`; the relaxation's
+engine-power schedule (:class:`hevptm.control.baseline.ScheduleController`; the relaxation's
 fractional modes are rounded at 0.5).  Every figure reported comes from the replay, except
 ``objective_mj``/``bound_mj``/``gap`` which are the optimizer's own.  ``status`` says how each
 optimizer ended; a MILP that stops at its time limit before its gap is reached reads
@@ -25,10 +25,11 @@ import pandas as pd
 
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import Scenario
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC, ScheduleController
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads, solve_mip
-from hevptm.solvers.simulate import simulate
+from hevptm.solvers.mip import solve_mip
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import simulate
 
 from . import io, plots
 from .options import add_battery_argument, add_cycle_argument, add_soc0_argument, int_at_least, scenario_from_args
@@ -103,7 +104,7 @@ def run_method(method: str, trace: pd.DataFrame, loads: dict, scenario: Scenario
         r = solve_mip(loads["p_trac_w"], loads["p_ac_w"], plant, soc0, relax=method == "relaxed", rel_gap=o["mip_gap"],
                       time_limit_s=o["mip_time_limit"], fuel=o["mip_fuel"], terminal=o["terminal"], soc_tol_pct=o["soc_tol"],
                       progress=MIPProgress(o["mip_time_limit"], o["mip_gap"], quiet=o["quiet"], desc=method))
-        res = simulate(trace, ac, r.controller(), scenario, soc_window="flag")
+        res = simulate(trace, ac, ScheduleController.of(r), scenario, soc_window="flag")
         extra = {"solve_time_s": r.total_time_s, "objective_mj": r.incumbent_j / 1e6, "bound_mj": r.bound_j / 1e6,
                  "gap": r.gap, "status": r.outcome(), "termination": r.termination, "gap_reached": r.gap_reached,
                  "time_limit_hit": r.time_limit_hit, "nodes": r.nodes, "highs_time_s": r.solve_time_s,

@@ -33,8 +33,8 @@ from hevptm.formulations.queue import (
     prediction_row,
     queue_error_summary,
 )
-from hevptm.solvers.corridor_network import CorridorFiles
-from hevptm.solvers.sumo import CorridorSimulation
+from hevptm.sim.corridor_network import CorridorFiles
+from hevptm.sim.sumo import CorridorSimulation
 
 from .io import write_csv, write_json
 
@@ -125,7 +125,7 @@ def record_approaches(
     -------
     (approaches, crossings)
         The :class:`ApproachInputs` in time order and the simulation's crossing log
-        (:meth:`~hevptm.solvers.sumo.CorridorSimulation.crossings`).
+        (:meth:`~hevptm.sim.sumo.CorridorSimulation.crossings`).
     """
     if not duration_s > warmup_s >= 0:
         raise ParameterError(f"need duration_s > warmup_s >= 0 s, got duration_s={duration_s}, warmup_s={warmup_s}")

@@ -79,7 +79,7 @@ FORMAT = 1
 # distributions whose version can change a result (the code version includes them)
 DEPENDENCIES = ("numpy", "scipy", "pandas", "pyomo", "casadi", "cyipopt-wheels", "highspy", "osqp", "cvxpy",
                 "eclipse-sumo", "libsumo")
-_CODE_PACKAGES = ("hevptm.formulations", "hevptm.solvers", "hevptm.studies")
+_CODE_PACKAGES = ("hevptm.formulations", "hevptm.solvers", "hevptm.control", "hevptm.sim", "hevptm.studies")
 
 _HELD: dict[Path, "RunDir"] = {}  # run directories this process has open (re-entrant opening)
 
@@ -240,8 +240,8 @@ def _tree_digest(root: Path, keep) -> str:
 
 @functools.lru_cache(maxsize=1)
 def code_version() -> str:
-    """Hash of the package's source files (``formulations``, ``solvers``, ``studies``) and of the
-    versions of the libraries that can change a result; works without git."""
+    """Hash of the package's source files (``formulations``, ``solvers``, ``control``, ``sim``,
+    ``studies``) and of the versions of the libraries that can change a result; works without git."""
     parts = [(name, _tree_digest(_package_dir(name), lambda p: p.suffix == ".py")) for name in _CODE_PACKAGES]
     versions = []
     for dist in ("hevptm", *DEPENDENCIES):

@@ -36,10 +36,10 @@ import pandas as pd
 
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
-from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
+from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.hmpc import HMPCController
-from hevptm.solvers.simulate import SimResult, simulate
+from hevptm.control.hmpc import HMPCController
+from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir

@@ -6,8 +6,8 @@ import argparse
 from pathlib import Path
 
 from hevptm.formulations.cycles import load_trace
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import simulate
 
 from . import io, plots
 from .options import (add_ambient_arguments, add_battery_argument, add_cycle_argument, add_set_point_argument,

@@ -4,7 +4,7 @@
 [--time-limit S] [--solvers KEY,...] [--convex-solver NAME]``
 
 One scenario per stage, one row per formulation × solver, **every row scored by the same plant
-replay** (:func:`hevptm.solvers.simulate.simulate`), never by the optimizer's objective:
+replay** (:func:`hevptm.sim.simulate.simulate`), never by the optimizer's objective:
 
 speed (Stage I)
     The Eq. (4) fit (:func:`hevptm.formulations.speed_profile.build_speed_fit_model`) for one
@@ -18,7 +18,7 @@ A/C (Stage II)
     :data:`AC_START_S` s of the cycle (after the cool-down), with the cycle's speed as preview:
     scheduling and piloting NLP on both IPOPT back-ends, and the piloting QP (its linearization
     about mid-range inputs) through OSQP directly and through cvxpy with OSQP and Clarabel — the
-    same matrices (:meth:`hevptm.solvers.hmpc.PilotingQP.problem`).  The piloting reference is
+    same matrices (:meth:`hevptm.control.hmpc.PilotingQP.problem`).  The piloting reference is
     ``T_UL - 0.5 K``.  Replay: the open-loop commands over the horizon from that state.
 split (Stage III)
     The loads of the baseline run (constant set-point A/C, rule split): the rule, ECMS and
@@ -80,15 +80,16 @@ from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import speed_profile as sp
 from hevptm.formulations.cabin import eta_ac
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import BATTERY_MODELS, ParameterError, _data_path, check_range
+from hevptm.formulations.params import BATTERY_MODELS, ParameterError, data_path, check_range
 from hevptm.formulations.scenario import Scenario, load_scenario
 from hevptm.solvers import convex, ecms
-from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
+from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit, ScheduleController
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.hmpc import PilotingNLP, PilotingQP, SchedulingNLP
+from hevptm.control.hmpc import PilotingNLP, PilotingQP, SchedulingNLP
 from hevptm.solvers.ipopt_bridge import BACKENDS
-from hevptm.solvers.mip import MIPSolveError, baseline_loads, solve_mip
-from hevptm.solvers.simulate import simulate
+from hevptm.solvers.mip import MIPSolveError, solve_mip
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import simulate
 from hevptm.solvers.split_nlp import solve_split_nlp
 
 from . import io, plots
@@ -511,7 +512,7 @@ def split_cases(opts: Options, scenario: Scenario, trace, loads) -> tuple[list[C
                               if "maxTimeLimit" in str(exc) else f"failed: {exc}")
                 return
             mip_row(row, r)
-            replay_split(row, r.controller())
+            replay_split(row, ScheduleController.of(r))
         return fill
 
     def nlp_row(row: Row):
@@ -519,7 +520,7 @@ def split_cases(opts: Options, scenario: Scenario, trace, loads) -> tuple[list[C
         row.solve_time_s, row.iterations = r.solve_time_s, r.iterations
         row.objective = r.objective_j / 1e6
         row.status = "optimal (local; modes rounded)"
-        replay_split(row, r.controller())
+        replay_split(row, ScheduleController.of(r))
         i = r.info
         row.note = (f"relaxed NLP {r.objective_relaxed_j / 1e6:.4f} MJ ({i['iterations_relaxed']} it., "
                     f"{i['fractional_modes']} fractional modes), rounded at 0.5 and re-solved with the modes fixed "
@@ -539,7 +540,7 @@ def split_cases(opts: Options, scenario: Scenario, trace, loads) -> tuple[list[C
             row.solve_time_s, row.iterations = r.solve_time_s, r.iterations
             row.objective = r.objective_j / 1e6
             row.status = "optimal" if r.status == "optimal" else r.status
-            replay_split(row, r.controller())
+            replay_split(row, ScheduleController.of(r))
             row.note = (f"{r.info['n_on']} engine-on steps, {r.info['mode_changes']} mode changes; Eq. (3) relaxation "
                         f"slack {r.info['relaxation_slack_pct']:.2e} %")
         return fill
@@ -619,7 +620,7 @@ def compute_checks(df: pd.DataFrame) -> dict:
 
 
 def _file_digest(name: str) -> str:
-    return hashlib.sha256(Path(_data_path(name)).read_bytes()).hexdigest()[:16]
+    return hashlib.sha256(Path(data_path(name)).read_bytes()).hexdigest()[:16]
 
 
 def _config(opts: Options) -> dict:

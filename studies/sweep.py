@@ -15,7 +15,7 @@ The spec (YAML) names a study and a grid::
 Keys of ``fixed`` and ``grid`` are the corridor study's settings
 (:class:`~hevptm.studies.corridor.CorridorConfig`: ``comm_range_m``, ``demand_scale``,
 ``n_vehicles``, ``seed``, ``twin_driver``, ``design``, ``controller``, ``battery``, ...) and
-controller options written ``ecodrive.<option>`` (:class:`~hevptm.solvers.ecodrive.EcoDriveParams`,
+controller options written ``ecodrive.<option>`` (:class:`~hevptm.control.ecodrive.EcoDriveParams`,
 e.g. ``ecodrive.cruise_speed_frac``).  Every value is validated as the study validates it; an
 unknown key, an empty or repeated list, or a key in both sections is refused with the key named.
 
@@ -63,7 +63,7 @@ import pandas as pd
 import yaml
 
 from hevptm.formulations.params import ParameterError
-from hevptm.solvers.ecodrive import EcoDriveParams, load_ecodrive_params
+from hevptm.control.ecodrive import EcoDriveParams, load_ecodrive_params
 
 from . import corridor as cs
 from . import engine as engines

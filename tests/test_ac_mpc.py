@@ -14,9 +14,9 @@ from hevptm.formulations import cabin as cab
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController, PilotingNLP, PilotingQP, SchedulingNLP, check_mpc_comfort
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import RuleBasedSplit
+from hevptm.control.hmpc import HMPCController, PilotingNLP, PilotingQP, SchedulingNLP, check_mpc_comfort
+from hevptm.sim.simulate import simulate
 from hevptm.studies.cabin import run_cabin, run_controller
 
 SC = load_scenario().updated(h_long_s=60.0, h_short_s=15.0)  # short horizons: fast tests

@@ -21,7 +21,7 @@ import pytest
 
 from hevptm.formulations import export
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers import corridor_network as net
+from hevptm.sim import corridor_network as net
 from hevptm.studies import cli, io, rundir
 from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main

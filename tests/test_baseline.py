@@ -6,8 +6,8 @@ import pytest
 
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import InfeasibleDemandError, simulate
 
 SC = load_scenario()
 

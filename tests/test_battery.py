@@ -10,10 +10,11 @@ from hevptm.formulations.battery import Eq3Battery, EquivalentCircuitBattery, ba
 from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError, load_battery_ecm, with_battery
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads, solve_mip
-from hevptm.solvers.simulate import simulate
+from hevptm.sim.replay import baseline_loads
+from hevptm.solvers.mip import solve_mip
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 SC_PHYS = SC.updated(battery="physical")

@@ -18,11 +18,11 @@ from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.solvers.dp import control_set
 from hevptm.solvers.joint import solve_stage1
 from hevptm.solvers.scaling import deactivate_scaling, scale_in_place, unscaled_value
-from hevptm.solvers.simulate import simulate
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 PLANT, AMB = SC.plant, SC.ambient

@@ -9,11 +9,11 @@ from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import convex
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC, ScheduleController
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.hmpc import PilotingQP
-from hevptm.solvers.mip import baseline_loads
-from hevptm.solvers.simulate import simulate
+from hevptm.control.hmpc import PilotingQP
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 PLANT, MP = SC.plant, SC.controllers.ac_mpc
@@ -91,7 +91,7 @@ def test_convex_split_with_dp_modes_is_at_least_as_good_as_dp_and_tight(split_ca
     # the DP's trajectory is feasible for the convex problem (same modes, Eq. 3 with equality)
     assert r.objective_j / 1e6 <= dp.summary["energy_equiv_mj"] * (1 + 1e-6)
     assert r.info["relaxation_slack_pct"] < 1e-5  # Eq. (3) holds with equality at the optimum
-    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), ScheduleController.of(r), SC)
     assert res.summary["energy_equiv_mj"] == pytest.approx(r.objective_j / 1e6, rel=1e-5)
     assert abs(res.summary["soc_end_pct"] - 60.0) <= 0.1 + 1e-6
     np.testing.assert_allclose(res.timeseries["soc_pct"], r.soc_model_pct[:-1], atol=1e-5)
@@ -101,7 +101,7 @@ def test_convex_split_with_rule_modes_is_worse_than_dp(split_case):
     trace, loads, dp = split_case
     rule_on = loads["result"].timeseries["p_eng_w"].to_numpy() > 0
     r = convex.solve_convex_split(loads["p_trac_w"], loads["p_ac_w"], rule_on, PLANT, 60.0)
-    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
+    res = simulate(trace, ConstantSetpointAC.from_scenario(SC), ScheduleController.of(r), SC)
     assert res.summary["energy_equiv_mj"] > dp.summary["energy_equiv_mj"]
     # and better than the rule itself on the same on/off sequence (or equal)
     assert res.summary["energy_equiv_mj"] <= loads["result"].summary["energy_equiv_mj"] + 1e-9

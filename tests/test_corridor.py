@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.params import ParameterError
-from hevptm.solvers.sumo import GridlockError
+from hevptm.sim.sumo import GridlockError
 from hevptm.studies import corridor as cs
 from hevptm.studies import io
 

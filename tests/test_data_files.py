@@ -22,8 +22,8 @@ PARAM_FILES = sorted(set(ROOT.glob("data/**/*.yaml")) - set(SPEC_FILES))
 #: Every file that may point at a file, module or function: data files and their READMEs, the
 #: README, and the code's docstrings and comments (LaTeX's ``\_`` read as ``_``).
 DOCS = sorted({*PARAM_FILES, *SPEC_FILES, *ROOT.glob("data/**/*.md"), ROOT / "README.md",
-               *(p for d in ("formulations", "solvers", "studies", "benchmarks") for p in (ROOT / d).rglob("*.py"))})
-PATH_REF = re.compile(r"(?<![\w/.])((?:tests|formulations|solvers|studies|data|benchmarks)/[\w./-]*\w)")
+               *(p for d in ("formulations", "solvers", "control", "sim", "studies", "benchmarks") for p in (ROOT / d).rglob("*.py"))})
+PATH_REF = re.compile(r"(?<![\w/.])((?:tests|formulations|solvers|control|sim|studies|data|benchmarks)/[\w./-]*\w)")
 MODULE_REF = re.compile(r"\b(hevptm(?:\.\w+)+)")
 
 

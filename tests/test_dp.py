@@ -6,10 +6,10 @@ import pytest
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import TerminalInfeasibleError, solve_dp
-from hevptm.solvers.mip import baseline_loads
-from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import InfeasibleDemandError, simulate
 
 
 SC = load_scenario()

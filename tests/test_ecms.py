@@ -9,10 +9,10 @@ from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.powersplit_mip import powersplit_data
 from hevptm.solvers import ecms
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads
-from hevptm.solvers.simulate import simulate
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 PLANT = SC.plant

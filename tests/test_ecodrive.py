@@ -11,8 +11,8 @@ from hevptm.formulations import queue as q
 from hevptm.formulations.params import load_plant
 from hevptm.formulations import speed_profile as sp
 from hevptm.formulations.speed_profile import DrivingLimits
-from hevptm.solvers.ecodrive import EcoDriver, load_ecodrive_params
-from hevptm.solvers.sumo import EcoState
+from hevptm.control.ecodrive import EcoDriver, load_ecodrive_params
+from hevptm.sim.sumo import EcoState
 
 V_LIM = 17.88
 BAR_M = 600.0  # stop bar of the one light "L", measured from the start [m]

@@ -33,7 +33,7 @@ from hevptm.formulations import export, registry
 from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.mip import baseline_loads
+from hevptm.sim.replay import baseline_loads
 
 REL = 1e-8
 IPOPT_TOL = {"tol": 1e-10, "print_level": 0, "max_iter": 500}

@@ -20,7 +20,8 @@ import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.mip import baseline_loads, solve_mip
+from hevptm.sim.replay import baseline_loads
+from hevptm.solvers.mip import solve_mip
 from hevptm.studies import cli, corridor as cs, engine, io, joint as js, progress, rundir, sweep
 from hevptm.studies.cli import main
 from hevptm.studies.uncertainty import bootstrap_mean_ci

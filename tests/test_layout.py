@@ -1,7 +1,14 @@
 """Layout rules, checked on the source's syntax trees (not by searching text):
 
-* dependencies point one way, ``studies → solvers → formulations → data``: ``formulations/``
-  imports nothing from ``solvers/`` or ``studies/``, ``solvers/`` nothing from ``studies/``;
+* the rooms by role and their one direction of imports,
+  ``studies → sim → control → solvers → formulations → data`` (:data:`LAYERS`): a room imports
+  only from the rooms below it — ``formulations/`` (physics, models) from none of the others,
+  ``solvers/`` (optimizers) from ``formulations/``, ``control/`` (controllers) from those two,
+  ``sim/`` (simulators and the replay of solutions on the plant) from those three, ``studies/``
+  from all;
+* nothing private crosses a module boundary: no module of a room or of ``benchmarks/`` imports a
+  leading-underscore name of another hevptm module or reaches one through a module it imported
+  (tests may exercise a module's private helpers);
 * imports sit at the top of a module; one inside a function or class carries its reason in a
   comment on its line;
 * a value enters from ``data/`` once: no controller, solver or study reads the plant or controller
@@ -20,8 +27,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = {"formulations": "hevptm.formulations", "solvers": "hevptm.solvers", "studies": "hevptm.studies"}
-CODE_DIRS = ("formulations", "solvers", "studies", "benchmarks", "tests")
+#: The rooms, lowest first: each imports only from the rooms before it.
+LAYERS = ("formulations", "solvers", "control", "sim", "studies")
+PACKAGES = {room: f"hevptm.{room}" for room in LAYERS}
+CODE_DIRS = (*LAYERS, "benchmarks", "tests")
 #: The loaders of the plant and controller files; only the scenario builder calls them.
 DATA_LOADERS = {"load_plant", "load_controllers", "load_ac_mpc", "load_battery_ecm", "load_run_conditions"}
 
@@ -43,23 +52,31 @@ def _module_name(path: Path) -> str | None:
     return ".".join(parts)
 
 
+def _from_module(node: ast.ImportFrom, package: str) -> str:
+    """The absolute module of ``from ... import`` in ``package`` (relative imports resolved)."""
+    if not node.level:
+        return node.module or ""
+    base = package.split(".")
+    base = base[:len(base) - (node.level - 1)] if node.level > 1 else base
+    return ".".join(base + ([node.module] if node.module else []))
+
+
+def _package_of(path: Path, name: str | None) -> str:
+    name = name or _module_name(path) or ""
+    return name if path.name == "__init__.py" else name.rpartition(".")[0]
+
+
 def _imported_modules(path: Path, name: str | None = None) -> list[tuple[int, str]]:
     """``(line, absolute module name)`` of every import of ``path``, the module ``name`` (default
     from its place in the tree; relative imports resolved against it)."""
     tree = ast.parse(path.read_text(), str(path))
-    name = name or _module_name(path) or ""
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    package = _package_of(path, name)
     out = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             out += [(node.lineno, a.name) for a in node.names]
         elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.split(".")
-                base = base[:len(base) - (node.level - 1)] if node.level > 1 else base
-                mod = ".".join(base + ([node.module] if node.module else []))
-            else:
-                mod = node.module or ""
+            mod = _from_module(node, package)
             out.append((node.lineno, mod))
             out += [(node.lineno, f"{mod}.{a.name}") for a in node.names]
     return out
@@ -74,12 +91,61 @@ def _violations(src_dir: str, forbidden: tuple[str, ...]) -> list[str]:
     return bad
 
 
-def test_formulations_import_nothing_from_solvers_or_studies():
-    assert _violations("formulations", ("hevptm.solvers", "hevptm.studies")) == []
+@pytest.mark.parametrize("room", LAYERS[:-1])
+def test_a_room_imports_nothing_from_the_rooms_above_it(room):
+    above = LAYERS[LAYERS.index(room) + 1:]
+    assert _violations(room, tuple(PACKAGES[r] for r in above)) == []
 
 
-def test_solvers_import_nothing_from_studies():
-    assert _violations("solvers", ("hevptm.studies",)) == []
+def test_every_package_folder_is_a_room():
+    """A top-level folder with Python modules is a room of :data:`LAYERS`, a package of the
+    distribution (``pyproject.toml``), or the benchmarks and tests."""
+    folders = {p.parent.relative_to(ROOT).parts[0] for p in ROOT.glob("*/*.py")} - {"benchmarks", "tests", "data"}
+    assert folders == set(LAYERS)
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    assert all(f'"hevptm.{room}" = "{room}"' in pyproject for room in LAYERS)
+
+
+def _private_crossings(path: Path, name: str | None = None) -> list[str]:
+    """Leading-underscore names of other hevptm modules that module ``path`` imports or reaches
+    through a module it imported (``mod._name``)."""
+    tree = ast.parse(path.read_text(), str(path))
+    package = _package_of(path, name)
+    modules, bad = set(), []
+
+    def private(n: str) -> bool:
+        return n.startswith("_") and not n.startswith("__")
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            mod = _from_module(node, package)
+            if not mod.startswith("hevptm"):
+                continue
+            for a in node.names:
+                if private(a.name):
+                    bad.append(f"{path.name}:{node.lineno} imports {mod}.{a.name}")
+                else:
+                    modules.add(a.asname or a.name)
+        elif isinstance(node, ast.Import):
+            modules |= {a.asname for a in node.names if a.asname and a.name.startswith("hevptm")}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and private(node.attr) and isinstance(node.value, ast.Name) \
+                and node.value.id in modules:
+            bad.append(f"{path.name}:{node.lineno} uses {node.value.id}.{node.attr}")
+    return bad
+
+
+def test_nothing_private_crosses_a_module_boundary():
+    bad = [b for top in (*LAYERS, "benchmarks") for path in _modules(top) for b in _private_crossings(path)]
+    assert bad == []
+
+
+def test_the_private_check_finds_both_forms(tmp_path):
+    probe = tmp_path / "probe.py"
+    probe.write_text("from hevptm.formulations.params import _p, check_range\nfrom . import engine as engines\n"
+                     "from pyomo.opt import _private_of_pyomo\nengines._check_workers(1)\nengines.run_units()\n")
+    assert _private_crossings(probe, "hevptm.studies.probe") == [
+        "probe.py:1 imports hevptm.formulations.params._p", "probe.py:4 uses engines._check_workers"]
 
 
 def test_the_import_check_sees_relative_and_absolute_imports(tmp_path):
@@ -139,7 +205,7 @@ def test_nested_import_check_finds_one(tmp_path):
 def test_no_controller_solver_or_study_reads_the_plant_or_controller_files():
     """They receive a scenario; :mod:`hevptm.formulations.scenario` is where the files are read."""
     bad = []
-    for path in _modules("solvers", "studies"):
+    for path in _modules(*LAYERS[1:]):
         tree = ast.parse(path.read_text(), str(path))
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom):

@@ -12,10 +12,11 @@ from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC, ScheduleController
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.mip import baseline_loads, solve_mip, solve_mip_rolling
-from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.solvers.mip import solve_mip, solve_mip_rolling
+from hevptm.sim.replay import baseline_loads
+from hevptm.sim.simulate import InfeasibleDemandError, simulate
 from hevptm.studies.powersplit import add_powersplit_arguments, run_powersplit
 
 SC = load_scenario()
@@ -46,7 +47,7 @@ def test_relaxation_below_mip_and_bound_below_dp(case):
 
 def test_mip_replay_agrees_with_dp(case):
     trace, L, dp, dp_rep, mip, lp = case
-    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), mip.controller(), SC)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), ScheduleController.of(mip), SC)
     e_mip, e_dp = rep.summary["energy_equiv_mj"], dp_rep.summary["energy_equiv_mj"]
     assert abs(e_mip - e_dp) / e_dp < 0.03
     assert e_mip < L["result"].summary["energy_equiv_mj"]
@@ -63,7 +64,7 @@ def test_bigm_relaxation_is_weaker(case):
 def test_rolling_horizon_feasible(case):
     trace, L, dp, dp_rep, mip, lp = case
     r = solve_mip_rolling(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, window_s=120, overlap_s=40, time_limit_s=30)
-    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), r.controller(), SC)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), ScheduleController.of(r), SC)
     assert rep.summary["energy_equiv_mj"] < L["result"].summary["energy_equiv_mj"]
     assert r.incumbent_j == pytest.approx(rep.summary["energy_equiv_mj"] * 1e6, rel=1e-6)
 
@@ -124,7 +125,7 @@ def test_one_gap_definition_nodes_and_corrected_replay_in_the_window(case):
     c = mip.info["correction"]
     assert c["status"] == "ok" and c["mode_changes"] == 0
     assert np.array_equal(mip.p_eng_w > 0, mip.u > 0.5)
-    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), mip.controller(), SC)
+    rep = simulate(trace, ConstantSetpointAC.from_scenario(SC), ScheduleController.of(mip), SC)
     assert abs(rep.summary["soc_end_pct"] - 60.0) <= 0.1 - 0.5e-3
     assert rep.summary["soc_end_pct"] == pytest.approx(c["soc_end_exact_after_pct"], abs=1e-9)
     # ... and does not cost more than the DP's schedule beyond its grid error

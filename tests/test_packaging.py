@@ -23,7 +23,7 @@ def test_every_data_folder_is_a_declared_package():
     declared = set(tool["packages"])
     dirs = tool["package-dir"]
     assert all(dirs.get(p) for p in declared)
-    for top in ("formulations", "solvers", "studies", "data"):
+    for top in ("formulations", "solvers", "control", "sim", "studies", "data"):
         for d in [ROOT / top, *(p for p in (ROOT / top).rglob("*") if p.is_dir())]:
             if d.name == "__pycache__" or not any(f.is_file() for f in d.iterdir()):
                 continue
@@ -46,7 +46,7 @@ def test_package_data_covers_the_data_files():
 
 #: What setuptools prints about a project's configuration (deprecations, undeclared packages).
 CONFIG_WARNING = re.compile(r"\b\w*(BuildBackend|Setuptools|Deprecation)\w*Warning\b|absent from the `packages`")
-COPIED = ("pyproject.toml", "README.md", "formulations", "solvers", "studies", "data")
+COPIED = ("pyproject.toml", "README.md", "formulations", "solvers", "control", "sim", "studies", "data")
 
 
 def _build_wheel(src: Path, out: Path) -> str:

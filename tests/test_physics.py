@@ -13,8 +13,8 @@ from hevptm.formulations import vehicle as veh
 from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError, load_plant
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 PLANT = SC.plant
@@ -125,7 +125,7 @@ def test_steady_ac_power_in_calibration_range():
 
 
 def test_parameter_out_of_range_names_field_and_range(tmp_path):
-    src = (load_plant.__globals__["_data_path"]("prius.yaml")).read_text()
+    src = (load_plant.__globals__["data_path"]("prius.yaml")).read_text()
     bad = tmp_path / "prius.yaml"
     bad.write_text(src.replace("mass_kg:            {value: 1635.0", "mass_kg:            {value: -5.0"))
     with pytest.raises(ParameterError, match=r"vehicle.mass_kg = -5.0 kg is outside the allowed range \[500.0, 5000.0\]"):

@@ -10,10 +10,10 @@ import pytest
 
 from hevptm.formulations.blocks.longitudinal import Arrival
 from hevptm.formulations.speed_profile import DrivingLimits
-from hevptm.solvers.ecodrive import load_ecodrive_params
-from hevptm.solvers.plan_follow import (PlanDrive, PlanFollower, SpeedPlanTrace, drive_plan, load_plan_follow_params,
+from hevptm.control.ecodrive import load_ecodrive_params
+from hevptm.sim.plan_follow import (PlanDrive, PlanFollower, SpeedPlanTrace, drive_plan, load_plan_follow_params,
                                         plan_departure)
-from hevptm.solvers.sumo import EcoState
+from hevptm.sim.sumo import EcoState
 from hevptm.studies.corridor import CorridorConfig, load_settings, simulate_batch, trace_1s
 
 V_LIM = 17.88

@@ -10,8 +10,8 @@ from hevptm.formulations import vehicle as veh
 from hevptm.formulations.battery import SocWindowError, battery_model
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import InfeasibleDemandError, simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import InfeasibleDemandError, simulate
 from hevptm.studies.ranking import marginal_figures, rank_runs
 
 SC = load_scenario()

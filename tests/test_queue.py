@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations import queue as q
-from hevptm.formulations.params import ParameterError, _data_path, read_param_file
+from hevptm.formulations.params import ParameterError, data_path, read_param_file
 
 # Hand computations below use these round constants (the calibrated ones are in the data file).
 P = q.load_queue_params(sat_headway_s=1.5, launch_accel_mps2=1.6, free_speed_mps=17.0, start_delay_s=0.2)
@@ -20,7 +20,7 @@ RED_THEN_GREEN = q.SPaT("X", 0, 100.0, "r", 120.0, ((40.0, 90.0), (120.0, 170.0)
 
 
 def test_constants_come_from_data_with_unit_and_source():
-    doc = read_param_file(_data_path(q.QUEUE_MODEL_FILE))["queue_model"]
+    doc = read_param_file(data_path(q.QUEUE_MODEL_FILE))["queue_model"]
     assert set(doc) == {f.name for f in q.QueueModelParams.__dataclass_fields__.values()}
     for name, entry in doc.items():
         assert entry["unit"] and entry["source"] and "PLACEHOLDER" not in entry["source"], name

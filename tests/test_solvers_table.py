@@ -12,7 +12,8 @@ from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import convex
-from hevptm.solvers.mip import MIPResult, baseline_loads
+from hevptm.sim.replay import baseline_loads
+from hevptm.solvers.mip import MIPResult
 from hevptm.studies import solvers as sv
 from hevptm.studies.cli import main
 

@@ -12,7 +12,7 @@ from scipy.integrate import quad
 import hevptm.solvers  # noqa: F401  (registers hevptm_ipopt)
 from hevptm.formulations import speed_profile as sp
 from hevptm.formulations.params import load_plant
-from hevptm.solvers import speed_plan as spl
+from hevptm.control import speed_plan as spl
 
 V_LIM = 20.0
 LIMITS = dict(a_max_mps2=sp.DEFAULT_A_MAX_MPS2, b_max_mps2=sp.DEFAULT_B_MAX_MPS2, j_max_mps3=sp.DEFAULT_J_MAX_MPS3)

@@ -9,8 +9,8 @@ import pandas as pd
 import pytest
 import sumolib
 
-from hevptm.solvers import corridor_network as net
-from hevptm.solvers import sumo as tr
+from hevptm.sim import corridor_network as net
+from hevptm.sim import sumo as tr
 from hevptm.studies import queue_accuracy
 
 

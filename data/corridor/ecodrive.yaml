@@ -1,6 +1,6 @@
 # Stage I eco-driving: driving limits of the speed profiles (hevptm.formulations.speed_profile.DrivingLimits)
-# and the settings of the eco-driving controller (hevptm.solvers.ecodrive.EcoDriveParams) and of the
-# plan follower that drives a given speed plan through the traffic (hevptm.solvers.plan_follow.PlanFollowParams).
+# and the settings of the eco-driving controller (hevptm.control.ecodrive.EcoDriveParams) and of the
+# plan follower that drives a given speed plan through the traffic (hevptm.sim.plan_follow.PlanFollowParams).
 # Every entry: value, unit, source.  "chosen" marks a value we had to pick; the note says why.
 driving_limits:
   a_max_mps2:      {value: 2.0, unit: m/s^2, source: "chosen: comfortable peak acceleration (Barth et al. 2011 bound it through m and n; the paper gives no number)"}

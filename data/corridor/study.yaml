@@ -16,7 +16,7 @@ study:
   design:         {value: isolated, unit: "-", source: "chosen: a vehicle's eco run is its batch's baseline run with only that vehicle switched to eco-driving (batched: one eco run per batch, the eco vehicles change the traffic for each other)"}
   controller:     {value: ecodrive, unit: "-", source: "chosen: the eco-driving controller (sumo: the null controller, SUMO's own driver; every saving of the isolated design is then 0)"}
   battery:        {value: eq3, unit: "-", source: "Paper Eq. (3): the plant's battery model for scoring (physical: data/battery_ecm.yaml)"}
-# The twins' SUMO driver (hevptm.solvers.sumo.DriverParams).
+# The twins' SUMO driver (hevptm.sim.sumo.DriverParams).
 twin_ideal:
   sigma:          {value: 0.0, unit: "-", source: "corridor.rou.xml vType eco: sigma 0 (no driver imperfection)"}
   action_step_s:  {value: 0.1, unit: s, source: "SUMO default: the driver decides every simulation step (0.1 s)"}

@@ -1,7 +1,7 @@
 """The corridor simulated in-process with SUMO's ``libsumo`` — the only module that imports it.
 
 :class:`CorridorSimulation` runs the corridor's background traffic (network and demand from
-:mod:`hevptm.solvers.corridor_network`), inserts eco vehicles and their twins, follows commanded
+:mod:`hevptm.sim.corridor_network`), inserts eco vehicles and their twins, follows commanded
 speeds, and turns SUMO's state into the message records of :mod:`hevptm.formulations.queue`
 (:class:`~hevptm.formulations.queue.BSM`, :class:`~hevptm.formulations.queue.SPaT`).
 
@@ -219,7 +219,7 @@ class CorridorSimulation:
     demand_scale : float
         Multiplier of all background volumes (SUMO ``--scale``) [-], > 0.
     files : CorridorFiles, optional
-        Network and routes; default :func:`~hevptm.solvers.corridor_network.corridor_files`.
+        Network and routes; default :func:`~hevptm.sim.corridor_network.corridor_files`.
     gridlock : GridlockCriteria
         When the run is declared gridlocked.
     speed_tolerance_mps : float

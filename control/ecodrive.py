@@ -1,14 +1,14 @@
 """Stage I eco-driving controller over the whole corridor (paper §II + §IV-A, extended).
 
 :class:`EcoDriver` drives the eco vehicles of a running
-:class:`~hevptm.solvers.sumo.CorridorSimulation` by commanding their speed every step.  It never
+:class:`~hevptm.sim.sumo.CorridorSimulation` by commanding their speed every step.  It never
 hands a vehicle back to SUMO's driver (which launches at its maximum acceleration): every moment
 of the trip is one of
 
 ``approach``
     From entry into communication range (``comm_range_m`` before a stop bar, as in the paper):
     the queue ahead is predicted (:func:`~hevptm.formulations.queue.predict_queue`), the planner
-    (:func:`~hevptm.solvers.speed_plan.plan_approach`) fits an Eq. (4) profile into the green
+    (:func:`~hevptm.control.speed_plan.plan_approach`) fits an Eq. (4) profile into the green
     window — earliest arrival ``t3 + h``, or the green's start plus ``h`` without a queue — or
     into a later green, and the plan's speed one step ahead is commanded.  A stop that would
     still be rolling when its window opens is planned as a slow-down no slower than that stop
@@ -40,7 +40,7 @@ is deferred: the vehicle departs towards the cruise speed and plans again every
 The settings are :class:`EcoDriveParams` (``data/corridor/ecodrive.yaml``), passed in by the
 caller together with the queue-model constants, the driving limits and the plant.  The
 controller talks to the simulation only through the methods of
-:class:`~hevptm.solvers.sumo.CorridorSimulation` it uses (``step_s``, ``command_speed``,
+:class:`~hevptm.sim.sumo.CorridorSimulation` it uses (``step_s``, ``command_speed``,
 ``predict_queue``, ``spat_for_vehicle``, ``leader_gap_m``), so a stand-in can drive it in tests.
 """
 
@@ -51,7 +51,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from hevptm.formulations.params import PlantParams, _p, _Validated, load_section
+from hevptm.formulations.params import PlantParams, Validated, load_section, param
 from hevptm.formulations.queue import QueueModelParams, SpatHorizonError, arrival_windows, prediction_row
 from hevptm.formulations.speed_profile import (
     ECODRIVE_FILE,
@@ -85,7 +85,7 @@ _DEPARTURE_STEPS = (0.0, 0.25, 0.5, 0.75, 1.0)
 
 
 @dataclass(frozen=True)
-class EcoDriveParams(_Validated):
+class EcoDriveParams(Validated):
     """Settings of the eco-driving controller (``data/corridor/ecodrive.yaml``, section ``ecodrive``).
 
     Attributes
@@ -120,18 +120,18 @@ class EcoDriveParams(_Validated):
     """
 
     SECTION = "ecodrive"
-    cruise_speed_frac: float = _p(0.5, 1.0, "-")
-    departure_accel_mps2: float = _p(0.1, 10.0, "m/s^2")
-    reanchor_tol_mps: float = _p(0.01, 5.0, "m/s")
-    replan_lag_m: float = _p(0.1, 1000.0, "m")
-    replan_min_gap_s: float = _p(0.1, 600.0, "s")
-    max_replans: int = _p(1, 100, "-")
-    min_plan_dist_m: float = _p(0.0, 1000.0, "m")
-    n_later_windows: int = _p(0, 10, "-")
-    energy_samples: int = _p(1, 1000, "-")
-    follow_gap_s: float = _p(0.0, 60.0, "s")
-    follow_decel_mps2: float = _p(0.1, 10.0, "m/s^2")
-    replan_window_shift_s: float = _p(0.0, 60.0, "s")
+    cruise_speed_frac: float = param(0.5, 1.0, "-")
+    departure_accel_mps2: float = param(0.1, 10.0, "m/s^2")
+    reanchor_tol_mps: float = param(0.01, 5.0, "m/s")
+    replan_lag_m: float = param(0.1, 1000.0, "m")
+    replan_min_gap_s: float = param(0.1, 600.0, "s")
+    max_replans: int = param(1, 100, "-")
+    min_plan_dist_m: float = param(0.0, 1000.0, "m")
+    n_later_windows: int = param(0, 10, "-")
+    energy_samples: int = param(1, 1000, "-")
+    follow_gap_s: float = param(0.0, 60.0, "s")
+    follow_decel_mps2: float = param(0.1, 10.0, "m/s^2")
+    replan_window_shift_s: float = param(0.0, 60.0, "s")
 
 
 def load_ecodrive_params(path: str | Path | None = None, **overrides) -> EcoDriveParams:

@@ -43,7 +43,7 @@ from hevptm.formulations.speed_profile import (
     stop_params,
 )
 
-from .ipopt_bridge import PersistentIpopt
+from hevptm.solvers.ipopt_bridge import PersistentIpopt
 
 __all__ = ["SpeedFitError", "solve_speed_fit", "plan_approach", "N_ARRIVAL_CANDIDATES", "HOLD_SPEED_MPS"]
 

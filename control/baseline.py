@@ -1,6 +1,6 @@
 """Baseline ("non-CAV") controllers of the paper: constant set-point A/C, rule-based power split.
 
-Both follow the simulator's controller protocol (:mod:`hevptm.solvers.simulate`):
+Both follow the simulator's controller protocol (:mod:`hevptm.sim.simulate`):
 
 * A/C controllers: ``reset(plant, cabin_state)`` and ``act(k, obs) -> (w_bl_kgps, t_evap_sp_c)``.
 * Power-split controllers: ``reset(plant, soc_pct)`` and ``act(k, obs) -> p_eng_w`` (0 = engine
@@ -157,6 +157,12 @@ class ScheduleController:
 
     def __init__(self, p_eng_w):
         self.p_eng_w = np.asarray(p_eng_w, float)
+
+    @classmethod
+    def of(cls, solution, **kwargs) -> "ScheduleController":
+        """The schedule of an optimizer's solution, its ``engine_schedule_w(**kwargs)`` [W] (the
+        MILP's, the convex formulation's, the power-split NLP's)."""
+        return cls(solution.engine_schedule_w(**kwargs))
 
     def reset(self, plant: PlantParams, soc_pct: float) -> None:
         pass

@@ -27,7 +27,7 @@ Failure handling: a solve that raises, does not converge (IPOPT not optimal, OSQ
 is failed on purpose by ``fault_injector(k, layer)`` leaves that layer on its previous plan
 shifted by one step (the plans are stored in absolute time); the failure is logged.  After
 ``fallback_after_failed_steps`` (``data/ac_mpc.yaml``) consecutive failed steps the constant
-set-point PI (:class:`~hevptm.solvers.baseline.ConstantSetpointAC`) takes over (bumpless: its
+set-point PI (:class:`~hevptm.control.baseline.ConstantSetpointAC`) takes over (bumpless: its
 integrator is set to reproduce the last command) until both layers solve again.
 
 The layers' models are built and compiled at their first solve, from the state, previews and
@@ -50,7 +50,7 @@ from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import cabin as cab
 from hevptm.formulations.params import ACBaselineParams, CabinParams, ComfortParams, ParameterError, PlantParams, check_range
 from hevptm.formulations.scenario import Scenario
-from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.control.baseline import ConstantSetpointAC
 from hevptm.solvers.convex import check_cvxpy_solver, solve_qp_cvxpy
 from hevptm.solvers.ipopt_bridge import PersistentIpopt
 

@@ -86,7 +86,7 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Sce
     trace : DataFrame
         Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s (validated).
     ac_controller, split_controller
-        Controller objects (see :mod:`hevptm.solvers.baseline`).
+        Controller objects (see :mod:`hevptm.control.baseline`).
     scenario : Scenario
         The plant (``scenario.plant``), the ambient (``scenario.ambient``) and the initial SOC and
         cabin states (``scenario.initial``) of the run

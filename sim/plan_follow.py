@@ -2,17 +2,17 @@
 
 A plan made off-line (Stage I on the longitudinal block, the joint model's speed) knows the
 green windows but not the vehicles around it.  :class:`PlanFollower` drives such a plan in a
-running :class:`~hevptm.solvers.sumo.CorridorSimulation` the way the eco-driving controller
-(:class:`~hevptm.solvers.ecodrive.EcoDriver`) drives its own plans, so that a plan is credited
+running :class:`~hevptm.sim.sumo.CorridorSimulation` the way the eco-driving controller
+(:class:`~hevptm.control.ecodrive.EcoDriver`) drives its own plans, so that a plan is credited
 only with the speed the traffic allows:
 
 * every step it commands the plan's speed one step ahead, shaped by the same
-  :func:`~hevptm.solvers.ecodrive.shaped_command` — at most the comfort cap of stopping behind the
-  leader at ``follow_decel_mps2`` (:func:`~hevptm.solvers.ecodrive.follow_cap_mps`), rising at
+  :func:`~hevptm.control.ecodrive.shaped_command` — at most the comfort cap of stopping behind the
+  leader at ``follow_decel_mps2`` (:func:`~hevptm.control.ecodrive.follow_cap_mps`), rising at
   most at the acceleration limit;
 * the command is an upper bound for SUMO, whose safety checks stay on (speed mode 31): the vehicle
   follows its leader and stops at a red; SUMO's overrides are logged in the trajectory
-  (:meth:`~hevptm.solvers.sumo.CorridorSimulation.trajectory`, column ``override``);
+  (:meth:`~hevptm.sim.sumo.CorridorSimulation.trajectory`, column ``override``);
 * where the eco controller re-plans when it falls behind, the follower (whose plan is fixed)
   adds a bounded catch-up to the plan's speed: ``position_gain_per_s`` times the position lag
   beyond ``position_deadband_m``, at most ``max_correction_mps``, never above the lane's speed
@@ -39,10 +39,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hevptm.formulations.params import _p, _Validated, load_section
+from hevptm.formulations.params import Validated, load_section, param
 from hevptm.formulations.speed_profile import ECODRIVE_FILE, DrivingLimits
 
-from .ecodrive import EcoDriveParams, follow_cap_mps, shaped_command
+from hevptm.control.ecodrive import EcoDriveParams, follow_cap_mps, shaped_command
 from .sumo import CorridorSimulation
 
 __all__ = ["PlanFollowParams", "load_plan_follow_params", "SpeedPlanTrace", "PlanFollower", "PlanDrive", "drive_plan",
@@ -56,7 +56,7 @@ _CAPPED_TOL_MPS = 0.05
 
 
 @dataclass(frozen=True)
-class PlanFollowParams(_Validated):
+class PlanFollowParams(Validated):
     """Settings of the plan follower (``data/corridor/ecodrive.yaml``, section ``plan_follow``).
 
     Attributes
@@ -70,9 +70,9 @@ class PlanFollowParams(_Validated):
     """
 
     SECTION = "plan_follow"
-    position_gain_per_s: float = _p(0.0, 5.0, "1/s")
-    max_correction_mps: float = _p(0.0, 10.0, "m/s")
-    position_deadband_m: float = _p(0.0, 20.0, "m")
+    position_gain_per_s: float = param(0.0, 5.0, "1/s")
+    max_correction_mps: float = param(0.0, 10.0, "m/s")
+    position_deadband_m: float = param(0.0, 20.0, "m")
 
 
 def load_plan_follow_params(path: str | Path | None = None, **overrides) -> PlanFollowParams:
@@ -164,7 +164,7 @@ class PlanFollower:
         self.rows: list[tuple] = []
 
     def update(self, st) -> None:
-        """Command the vehicle for the next step, given its :class:`~hevptm.solvers.sumo.EcoState` ``st``."""
+        """Command the vehicle for the next step, given its :class:`~hevptm.sim.sumo.EcoState` ``st``."""
         if self.t0_s is None:
             self.t0_s = float(st.t_s)
         p = self.p
@@ -195,10 +195,10 @@ class PlanDrive:
     Attributes
     ----------
     trajectory : pandas.DataFrame
-        The 0.1-s frames of :meth:`~hevptm.solvers.sumo.CorridorSimulation.trajectory`
+        The 0.1-s frames of :meth:`~hevptm.sim.sumo.CorridorSimulation.trajectory`
         (``t_s, pos_m, v_mps, v_cmd_mps, override, lane_id``), from the insertion.
     crossings : pandas.DataFrame
-        The vehicle's stop-bar crossings (:meth:`~hevptm.solvers.sumo.CorridorSimulation.crossings`).
+        The vehicle's stop-bar crossings (:meth:`~hevptm.sim.sumo.CorridorSimulation.crossings`).
     log : pandas.DataFrame
         The follower's log (:data:`FOLLOW_LOG_COLUMNS`).
     t0_s : float
@@ -256,7 +256,7 @@ def drive_plan(v_mps, *, seed: int, release_s: float, lane: int, eco: EcoDrivePa
 
     Raises
     ------
-    hevptm.solvers.sumo.GridlockError, SimulationTimeLimitError
+    hevptm.sim.sumo.GridlockError, SimulationTimeLimitError
         The run jammed, or the vehicle did not reach the end of its route in time.
     """
     plan = SpeedPlanTrace(v_mps)

@@ -3,7 +3,7 @@
 The corridor is described by the plain SUMO files in ``data/corridor/`` (nodes, edges,
 connections, signal plans, demand; see its README).  :func:`build_network` runs SUMO's
 ``netconvert`` on them once and caches the ``.net.xml``; :func:`corridor_files` returns the two
-files a simulation loads.  The simulation itself is :mod:`hevptm.solvers.sumo`.
+files a simulation loads.  The simulation itself is :mod:`hevptm.sim.sumo`.
 
 Cache
 -----
