@@ -9,8 +9,8 @@ import pytest
 from hevptm.formulations.cycles import TraceError, load_trace, trace_grade_rad, validate_trace
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.vehicle import step_kinematics
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import simulate
 
 SC = load_scenario()
 

@@ -16,8 +16,8 @@ from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.vehicles import VehicleError, catalog, load_vehicle
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.sim.simulate import simulate
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "vehicles"
 SECTIONS = ("vehicle", "engine", "motor", "battery", "accounting")

@@ -89,7 +89,7 @@ def simulate(trace: pd.DataFrame, ac_controller, split_controller, scenario: Sce
         Columns ``t_s`` [s] and ``v_mps`` [m/s], uniform 1 s, and optionally ``grade_pct`` or
         ``z_m`` (validated, :func:`hevptm.formulations.cycles.validate_trace`).
     ac_controller, split_controller
-        Controller objects (see :mod:`hevptm.solvers.baseline`); ``ac_controller=None`` runs with
+        Controller objects (see :mod:`hevptm.control.baseline`); ``ac_controller=None`` runs with
         the A/C off (no A/C load; the cabin warms passively).
     scenario : Scenario
         The plant (``scenario.plant``), the ambient (``scenario.ambient``) and the initial SOC and
