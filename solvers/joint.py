@@ -30,21 +30,26 @@ from hevptm.formulations.blocks import add_horizon, set_scaling
 from hevptm.formulations.blocks.joint import JointScenario, build_joint_model
 from hevptm.formulations.blocks.longitudinal import DrivingTask, add_longitudinal_block, speed_trace
 from hevptm.formulations.params import PlantParams
+from hevptm.formulations.powertrain import InfeasibleDemandError
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
 from hevptm.solvers.baseline import ReplayAC
-from hevptm.solvers.dp import DPSolution, solve_dp
+from hevptm.solvers.dp import DPSolution, TerminalInfeasibleError, solve_dp
 from hevptm.solvers.scaling import factor, scale_in_place
 from hevptm.solvers.simulate import SimResult, simulate
 
-__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "IPOPT_OPTIONS",
-           "CONVEX_MAX_ITER"]
+__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "refine_fixed_modes",
+           "Refinement", "engine_modes_of", "solve_joint_model", "warm_start_of", "IPOPT_OPTIONS", "CONVEX_MAX_ITER", "REFINE_MAX_ROUNDS"]
 
 #: IPOPT options of the joint and Stage I solves (chosen: tolerances of a planning problem).
 IPOPT_OPTIONS = {"print_level": 0, "max_iter": 3000, "tol": 1e-6, "acceptable_tol": 1e-4}
 #: Iterations allowed to the joint model with the convex M/G-loss envelope before the exact loss is
 #: solved instead (chosen: where the envelope converges it takes far fewer, 56 on the full UDDS).
 CONVEX_MAX_ITER = 400
+#: Rounds of the fixed-mode refinement at most (chosen: on UDDS 0–300 s it stops after 2–3 rounds).
+REFINE_MAX_ROUNDS = 8
+#: Relative replay improvement a refinement round must bring to be accepted and continued [-] (chosen).
+REFINE_REL_TOL = 1e-6
 
 
 class JointSolveError(RuntimeError):
@@ -119,8 +124,9 @@ def solve_stage1(task: DrivingTask, plant: PlantParams, *, options: dict | None 
 
 
 def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | None = None, warm: dict | None = None,
-                options: dict | None = None, tee: bool = False, mg_loss: str = "convex") -> NlpOutcome:
-    """Build, scale and solve the joint NLP (relaxed engine mode).
+                options: dict | None = None, tee: bool = False, mg_loss: str = "convex",
+                engine_modes=None) -> NlpOutcome:
+    """Build, scale and solve the joint NLP (relaxed engine mode, or the engine modes fixed).
 
     With the physical battery and ``mg_loss="convex"`` the model with the M/G loss's convex envelope
     is solved first, with at most :data:`CONVEX_MAX_ITER` iterations; if IPOPT does not converge on
@@ -142,6 +148,9 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
         :func:`~hevptm.formulations.blocks.joint.convex_mg_loss`, with the exact loss as the fallback
         above); the repair and replay always use the exact loss.  ``info["mg_loss"]`` names the form
         the returned solution was solved with.
+    engine_modes : array (N,) of 0/1, optional
+        Engine modes fixed (no relaxation: the exact fuel line; pass ``mg_loss="exact"`` for the
+        exact battery equations too), as :func:`refine_fixed_modes` does.
 
     Returns
     -------
@@ -158,29 +167,55 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
         opts = dict(options or {})
         opts["max_iter"] = min(int(opts.get("max_iter", IPOPT_OPTIONS["max_iter"])), CONVEX_MAX_ITER)
         try:
-            return _solve_joint(scenario, plant, frozen, warm, opts, tee, "convex")
+            return _solve_joint(scenario, plant, frozen, warm, opts, tee, "convex", engine_modes)
         except JointSolveError as exc:
-            out = _solve_joint(scenario, plant, frozen, warm, options, tee, "exact")
+            out = _solve_joint(scenario, plant, frozen, warm, options, tee, "exact", engine_modes)
             out.build_s += exc.build_s
             out.solve_s += exc.solve_s
             out.info.update(mg_loss=f"exact (the convex envelope did not converge: {exc.status})",
                             convex_attempt_s=exc.build_s + exc.solve_s, convex_attempt_iterations=exc.iterations)
             return out
-    return _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss)
+    return _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss, engine_modes)
 
 
-def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOutcome:
+def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss, engine_modes=None) -> NlpOutcome:
     t0 = time.perf_counter()
-    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss)
+    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss, engine_modes=engine_modes)
+    what = (" (frozen: " + ", ".join(sorted(frozen)) + ")" if frozen else "") + (
+        " (engine modes fixed)" if engine_modes is not None else "")
+    return solve_joint_model(m, f"joint model{what}", options=options, tee=tee, t0=t0)
+
+
+def solve_joint_model(m, label: str, *, objective=None, options: dict | None = None, tee: bool = False,
+                      t0: float | None = None) -> NlpOutcome:
+    """Scale and solve a model built by :func:`~hevptm.formulations.blocks.joint.build_joint_model`
+    (possibly restricted or re-priced by the caller) and read its policy.
+
+    Parameters
+    ----------
+    m : ConcreteModel
+    label : str
+        Names the model in the error message.
+    objective : Objective, optional
+        The active objective (default ``m.obj``); ``objective_j`` is its value [J].
+    t0 : float, optional
+        ``time.perf_counter()`` when the build started (``build_s`` counts from it).
+
+    Raises
+    ------
+    JointSolveError
+        IPOPT did not converge.
+    """
+    t0 = time.perf_counter() if t0 is None else t0
+    obj = m.obj if objective is None else objective
     scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):
         status = (f"IPOPT returned {res.solver.return_status} ({res.solver.termination_condition}) after "
                   f"{res.solver.iterations} iterations")
-        raise JointSolveError(
-            f"joint model{' (frozen: ' + ', '.join(sorted(frozen)) + ')' if frozen else ''}: {status}",
-            status=status, iterations=int(res.solver.iterations), build_s=build_s, solve_s=solve_s)
+        raise JointSolveError(f"{label}: {status}", status=status, iterations=int(res.solver.iterations),
+                              build_s=build_s, solve_s=solve_s)
     K, T = list(m.steps), list(m.time)
     fs = factor
     policy = {
@@ -194,10 +229,127 @@ def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOut
         "t_cab_c": np.array([pyo.value(m.cabin.t_cab[t]) for t in T]),
     }
     return NlpOutcome(str(res.solver.return_status), str(res.solver.termination_condition), int(res.solver.iterations),
-                      build_s, solve_s, pyo.value(m.obj) / fs(m, m.obj), policy,
+                      build_s, solve_s, pyo.value(obj) / fs(m, obj), policy,
                       res.problem.number_of_variables, res.problem.number_of_constraints,
                       info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time),
                             "mg_loss": m.mg_loss})
+
+
+def engine_modes_of(res: SimResult) -> np.ndarray:
+    """Engine mode per step of a plant replay (1 where the engine delivers power) [-]."""
+    return (res.timeseries["p_eng_w"].to_numpy(float) > 0.0).astype(float)
+
+
+def warm_start_of(policy: dict, res: SimResult) -> dict:
+    """A starting point of the joint model: a plan's speed and A/C commands with the split of its
+    plant replay (engine power, SOC at the nodes)."""
+    ts = res.timeseries
+    return {"v_mps": np.asarray(policy["v_mps"], float), "w_bl_kgps": np.asarray(policy["w_bl_kgps"], float),
+            "t_evap_sp_c": np.asarray(policy["t_evap_sp_c"], float), "p_eng_w": ts["p_eng_w"].to_numpy(),
+            "soc_pct": np.append(ts["soc_pct"].to_numpy(), res.summary["soc_end_pct"])}
+
+
+@dataclass
+class Refinement:
+    """The fixed-mode refinement of a plan (:func:`refine_fixed_modes`).
+
+    ``policy``, ``replay`` and ``energy_mj`` are the best plan seen (the start if no round improved
+    on it); ``steps`` has one row per round (round 0 the start): its replay energy [MJ], whether it
+    was accepted, the NLP's objective [MJ] and its mismatch to the replay [MJ], iterations, time
+    [s], status; ``energy_path_mj`` is the accepted replays, a non-increasing sequence.
+    """
+
+    policy: dict
+    replay: SimResult
+    energy_mj: float
+    steps: list
+    solve_s: float = 0.0
+
+    @property
+    def energy_path_mj(self) -> list:
+        return [s["energy_mj"] for s in self.steps if s["accepted"]]
+
+    @property
+    def rounds(self) -> int:
+        return len(self.steps) - 1
+
+    @property
+    def improved(self) -> bool:
+        return len(self.energy_path_mj) > 1
+
+
+def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict, replay: SimResult, score, *,
+                       max_rounds: int = REFINE_MAX_ROUNDS, rel_tol: float = REFINE_REL_TOL,
+                       options: dict | None = None) -> Refinement:
+    """Refine a plan with the engine modes fixed, scored by the plant after every round.
+
+    Each round takes the best plan so far, fixes the engine modes of its DP repair
+    (:func:`engine_modes_of`), solves the joint NLP with them fixed — the exact fuel line and the
+    exact battery equations (``mg_loss="exact"``), no relaxation — from that plan and its replayed
+    split, and scores the new plan with ``score`` (the DP re-run on its loads, the plant replay).
+    A round is accepted when its replay improves on the best by more than ``rel_tol``; the first
+    round that does not (or whose NLP or repair fails), or an accepted round whose repair keeps the
+    modes it was solved with (the next round would be the same NLP), ends the refinement.  The best plan seen is
+    returned, so the result is never worse than the start.
+
+    Parameters
+    ----------
+    scenario : JointScenario
+        The joint task (comfort band, mean-cabin cap, SOC window and terminal condition).
+    plant : PlantParams
+    policy : dict
+        The start: ``v_mps``, ``w_bl_kgps``, ``t_evap_sp_c``.
+    replay : SimResult
+        Its plant replay (the split and the engine modes of its DP repair).
+    score : callable
+        ``score(policy) -> (SimResult, energy_mj, admissible)``: the plant replay of a plan, its
+        energy [MJ] and whether it meets the task (SOC window, terminal SOC, comfort); it may raise
+        :class:`~hevptm.formulations.battery.SocWindowError` or the DP's infeasibility errors.
+    max_rounds : int
+    rel_tol : float
+    options : dict, optional
+        Extra IPOPT options.
+
+    Returns
+    -------
+    Refinement
+    """
+    best_policy, best_res = policy, replay
+    best_e = float(replay.summary["energy_equiv_mj"])
+    steps = [{"round": 0, "energy_mj": best_e, "accepted": True, "objective_mj": None, "mismatch_mj": None,
+              "iterations": 0, "solve_s": 0.0, "status": "start"}]
+    total_s = 0.0
+    for r in range(1, int(max_rounds) + 1):
+        row = {"round": r, "energy_mj": None, "accepted": False, "objective_mj": None, "mismatch_mj": None,
+               "iterations": 0, "solve_s": 0.0}
+        modes = engine_modes_of(best_res)
+        try:
+            out = solve_joint(scenario, plant, warm=warm_start_of(best_policy, best_res), options=options,
+                              mg_loss="exact", engine_modes=modes)
+        except JointSolveError as exc:
+            total_s += exc.build_s + exc.solve_s
+            steps.append(dict(row, status=str(exc), iterations=exc.iterations, solve_s=exc.build_s + exc.solve_s))
+            break
+        total_s += out.build_s + out.solve_s
+        row.update(objective_mj=out.objective_j / 1e6, iterations=out.iterations, solve_s=out.build_s + out.solve_s,
+                   status=out.status)
+        try:
+            res, e, admissible = score(out.policy)
+        except (SocWindowError, TerminalInfeasibleError, InfeasibleDemandError) as exc:   # no admissible split on the new loads
+            steps.append(dict(row, status=f"repair failed: {exc}"))
+            break
+        row.update(energy_mj=float(e), mismatch_mj=float(e) - out.objective_j / 1e6)
+        if not admissible or not e < best_e * (1.0 - rel_tol):
+            steps.append(dict(row, status=row["status"] if admissible else "replay outside the task"))
+            break
+        row["accepted"] = True
+        best_policy, best_res, best_e = out.policy, res, float(e)
+        if np.array_equal(engine_modes_of(res), modes):
+            # the DP repair keeps the modes: the next round would solve the same NLP (a fixed point)
+            steps.append(dict(row, status=f"{row['status']}; fixed point (the DP repair keeps the engine modes)"))
+            break
+        steps.append(row)
+    return Refinement(best_policy, best_res, best_e, steps, total_s)
 
 
 def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,

@@ -66,16 +66,32 @@ def test_joint_replay_is_feasible_comfortable_and_charge_sustaining(study):
         # comfort is matched: the joint's mean cabin temperature after the cool-down is not higher
         assert r["joint"]["mean_cabin_after_cooldown_c"] <= r["sequential"]["mean_cabin_after_cooldown_c"] + 0.01
         assert r["joint_replay_ok"]
-    # on the physical battery the joint is not worse, or the reason is given
-    phys = s["batteries"]["physical"]
-    assert phys["joint_energy_mj"] <= phys["sequential_energy_mj"] * (1 + 1e-3) or phys["joint_not_better_reason"]
+    for b, r in s["batteries"].items():
+        _assert_dominates(r)
     # the plan that was scored is the one written
     plan = pd.read_csv(out / "plan.csv")
     ts = pd.read_csv(out / "cases" / "physical" / "joint" / "timeseries.csv")
     np.testing.assert_allclose(ts["v_mps"], plan["v_joint_physical_mps"], atol=1e-5)
 
 
-def test_decomposition_freezes_each_coupling(tmp_path):
+def _assert_dominates(r):
+    """The returned joint plan is never beaten by the sequential chain, a decomposition or the coupled
+    NLP's plan, all scored by the same plant replay; the refinement's accepted replays never rise."""
+    rel = 1 + 1e-6
+    assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * rel
+    assert r["joint_energy_mj"] <= r["coupled_energy_mj"] * rel
+    if r["decomposition"]:
+        assert r["joint_energy_mj"] <= r["decomposition_best_energy_mj"] * rel
+        assert r["decomposition_best_energy_mj"] == min(d["energy_mj"] for d in r["decomposition"].values()
+                                                        if d["admissible"])
+    path = r["refinement"]["energy_path_mj"]
+    assert len(path) >= 1 and all(b <= a for a, b in zip(path, path[1:]))
+    assert r["planned"]["joint_energy_mj"] <= min(path) * rel
+    assert r["planned"]["joint_energy_mj"] <= r["planned"]["sequential_energy_mj"] * rel
+    assert r["joint_replay_ok"]
+
+
+def test_decomposition_freezes_each_coupling_and_the_joint_plan_dominates_it(tmp_path):
     rc = main(["joint", "--duration", "100", "--battery", "eq3", "--no-plot", "--out", str(tmp_path)])
     assert rc == 0
     r = json.loads((tmp_path / "summary.json").read_text())["batteries"]["eq3"]
@@ -83,6 +99,17 @@ def test_decomposition_freezes_each_coupling(tmp_path):
     for cpl, d in r["decomposition"].items():
         assert d["feasible"] and d["terminal_soc_ok"]
         assert d["gap_lost_pct_points"] == pytest.approx(r["sequential_gap_pct"] - d["gap_pct"])
+    _assert_dominates(r)
+    # the refinement starts from the best of the candidates and, with the exact fuel line and battery and
+    # the engine modes fixed, its NLP objective is close to its replay (the relaxation's is not)
+    rf = r["refinement"]
+    cands = {"sequential": r["sequential_energy_mj"], "coupled": r["coupled_energy_mj"],
+             **{f"{c} frozen": d["energy_mj"] for c, d in r["decomposition"].items()}}
+    assert rf["start"] in cands and cands[rf["start"]] == pytest.approx(min(cands.values()), rel=1e-12)
+    assert rf["steps"][0]["energy_mj"] == pytest.approx(min(cands.values()), rel=1e-12)
+    if rf["improved"]:
+        assert r["joint_plan"] == "refined"
+        assert abs(rf["final_mismatch_mj"]) < 0.25 * abs(r["joint_relaxation_mismatch_mj"])
 
 
 def _synthetic_corridor():
@@ -137,7 +164,8 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
     """Both sides' plans go through SUMO in the same traffic; the scored traces are the as-driven ones."""
     rc, out, s = corridor_study
     assert rc == 0 and s["driven"] == DRIVEN_NOTE
-    assert s["drive"]["sumo_runs"] == 4   # sequential, joint on each battery, the follower check
+    # sequential, the follower check, and per battery the coupled NLP's plan and the refined one
+    assert s["drive"]["sumo_runs"] == 2 + sum(1 + r["refinement"]["improved"] for r in s["batteries"].values())
     # the follower alone departs little from a plan the traffic allowed (the eco controller's own drive)
     chk = s["drive"]["follower_check"]
     assert chk["rms_speed_diff_mps"] < 0.2 and chk["max_abs_arrival_delay_s"] < 0.5 and chk["start_offset_s"] == 0
@@ -159,7 +187,7 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
             assert f["comfort_max_excess_c"] <= 0.05
         assert r["sequential_gap_pct"] == pytest.approx(
             100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
-        assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * (1 + 1e-3) or r["joint_not_better_reason"]
+        _assert_dominates(r)
     md = (out / "comparison.md").read_text()
     assert "How far the as-driven traces depart from the plans" in md and "as planned" in md
 

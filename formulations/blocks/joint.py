@@ -213,7 +213,7 @@ def convex_mg_loss(motor: MotorParams) -> MotorParams:
 
 def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: dict | None = None,
                       smooth_w: float = 200.0, warm: dict | None = None, name: str = "joint",
-                      mg_loss: str = "convex") -> pyo.ConcreteModel:
+                      mg_loss: str = "convex", engine_modes=None) -> pyo.ConcreteModel:
     """Speed + A/C + power split in one model over one time set (see the module notes).
 
     Parameters
@@ -234,6 +234,9 @@ def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: di
     mg_loss : {"convex", "exact"}
         Physical battery: the M/G loss's convex envelope (:func:`convex_mg_loss`) or the exact loss
         in the SOC dynamics (no effect with Eq. 3, which has no separate M/G loss).
+    engine_modes : array (N,) of 0/1, optional
+        Engine mode per step, fixed (e.g. the DP repair's): the split's fuel is then the exact
+        fuel line (``on · (a0 + a1 P + a2 P²)``) instead of the relaxed mode's perspective.
 
     Returns
     -------
@@ -291,8 +294,14 @@ def build_joint_model(scenario: JointScenario, plant: PlantParams, *, frozen: di
         split_plant = plant.replace(motor=convex_mg_loss(plant.motor))
     m.mg_loss = mg_loss if plant.battery_model != "eq3" else "none (Eq. 3)"
     add_powersplit_block(m.split, horizon, split_plant, p_trac, p_ac, soc0_pct=scenario.soc0_pct, formulation="nonlinear",
-                         engine_mode="relaxed", terminal="equal", soc_tol_pct=scenario.soc_tol_pct,
-                         eq3_p_ac_max_w=cap)
+                         engine_mode="relaxed" if engine_modes is None else "binary", terminal="equal",
+                         soc_tol_pct=scenario.soc_tol_pct, eq3_p_ac_max_w=cap)
+    if engine_modes is not None:
+        modes = np.asarray(engine_modes, dtype=float)
+        if modes.shape != (n,) or not np.isin(modes, (0.0, 1.0)).all():
+            raise ParameterError(f"engine_modes needs {n} values of 0 or 1, got shape {modes.shape}")
+        for i, k in enumerate(m.steps):
+            m.split.u[k].fix(int(modes[i]))
     obj = m.split.obj_j
     if "ac_split" in frozen:
         factor = pt.fuel_per_battery_energy(plant.accounting)
