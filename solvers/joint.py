@@ -288,8 +288,8 @@ def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict
     exact battery equations (``mg_loss="exact"``), no relaxation — from that plan and its replayed
     split, and scores the new plan with ``score`` (the DP re-run on its loads, the plant replay).
     A round is accepted when its replay improves on the best by more than ``rel_tol``; the first
-    round that does not (or whose NLP or repair fails), or an accepted round whose repair keeps the
-    modes it was solved with (the next round would be the same NLP), ends the refinement.  The best plan seen is
+    round that does not (or whose NLP or repair fails) ends the refinement.  (A round whose repair
+    keeps the modes can still be improved on: the next NLP starts from the new point.)  The best plan seen is
     returned, so the result is never worse than the start.
 
     Parameters
@@ -343,12 +343,8 @@ def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict
             steps.append(dict(row, status=row["status"] if admissible else "replay outside the task"))
             break
         row["accepted"] = True
-        best_policy, best_res, best_e = out.policy, res, float(e)
-        if np.array_equal(engine_modes_of(res), modes):
-            # the DP repair keeps the modes: the next round would solve the same NLP (a fixed point)
-            steps.append(dict(row, status=f"{row['status']}; fixed point (the DP repair keeps the engine modes)"))
-            break
         steps.append(row)
+        best_policy, best_res, best_e = out.policy, res, float(e)
     return Refinement(best_policy, best_res, best_e, steps, total_s)
 
 

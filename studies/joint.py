@@ -76,6 +76,7 @@ from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.solvers.baseline import RuleBasedSplit
 from hevptm.solvers.hmpc import HMPCController, check_mpc_comfort
+from hevptm.solvers.coordinated import coordinate
 from hevptm.solvers.joint import refine_fixed_modes, repair_and_replay, solve_joint, solve_stage1, warm_start_of
 from hevptm.solvers.plan_follow import PlanDrive, drive_plan, plan_departure
 from hevptm.solvers.simulate import SimResult, simulate
@@ -95,9 +96,15 @@ DRIVEN_NOTE = ("as-driven traces scored on the plant: each side's speed plan was
                "SUMO's safety checks on, overrides logged), its planned A/C commands replayed and the power split "
                "repaired by DP on the as-driven loads")
 PLANNED_NOTE = "planned traces scored on the plant (a drive-cycle window has no traffic to drive through)"
+COORDINATED_NOTE = ("the stages stay separate problems: the DP on the speed and A/C plans gives the split's engine modes "
+                    "and the trip's marginal value of SOC; Stage I (speed, the A/C commands held) and Stage II (A/C, "
+                    "the speed held, the same comfort band and mean-cabin cap) charge the SOC they draw at that "
+                    "value, the DP is re-run after each; iterated until the replay and the price settle; the best "
+                    "replay seen is the chain's plan, scored like every other plan")
 JOINT_PLAN_NOTE = ("the returned joint plan is the best, by the plant replay the study scores (as driven on the corridor), "
                    "of every plan the joint procedure produced: the sequential plan, the coupled NLP's, each "
-                   "frozen-coupling solution, the all-frozen one and the fixed-mode refinement of the best of them")
+                   "frozen-coupling solution, the all-frozen one, the coordinated chain's and the fixed-mode refinement of the best "
+                   "of them")
 RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel model; on the physical battery the M/G loss "
                    "by default its convex envelope, an under-estimate, while the repair and the replay use the exact loss) "
                    "is a nonconvex NLP (cubic road load, bilinear cabin dynamics, the battery model), so its local "
@@ -138,6 +145,8 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="physical battery: the M/G loss the joint model sees, its convex envelope (default) or "
                              "exact; the repair and every replay use the exact loss")
     parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
+    parser.add_argument("--no-coordinated", action="store_true",
+                        help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
     add_battery_argument(parser, allow_both=True)
@@ -337,9 +346,9 @@ def _print(msg: str, progress) -> None:
 def _estimated_steps(a: dict, corridor: bool) -> int:
     """The number of progress lines a run prints (the bar's total): Stage I and II, then per battery the
     DP, the joint solve(s) and the frozen-coupling solves; on the corridor the SUMO drives too."""
-    per_battery = 3 if a["no_decomposition"] else 8
+    per_battery = (4 if a["no_decomposition"] else 9) + (0 if a["no_coordinated"] else 1)
     if corridor:
-        per_battery += 1 if a["no_decomposition"] else 5
+        per_battery += (2 if a["no_decomposition"] else 6) + (0 if a["no_coordinated"] else 1)
     return 2 + (4 if corridor else 0) + per_battery * len(batteries_of(a["battery"]))
 
 
@@ -549,16 +558,22 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
             if cpl in frozen_runs:
                 fo, (fp_res, fp_fig) = frozen_runs[cpl]
                 cands[f"{cpl} frozen"] = (fo.policy, fp_res, fp_fig)
-        ref_start = _best_candidate(cands)
-        figs_seen = {}
+        figs_seen = {id(seq_plan_res): seq_plan_fig}
 
         def score_policy(policy):
             res_, fig_ = score(policy["v_mps"], policy)
             figs_seen[id(res_)] = fig_
-            return res_, fig_["energy_equiv_mj"], _admissible(fig_)
+            return res_, fig_["energy_equiv_mj"], _admissible(fig_), fig_["soc_value_j_per_pct"]
+
+        co = None
+        if not a["no_coordinated"]:
+            _print(f"[{bname}] coordinated chain (Stage I and II at the DP's marginal value of SOC) ...", progress)
+            co = coordinate(sc, plant, seq_policy, seq_plan_res, seq_plan_fig["soc_value_j_per_pct"], score_policy)
+            cands["coordinated"] = (co.policy, co.replay, figs_seen[id(co.replay)])
+        ref_start = _best_candidate(cands)
 
         _print(f"[{bname}] refining the {ref_start} plan with the engine modes fixed ...", progress)
-        ref = refine_fixed_modes(sc, plant, cands[ref_start][0], cands[ref_start][1], score_policy)
+        ref = refine_fixed_modes(sc, plant, cands[ref_start][0], cands[ref_start][1], lambda p_: score_policy(p_)[:3])
         if ref.improved:
             cands["refined"] = (ref.policy, ref.replay, figs_seen[id(ref.replay)])
         j_plan_name = _best_candidate(cands)
@@ -603,8 +618,25 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         adm = [d for d in decomposition.values() if d["admissible"]]
         table = rank_runs(pd.DataFrame([dict(case="sequential", **seq_fig), dict(case="joint", **j_fig)]))
         last = [s_ for s_ in ref.steps if s_["accepted"]][-1]
+        joint_nlp_s = sum(t_["solve_s"] for t_ in tried) + ref.solve_s
+        coordinated = None
+        if co is not None:
+            c_fig = scored["coordinated"][1][1]
+            c_gap = seq_fig["energy_equiv_mj"] - j_fig["energy_equiv_mj"]
+            coordinated = {
+                "energy_mj": c_fig["energy_equiv_mj"], "planned_energy_mj": cands["coordinated"][2]["energy_equiv_mj"],
+                "gap_recovered_pct": (None if c_gap <= 1e-12 else
+                                      100.0 * (seq_fig["energy_equiv_mj"] - c_fig["energy_equiv_mj"]) / c_gap),
+                "admissible": _admissible(c_fig), "rounds": co.n_rounds, "converged": co.converged, "stop": co.stop,
+                "value_path_j_per_pct": co.value_path_j_per_pct, "stages": co.rounds,
+                "nlp_s": co.solve_s, "wall_s": co.wall_s, "joint_nlp_s": joint_nlp_s,
+                "nlp_time_ratio_to_joint": co.solve_s / joint_nlp_s if joint_nlp_s > 0 else None,
+                "note": COORDINATED_NOTE}
         results[bname] = {
             "sequential_energy_mj": seq_fig["energy_equiv_mj"],
+            "coordinated_energy_mj": None if coordinated is None else coordinated["energy_mj"],
+            "coordinated_gap_recovered_pct": None if coordinated is None else coordinated["gap_recovered_pct"],
+            "coordinated": coordinated,
             "joint_energy_mj": j_fig["energy_equiv_mj"],
             "joint_plan": j_name,
             "joint_plan_note": JOINT_PLAN_NOTE,
@@ -748,6 +780,14 @@ def comparison_markdown(summary: dict) -> str:
                       "as-driven trace driven again as a plan, the follower's own error):", ""]
             lines += _departure_lines({**r["departure"],
                                        "eco controller's trace": summary["drive"]["follower_check"]})
+        co = r.get("coordinated")
+        if co:
+            rec = "n/a (no gap)" if co["gap_recovered_pct"] is None else f"{co['gap_recovered_pct']:.1f} %"
+            lines += ["", f"Coordinated chain ({co['note']}): **{co['energy_mj']:.4f} MJ**, share of the joint gap "
+                      f"recovered {rec}; {co['rounds']} round(s), {co['stop']}; marginal value of SOC [J/%] "
+                      + " → ".join(f"{x:.0f}" for x in co["value_path_j_per_pct"] if x is not None)
+                      + f"; NLP time {co['nlp_s']:.1f} s against the joint model's {co['joint_nlp_s']:.1f} s "
+                      f"(coupled solves and refinement), wall {co['wall_s']:.1f} s with its DP repairs."]
         rf = r["refinement"]
         path = " → ".join(f"{e:.4f}" for e in rf["energy_path_mj"])
         lines += ["", f"Returned joint plan: the **{r['joint_plan']}** plan ({r['joint_plan_note']}). Coupled NLP "

@@ -89,6 +89,53 @@ def _assert_dominates(r):
     assert r["planned"]["joint_energy_mj"] <= min(path) * rel
     assert r["planned"]["joint_energy_mj"] <= r["planned"]["sequential_energy_mj"] * rel
     assert r["joint_replay_ok"]
+    co = r["coordinated"]
+    if co is not None:
+        # the coordinated plan is one of the joint procedure's candidates; as planned it never loses to the
+        # sequential plan it starts from (the best replay seen is kept)
+        assert r["joint_energy_mj"] <= co["energy_mj"] * rel and co["energy_mj"] == r["coordinated_energy_mj"]
+        assert co["planned_energy_mj"] <= r["planned"]["sequential_energy_mj"] * rel
+        assert co["rounds"] >= 1 and all(v > 0 for v in co["value_path_j_per_pct"] if v is not None)
+        stages = [x["stage"] for x in co["stages"]]
+        assert stages[0] == "sequential" and stages[1:3] == ["speed", "ac"]
+
+
+def test_a_failed_refinement_round_ends_the_refinement_and_keeps_the_start(monkeypatch):
+    """A fixed-mode NLP that does not converge is recorded as the last round; the start plan stays the result."""
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="eq3")
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
+    v = case.reference["v_mps"].to_numpy()
+    pol = {"v_mps": v, "w_bl_kgps": np.full(40, 0.08), "t_evap_sp_c": np.full(40, 8.0)}
+    res, _ = sj.repair_and_replay(v, pol["w_bl_kgps"], pol["t_evap_sp_c"], scn)
+
+    def fail(*args, **kwargs):
+        raise sj.JointSolveError("joint model (engine modes fixed): IPOPT returned Infeasible_Problem_Detected",
+                                 status="Infeasible_Problem_Detected", iterations=7, build_s=0.1, solve_s=0.2)
+
+    monkeypatch.setattr(sj, "solve_joint", fail)
+    ref = sj.refine_fixed_modes(sc, scn.plant, pol, res, lambda p: pytest.fail("no plan to score"))
+    assert ref.policy is pol and ref.replay is res and not ref.improved and ref.rounds == 1
+    assert ref.energy_path_mj == [res.summary["energy_equiv_mj"]]
+    assert "Infeasible_Problem_Detected" in ref.steps[-1]["status"] and not ref.steps[-1]["accepted"]
+    assert ref.solve_s == pytest.approx(0.3)
+
+
+def test_the_refinement_fixes_the_engine_modes_of_the_repair():
+    """With the modes fixed the joint model's fuel is the exact fuel line: zero where the engine is off."""
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="physical")
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
+    modes = np.zeros(40)
+    modes[10:20] = 1.0
+    m = build_joint_model(sc, scn.plant, mg_loss="exact", engine_modes=modes)
+    assert all(m.split.u[k].fixed and m.split.u[k].value == modes[i] for i, k in enumerate(m.steps))
+    k_on = list(m.steps)[12]
+    m.split.p_eng[k_on].set_value(2e4)
+    eng = scn.plant.engine
+    assert pyo.value(m.split.fuel_w[k_on]) == pytest.approx(pt.engine_fuel_power_w(2e4, eng), rel=1e-12)
+    with pytest.raises(ParameterError, match="engine_modes needs 40 values of 0 or 1"):
+        build_joint_model(sc, scn.plant, engine_modes=np.full(40, 0.5))
 
 
 def test_decomposition_freezes_each_coupling_and_the_joint_plan_dominates_it(tmp_path):
