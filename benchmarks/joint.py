@@ -2,7 +2,7 @@
 against the sequential chain's total time in the same process.
 
 Run: ``python benchmarks/joint.py [--battery eq3|physical|both] [--skip-corridor] [--duration N]
-[--mg-loss convex|exact|both]``.
+[--mg-loss convex|exact|both] [--skip-coordinated]``.
 
 For each case and battery the script times, in this process:
 
@@ -10,6 +10,11 @@ For each case and battery the script times, in this process:
   Stage III DP and its plant replay (the reference run);
 * the joint chain — model build and scaling, the IPOPT solve (warm-started from the sequential
   solution, as the study does), the DP repair and the plant replay;
+* the fixed-mode refinement of the joint plan (:func:`hevptm.solvers.joint.refine_fixed_modes`:
+  NLP rounds with the repair's engine modes fixed, each scored by DP and replay) and the
+  coordinated chain from the sequential plan (:func:`hevptm.solvers.coordinated.coordinate`:
+  Stage I and II at the DP's marginal value of SOC, the DP after each stage), each as a ratio to
+  the sequential chain (``--skip-coordinated`` skips both);
 
 (on the corridor, the time of one SUMO drive of a plan, which each side adds for its as-driven
 score, is printed apart) and prints the joint solve time, the joint-to-sequential ratios, the replayed energies, and the process CPU time beside the
@@ -28,8 +33,10 @@ import time
 import numpy as np
 import pandas as pd
 
+from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.joint import repair_and_replay, solve_joint, solve_stage1
+from hevptm.solvers.coordinated import coordinate
+from hevptm.solvers.joint import refine_fixed_modes, repair_and_replay, solve_joint, solve_stage1
 from hevptm.studies.joint import corridor_case, cycle_case, drive, scenario_for, stage2_ac
 from hevptm.studies.options import batteries_of
 
@@ -45,7 +52,7 @@ class Clock:
         return out
 
 
-def bench_case(case, battery_choice: str, mg_forms=("convex",)):
+def bench_case(case, battery_choice: str, mg_forms=("convex",), refine: bool = True):
     base = load_scenario()
     clk = Clock()
     s1 = solve_stage1(case.task, base.plant)
@@ -92,19 +99,48 @@ def bench_case(case, battery_choice: str, mg_forms=("convex",)):
                   f"SOC {js['soc_start_pct']:.2f} -> {js['soc_end_pct']:.2f} %, feasible {js['feasible']})")
             print(f"  {tag} joint solve (build + IPOPT) {jo.build_s + jo.solve_s:6.1f} s wall, {jsolve[1]:6.1f} s cpu; "
                   f"joint chain / sequential chain = {j_wall / seq_wall:.2f} (wall), {j_cpu / seq_cpu:.2f} (cpu)")
+            if not refine:
+                continue
+
+            def score(p, scn=scn):
+                r_, sol_ = repair_and_replay(p["v_mps"], p["w_bl_kgps"], p["t_evap_sp_c"], scn)
+                return r_, r_.summary["energy_equiv_mj"], bool(r_.summary["feasible"]), sol_.marginal_soc_value_j_per_pct()
+
+            clk.lap()
+            ref = refine_fixed_modes(sc, plant, jo.policy, jres, lambda p: score(p)[:3])
+            rw, rc = clk.lap()
+            print(f"  {tag} refinement of the joint plan: {ref.rounds} round(s), {rw:6.1f} s wall ({rc:5.1f} cpu; NLP "
+                  f"{ref.solve_s:.1f} s) -> {ref.energy_mj:.4f} MJ; refinement / sequential chain = {rw / seq_wall:.2f} "
+                  f"(wall), {rc / seq_cpu:.2f} (cpu)")
+        if refine:
+            clk.lap()
+            seq_sol_value = score({"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1]})[3]
+            clk.lap()
+            co = coordinate(sc, plant, {"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1]},
+                            seq, seq_sol_value, score)
+            cw, cc = clk.lap()
+            print(f"  [{b}] coordinated chain: {co.n_rounds} round(s) ({co.stop}), {cw:6.1f} s wall ({cc:5.1f} cpu; NLP "
+                  f"{co.solve_s:.1f} s) -> {co.energy_mj:.4f} MJ; coordinated / sequential chain = {cw / seq_wall:.2f} "
+                  f"(wall), {cc / seq_cpu:.2f} (cpu)")
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--battery", choices=("eq3", "physical", "both"), default="both")
     ap.add_argument("--skip-corridor", action="store_true", help="skip the corridor vehicle (its SUMO runs)")
     ap.add_argument("--duration", type=int, default=0, help="UDDS window length [s] (0 = the full cycle)")
+    ap.add_argument("--skip-coordinated", action="store_true",
+                    help="skip the refinement and the coordinated chain")
     ap.add_argument("--mg-loss", choices=("convex", "exact", "both"), default="convex",
                     help="physical battery: the M/G loss the joint model sees (the replay is exact)")
     a = ap.parse_args(argv)
     forms = ("convex", "exact") if a.mg_loss == "both" else (a.mg_loss,)
+    try:
+        cycle_case("udds", 0, a.duration, load_scenario().plant)   # a bad --duration ends here, with one line
+    except ParameterError as exc:
+        ap.exit(2, f"benchmarks/joint.py: error: --duration {a.duration}: {exc}\n")
     if not a.skip_corridor:
-        bench_case(corridor_case(1, 600.0, 0), a.battery, forms)
-    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms)
+        bench_case(corridor_case(1, 600.0, 0), a.battery, forms, not a.skip_coordinated)
+    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms, not a.skip_coordinated)
 
 
 if __name__ == "__main__":
