@@ -203,7 +203,7 @@ def test_a_cycle_window_is_scored_as_planned():
 def corridor_study(tmp_path_factory):
     out = tmp_path_factory.mktemp("joint_corridor")
     rc = main(["joint", "--source", "corridor", "--release", "120", "--duration", "120", "--no-decomposition",
-               "--no-plot", "--out", str(out)])
+               "--no-coordinated", "--no-plot", "--out", str(out)])
     return rc, out, json.loads((out / "summary.json").read_text())
 
 
