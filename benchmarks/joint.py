@@ -35,8 +35,9 @@ import pandas as pd
 
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
+from hevptm.sim.replay import repair_and_replay
 from hevptm.solvers.coordinated import coordinate
-from hevptm.solvers.joint import refine_fixed_modes, repair_and_replay, solve_joint, solve_stage1
+from hevptm.solvers.joint import refine_fixed_modes, solve_joint, solve_stage1
 from hevptm.studies.joint import corridor_case, cycle_case, drive, scenario_for, stage2_ac
 from hevptm.studies.options import batteries_of
 

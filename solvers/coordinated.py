@@ -44,7 +44,6 @@ from hevptm.formulations.powertrain import InfeasibleDemandError
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.solvers.dp import TerminalInfeasibleError
 from hevptm.solvers.joint import JointSolveError, NlpOutcome, engine_modes_of, solve_joint_model, warm_start_of
-from hevptm.solvers.simulate import SimResult
 
 __all__ = ["Coordination", "coordinate", "speed_stage", "ac_stage", "COORDINATION_MAX_ROUNDS",
            "COORDINATION_REL_TOL", "PRICE_REL_TOL"]
@@ -72,7 +71,7 @@ def _price(m, value_j_per_pct: float, soc0_pct: float, dt_s: float):
     return m.obj_priced
 
 
-def speed_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay: SimResult, value_j_per_pct: float,
+def speed_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay, value_j_per_pct: float,
                 options: dict | None = None, mg_loss: str = "convex") -> NlpOutcome:
     """Stage I at the DP's price: the speed alone, the A/C commands of ``policy`` held (the cabin
     does not depend on the speed, so its comfort rows are Stage II's and are left out here), the
@@ -105,7 +104,7 @@ def speed_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay: Sim
                              t0=t0)
 
 
-def ac_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay: SimResult, value_j_per_pct: float,
+def ac_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay, value_j_per_pct: float,
              options: dict | None = None, mg_loss: str = "convex") -> NlpOutcome:
     """Stage II at the DP's price: the A/C commands alone on the speed of ``policy`` (its traction
     and η_AC frozen), the comfort band and the mean-cabin cap of ``sc``, the engine modes of
@@ -139,7 +138,7 @@ class Coordination:
     """
 
     policy: dict
-    replay: SimResult
+    replay: object                      # the plant replay (hevptm.sim.simulate.SimResult)
     energy_mj: float
     rounds: list
     converged: bool
@@ -156,7 +155,7 @@ class Coordination:
         return [r["value_j_per_pct"] for r in self.rounds]
 
 
-def coordinate(sc: JointScenario, plant: PlantParams, policy: dict, replay: SimResult, value_j_per_pct: float, score,
+def coordinate(sc: JointScenario, plant: PlantParams, policy: dict, replay, value_j_per_pct: float, score,
                *, max_rounds: int = COORDINATION_MAX_ROUNDS, rel_tol: float = COORDINATION_REL_TOL,
                price_tol: float = PRICE_REL_TOL, options: dict | None = None) -> Coordination:
     """Iterate Stage I and Stage II at the DP's price to a fixed point (module notes).
@@ -168,7 +167,7 @@ def coordinate(sc: JointScenario, plant: PlantParams, policy: dict, replay: SimR
     plant : PlantParams
     policy : dict
         The start (the sequential chain's plan): ``v_mps``, ``w_bl_kgps``, ``t_evap_sp_c``.
-    replay : SimResult
+    replay : hevptm.sim.simulate.SimResult
         Its plant replay (DP repair).
     value_j_per_pct : float
         Its DP's marginal value of SOC [J/%].

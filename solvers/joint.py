@@ -1,5 +1,6 @@
-"""Solving the joint model and its Stage I companion on the blocks; repair of the relaxed engine
-mode by DP on the joint's loads; replay on the plant.
+"""Solving the joint model and its Stage I companion on the blocks; the relaxed engine mode is
+repaired by DP on the plant's loads and scored on the plant by
+:func:`hevptm.sim.replay.repair_and_replay`.
 
 Data flow (model → optimizer → simulator):
 
@@ -8,9 +9,9 @@ Data flow (model → optimizer → simulator):
 2. :func:`solve_joint` — the joint NLP (:func:`hevptm.formulations.blocks.joint.build_joint_model`)
    through ``SolverFactory("hevptm_ipopt")``, scaled at the solver interface
    (:mod:`hevptm.solvers.scaling`); returns its speed trace, A/C commands and relaxed split;
-3. :func:`repair_and_replay` — the A/C commands replayed on the plant give the exact loads, the DP
-   on them repairs the engine mode (the relaxed ``u`` is not used), and the plant scores the
-   result.  Nothing here is scored by an optimizer's objective.
+3. :func:`hevptm.sim.replay.repair_and_replay` — the A/C commands replayed on the plant give the
+   exact loads, the DP on them repairs the engine mode (the relaxed ``u`` is not used), and the
+   plant scores the result.  Nothing is scored by an optimizer's objective.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 import pyomo.environ as pyo
 from pyomo.opt import TerminationCondition
 
@@ -31,15 +31,12 @@ from hevptm.formulations.blocks.joint import JointScenario, build_joint_model
 from hevptm.formulations.blocks.longitudinal import DrivingTask, add_longitudinal_block, speed_trace
 from hevptm.formulations.params import PlantParams
 from hevptm.formulations.powertrain import InfeasibleDemandError
-from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
-from hevptm.solvers.baseline import ReplayAC
-from hevptm.solvers.dp import DPSolution, TerminalInfeasibleError, solve_dp
+from hevptm.solvers.dp import TerminalInfeasibleError
 from hevptm.solvers.scaling import factor, scale_in_place
-from hevptm.solvers.simulate import SimResult, simulate
 
-__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "repair_and_replay", "refine_fixed_modes",
-           "Refinement", "engine_modes_of", "solve_joint_model", "warm_start_of", "IPOPT_OPTIONS", "CONVEX_MAX_ITER", "REFINE_MAX_ROUNDS"]
+__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "refine_fixed_modes", "Refinement",
+           "engine_modes_of", "solve_joint_model", "warm_start_of", "IPOPT_OPTIONS", "CONVEX_MAX_ITER",
+           "REFINE_MAX_ROUNDS"]
 
 #: IPOPT options of the joint and Stage I solves (chosen: tolerances of a planning problem).
 IPOPT_OPTIONS = {"print_level": 0, "max_iter": 3000, "tol": 1e-6, "acceptable_tol": 1e-4}
@@ -235,12 +232,13 @@ def solve_joint_model(m, label: str, *, objective=None, options: dict | None = N
                             "mg_loss": m.mg_loss})
 
 
-def engine_modes_of(res: SimResult) -> np.ndarray:
-    """Engine mode per step of a plant replay (1 where the engine delivers power) [-]."""
+def engine_modes_of(res) -> np.ndarray:
+    """Engine mode per step of a plant replay (a :class:`~hevptm.sim.simulate.SimResult`; 1 where the
+    engine delivers power) [-]."""
     return (res.timeseries["p_eng_w"].to_numpy(float) > 0.0).astype(float)
 
 
-def warm_start_of(policy: dict, res: SimResult) -> dict:
+def warm_start_of(policy: dict, res) -> dict:
     """A starting point of the joint model: a plan's speed and A/C commands with the split of its
     plant replay (engine power, SOC at the nodes)."""
     ts = res.timeseries
@@ -260,7 +258,7 @@ class Refinement:
     """
 
     policy: dict
-    replay: SimResult
+    replay: object                      # the plant replay (hevptm.sim.simulate.SimResult)
     energy_mj: float
     steps: list
     solve_s: float = 0.0
@@ -278,7 +276,7 @@ class Refinement:
         return len(self.energy_path_mj) > 1
 
 
-def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict, replay: SimResult, score, *,
+def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict, replay, score, *,
                        max_rounds: int = REFINE_MAX_ROUNDS, rel_tol: float = REFINE_REL_TOL,
                        options: dict | None = None) -> Refinement:
     """Refine a plan with the engine modes fixed, scored by the plant after every round.
@@ -299,7 +297,7 @@ def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict
     plant : PlantParams
     policy : dict
         The start: ``v_mps``, ``w_bl_kgps``, ``t_evap_sp_c``.
-    replay : SimResult
+    replay : hevptm.sim.simulate.SimResult
         Its plant replay (the split and the engine modes of its DP repair).
     score : callable
         ``score(policy) -> (SimResult, energy_mj, admissible)``: the plant replay of a plan, its
@@ -346,55 +344,3 @@ def refine_fixed_modes(scenario: JointScenario, plant: PlantParams, policy: dict
         steps.append(row)
         best_policy, best_res, best_e = out.policy, res, float(e)
     return Refinement(best_policy, best_res, best_e, steps, total_s)
-
-
-def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,
-                      dp_kwargs: dict | None = None) -> tuple[SimResult, DPSolution]:
-    """Score a (speed, A/C commands) policy on the plant of ``scenario`` (from its ambient and
-    initial state) with the power split repaired by DP.
-
-    The A/C commands are replayed on the plant (cabin states and A/C load as the plant computes
-    them), the DP is solved on the plant's traction and A/C loads (charge-sustaining within its
-    terminal tolerance), and the run is replayed with the DP's closed-loop policy.
-
-    Returns
-    -------
-    (SimResult of the replay, DPSolution)
-
-    Raises
-    ------
-    TerminalInfeasibleError, InfeasibleDemandError
-        The DP finds no admissible split that holds the SOC window/terminal condition.
-    SocWindowError
-        The DP's replay leaves the SOC window (names the second, the SOC and the limit): the window
-        cannot be held on this task.
-    """
-    v = np.asarray(v_mps, dtype=float)
-    trace = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
-    cmds = pd.DataFrame({"w_bl_kgps": np.asarray(w_bl_kgps, float), "t_evap_sp_c": np.asarray(t_evap_sp_c, float)})
-    plant = scenario.plant
-    ac_only = simulate(trace, ReplayAC(cmds), _HoldCharge(), scenario, soc_window="flag")
-    loads = trace_traction(v, plant.vehicle, plant.motor)
-    p_ac = ac_only.timeseries["p_ac_w"].to_numpy()
-    sol = solve_dp(loads["p_trac_w"], p_ac, plant, scenario.initial.soc_pct, **(dp_kwargs or {}))
-    ctl = sol.controller()
-    res = simulate(trace, ReplayAC(cmds), ctl, scenario, soc_window="flag")
-    v = res.summary["soc_window_violation"]
-    if v is not None:
-        b = plant.battery
-        raise SocWindowError(v["step"], v["t_s"], v["soc_pct"], v["limit"], v["limit_pct"], context=(
-            f"the SOC window [{b.soc_min_pct:g}, {b.soc_max_pct:g}] % cannot be held on this task "
-            f"({len(ctl.infeasible_steps)} s without an admissible control in the DP's replay)"))
-    return res, sol
-
-
-class _HoldCharge:
-    """Engine covers the positive demand (any admissible split; only the A/C loads are wanted)."""
-
-    name = "hold"
-
-    def reset(self, plant, soc_pct):
-        pass
-
-    def act(self, k, obs):
-        return max(obs["p_trac_w"], 0.0) + obs["p_ac_w"]

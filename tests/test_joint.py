@@ -17,6 +17,7 @@ from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
+from hevptm.sim.replay import repair_and_replay
 from hevptm.studies.cli import main
 from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive, scenario_for
 
@@ -107,7 +108,7 @@ def test_a_failed_refinement_round_ends_the_refinement_and_keeps_the_start(monke
     sc, _, _ = scenario_for(case, scn, 0.1, None)
     v = case.reference["v_mps"].to_numpy()
     pol = {"v_mps": v, "w_bl_kgps": np.full(40, 0.08), "t_evap_sp_c": np.full(40, 8.0)}
-    res, _ = sj.repair_and_replay(v, pol["w_bl_kgps"], pol["t_evap_sp_c"], scn)
+    res, _ = repair_and_replay(v, pol["w_bl_kgps"], pol["t_evap_sp_c"], scn)
 
     def fail(*args, **kwargs):
         raise sj.JointSolveError("joint model (engine modes fixed): IPOPT returned Infeasible_Problem_Detected",
