@@ -132,19 +132,68 @@ def _check_model(model, who: str):
     return model
 
 
-def _run_options(plugin, tee, warm, timelimit, logfile) -> dict:
-    """IPOPT options of one call: the plugin's options plus ``timelimit`` and ``logfile``."""
-    options = ipopt_options(plugin.options, tee, warm)
+def run_options(plugin_options: Mapping[str, Any], tee, warm, timelimit, logfile,
+                limit_name: str = "timelimit") -> dict:
+    """IPOPT options of one call: a plugin's options plus a time limit [s] and a log file.
+
+    ``timelimit`` becomes IPOPT's ``max_wall_time`` unless ``max_wall_time`` or ``max_cpu_time``
+    is set; ``limit_name`` names it in the error for a non-positive value.
+    """
+    options = ipopt_options(plugin_options, tee, warm)
     if timelimit is not None:
         if not timelimit > 0:
-            raise ValueError(f"timelimit must be a positive number of seconds, got {timelimit!r}.")
+            raise ValueError(f"{limit_name} must be a positive number of seconds, got {timelimit!r}.")
         if "max_wall_time" not in options and "max_cpu_time" not in options:
             options["max_wall_time"] = float(timelimit)
     if logfile is not None:
         options.setdefault("output_file", str(logfile))
         # IPOPT writes nothing to the file at its default file level when print_level is 0
-        options.setdefault("file_print_level", plugin.options.get("print_level", 5))
+        options.setdefault("file_print_level", plugin_options.get("print_level", 5))
     return options
+
+
+def record_constants(model):
+    """Fixed variables and mutable parameters of a model, with their values: ``(fixed, params)``.
+
+    The NL file freezes them as constants of the compiled NLP (see :func:`changed_constants`).
+    """
+    if is_kernel(model):
+        fixed = [v for v in model.components(ctype=pmo.variable._ctype) if v.fixed]
+        params = list(model.components(ctype=pmo.parameter._ctype))
+    else:
+        fixed = [v for v in model.component_data_objects(pyo.Var, descend_into=True) if v.fixed]
+        params = [p for comp in model.component_objects(pyo.Param, descend_into=True)
+                  if comp.mutable for p in comp.values()]
+    return [(v, v.value) for v in fixed], [(p, p.value) for p in params]
+
+
+def changed_constants(nlp: CompiledNlp, constants) -> tuple[bool, list]:
+    """Which recorded constants (:func:`record_constants`) changed, and which of those the NLP uses.
+
+    Returns
+    -------
+    changed : bool
+        A recorded fixed variable was unfixed or changed value, or a parameter changed value.
+    stale : list
+        The changed components that the compiled constraints or objective use (the NLP must be
+        compiled again before a solve).
+    """
+    fixed, params = constants
+    changed_vars = [v for v, val in fixed if not v.fixed or v.value != val]
+    changed_params = [p for p, val in params if p.value != val]
+    if not changed_vars and not changed_params:
+        return False, []
+    exprs = [c.body for c in nlp.constraints]
+    if nlp.objective is not None:
+        exprs.append(nlp.objective.expr)
+    used_vars, used_params = ComponentSet(), ComponentSet()
+    for expr in exprs:
+        if changed_vars:
+            used_vars.update(identify_variables(expr, include_fixed=True))
+        if changed_params:
+            used_params.update(identify_mutable_parameters(expr))
+    return True, ([v for v in changed_vars if v in used_vars]
+                  + [p for p in changed_params if p in used_params])
 
 
 def _init_plugin(plugin, backend, solver_io, executable, plugin_name):
@@ -279,7 +328,7 @@ class IpoptBridge(OptSolver):
         log_file = self._log_file
         if log_file is None and self._keepfiles:
             log_file = self._log_file = TempfileManager.create_tempfile(suffix="_ipopt.log")
-        options = _run_options(self, self._tee, self._warmstart and multipliers is not None,
+        options = run_options(self.options, self._tee, self._warmstart and multipliers is not None,
                                self._timelimit, log_file)
         setup_s = time.perf_counter() - self._t_start
         if self._keepfiles:
@@ -426,50 +475,23 @@ class PersistentIpopt(PersistentSolver):
         self._symbol_map = SymbolMap()
         for comps, names in zip((nlp.variables, nlp.constraints, objectives), labels):
             self._symbol_map.addSymbols(zip(comps, names))
-        self._constants = self._record_constants(model)
+        self._constants = record_constants(model)
         warn_unused_suffixes(model)
         for warm in (False, True):
             self._backend(self.options["backend"]).prepare(ipopt_options(self.options, False, warm))
         self.setup_time_s = time.perf_counter() - t0
 
-    @staticmethod
-    def _record_constants(model):
-        """Fixed variables and mutable parameters (with their values) that the NL file froze."""
-        if is_kernel(model):
-            fixed = [v for v in model.components(ctype=pmo.variable._ctype) if v.fixed]
-            params = list(model.components(ctype=pmo.parameter._ctype))
-        else:
-            fixed = [v for v in model.component_data_objects(pyo.Var, descend_into=True) if v.fixed]
-            params = [p for comp in model.component_objects(pyo.Param, descend_into=True)
-                      if comp.mutable for p in comp.values()]
-        return [(v, v.value) for v in fixed], [(p, p.value) for p in params]
-
     def _check_constants(self) -> None:
         """Raise if a constant of the compiled NLP that its expressions use has changed."""
-        fixed, params = self._constants
-        changed_vars = [v for v, val in fixed if not v.fixed or v.value != val]
-        changed_params = [p for p, val in params if p.value != val]
-        if not changed_vars and not changed_params:
-            return
-        model = self._pyomo_model
-        exprs = [c.body for c in self._nlp.constraints]
-        if self._nlp.objective is not None:
-            exprs.append(self._nlp.objective.expr)
-        used_vars, used_params = ComponentSet(), ComponentSet()
-        for expr in exprs:
-            if changed_vars:
-                used_vars.update(identify_variables(expr, include_fixed=True))
-            if changed_params:
-                used_params.update(identify_mutable_parameters(expr))
-        stale = [v for v in changed_vars if v in used_vars] + [p for p in changed_params if p in used_params]
+        changed, stale = changed_constants(self._nlp, self._constants)
         if stale:
             raise ValueError(
                 f"{self.name}: {component_names(stale)} changed since "
-                f"set_instance() compiled model '{model_label(model)}' (a parameter or a variable "
-                "fixed then is a constant of the compiled NLP). Call set_instance(model) again, "
-                "or model changing data as variables with equal bounds.")
-        # Changes that the NLP does not use are harmless: remember the new values.
-        self._constants = self._record_constants(model)
+                f"set_instance() compiled model '{model_label(self._pyomo_model)}' (a parameter or a "
+                "variable fixed then is a constant of the compiled NLP). Call set_instance(model) "
+                "again, or model changing data as variables with equal bounds.")
+        if changed:  # changes that the NLP does not use are harmless: remember the new values
+            self._constants = record_constants(self._pyomo_model)
 
     def _backend(self, name):
         if name not in self._backends:
@@ -544,7 +566,7 @@ class PersistentIpopt(PersistentSolver):
             if logfile is None and keepfiles:
                 handle, logfile = tempfile.mkstemp(prefix="hevptm_ipopt_", suffix=".log")
                 os.close(handle)
-            options = _run_options(self, tee, warmstart and multipliers is not None, timelimit, logfile)
+            options = run_options(self.options, tee, warmstart and multipliers is not None, timelimit, logfile)
             solver = self._backend(name)
             if keepfiles:
                 print(f"Solver log file: '{logfile}'")
