@@ -12,10 +12,14 @@ For each back-end it prints medians over repeated runs of: Pyomo build, NL write
 set-up (NL import, SX expansion and differentiation, back-end set-up), the first (cold) solve of
 the persistent plugin, the warm re-solve after changing the initial state, iterations, and a
 one-off ``SolverFactory("hevptm_ipopt").solve(model)`` (compile, solve and load through Pyomo's
-solver machinery).  Then the ratios: the bridge's cold solve to CasADi's own ``nlpsol`` on the
+solver machinery), and the same one-off solve and warm re-solve through Pyomo's new solver
+interface (``pyomo.contrib.solver``'s ``SolverFactory("hevptm_ipopt")`` and
+``("hevptm_ipopt_persistent")``, :mod:`hevptm.solvers.ipopt_contrib`).  Then the ratios: the bridge's cold solve to CasADi's own ``nlpsol`` on the
 same expressions, timed right next to it in every repetition (median of the per-repetition
 ratios; target <= 1.2, casadi back-end), the share of the solve spent in callbacks (target
-<= 25 %, cyipopt back-end) and warm re-solve / (first build + solve) (target <= 0.3).
+<= 25 %, cyipopt back-end), warm re-solve / (first build + solve) (target <= 0.3), and the new
+interface's one-off solve and warm re-solve to the legacy plugin's on the same model (timed next to
+each other, alternating order; medians of the per-repetition ratios).
 
 Run: ``python benchmarks/ipopt_bridge.py [--repeats N]``.
 """
@@ -29,6 +33,8 @@ import time
 import casadi as ca
 import numpy as np
 import pyomo.environ as pyo
+from pyomo.contrib.solver.common.factory import SolverFactory as ContribSolverFactory
+from pyomo.contrib.solver.common.results import TerminationCondition as ContribTermination
 
 from hevptm.formulations import cabin
 from hevptm.formulations.scenario import load_scenario
@@ -136,17 +142,42 @@ def run_backend(sc, backend: str, repeats: int) -> dict[str, list[float]]:
         set_initial_state(model, (x0[0] - 0.3, x0[1] - 0.05, x0[2] - 0.1, x0[3] - 0.5))
         warm = opt.solve()
         assert warm.solver.termination_condition == pyo.TerminationCondition.optimal
-        fresh = build_mpc(p, amb, x0)
-        t1 = time.perf_counter()
-        one_off = pyo.SolverFactory("hevptm_ipopt", backend=backend).solve(fresh, options=IPOPT_OPTIONS)
-        one_off_s = time.perf_counter() - t1
-        assert one_off.solver.termination_condition == pyo.TerminationCondition.optimal
+        def time_legacy_one_off():
+            fresh = build_mpc(p, amb, x0)
+            t = time.perf_counter()
+            res = pyo.SolverFactory("hevptm_ipopt", backend=backend).solve(fresh, options=IPOPT_OPTIONS)
+            assert res.solver.termination_condition == pyo.TerminationCondition.optimal
+            return time.perf_counter() - t
+
+        def time_contrib_one_off():
+            fresh = build_mpc(p, amb, x0)
+            t = time.perf_counter()
+            res = ContribSolverFactory("hevptm_ipopt", backend=backend).solve(
+                fresh, solver_options=IPOPT_OPTIONS)
+            assert res.termination_condition == ContribTermination.convergenceCriteriaSatisfied
+            return time.perf_counter() - t
+
+        if rep % 2 == 0:
+            one_off_s, contrib_s = time_legacy_one_off(), time_contrib_one_off()
+        else:
+            contrib_s, one_off_s = time_contrib_one_off(), time_legacy_one_off()
+        contrib_model = build_mpc(p, amb, x0)
+        contrib_opt = ContribSolverFactory("hevptm_ipopt_persistent", backend=backend,
+                                           solver_options=IPOPT_OPTIONS)
+        contrib_opt.solve(contrib_model)
+        set_initial_state(contrib_model, (x0[0] - 0.3, x0[1] - 0.05, x0[2] - 0.1, x0[3] - 0.5))
+        contrib_warm = contrib_opt.solve(contrib_model)
+        assert contrib_warm.termination_condition == ContribTermination.convergenceCriteriaSatisfied
         record(build=t_build, nl_write=nlp.timings["nl_write_s"], nl_import=nlp.timings["nl_import_s"],
                derivatives=nlp.timings["derivatives_s"],
                backend_setup=opt.setup_time_s - sum(nlp.timings.values()),
                first_solve=first.solver.wallclock_time, first_iter=first.solver.iterations,
                warm_solve=warm.solver.wallclock_time, warm_iter=warm.solver.iterations,
-               one_off=one_off_s, direct=direct_s,
+               one_off=one_off_s, direct=direct_s, contrib_one_off=contrib_s,
+               contrib_warm=contrib_warm.timing_info.wall_time,
+               contrib_warm_iter=contrib_warm.extra_info.iteration_count,
+               contrib_ratio=contrib_s / one_off_s,
+               contrib_warm_ratio=contrib_warm.timing_info.wall_time / warm.solver.wallclock_time,
                direct_ratio=first.solver.wallclock_time / direct_s,
                callback_share=first.solver.callback_time / first.solver.ipopt_time,
                warm_ratio=warm.solver.wallclock_time
@@ -169,11 +200,14 @@ def main(argv=None) -> None:
               ("derivatives", "SX expand + derivatives"), ("backend_setup", "back-end set-up"),
               ("first_solve", "first solve (cold)"), ("warm_solve", "warm re-solve, new x0"),
               ("one_off", "one-off SolverFactory solve"),
+              ("contrib_one_off", "one-off, new interface (contrib)"),
+              ("contrib_warm", "warm re-solve, new interface"),
               ("direct", "direct casadi nlpsol, same NLP")]
     print(f"{'':38s}" + "".join(f"{b:>12s}" for b in BACKENDS))
     for key, label in labels:
         print(f"{label:38s}" + "".join(f"{1e3 * med(results[b][key]):12.1f}" for b in BACKENDS))
-    for key, label in (("first_iter", "iterations, first solve"), ("warm_iter", "iterations, warm re-solve")):
+    for key, label in (("first_iter", "iterations, first solve"), ("warm_iter", "iterations, warm re-solve"),
+                       ("contrib_warm_iter", "iterations, warm re-solve, new interface")):
         print(f"{label:38s}" + "".join(f"{med(results[b][key]):12.0f}" for b in BACKENDS))
     print()
     for b in BACKENDS:
@@ -185,6 +219,10 @@ def main(argv=None) -> None:
     for b in BACKENDS:
         print(f"[{b}] warm re-solve / (build + set-up + solve) = {med(results[b]['warm_ratio']):5.2f}"
               "   (target <= 0.3)")
+    for b in BACKENDS:
+        print(f"[{b}] new interface / legacy plugin, one-off   = {med(results[b]['contrib_ratio']):5.2f}")
+    for b in BACKENDS:
+        print(f"[{b}] new interface / legacy, warm re-solve    = {med(results[b]['contrib_warm_ratio']):5.2f}")
 
 
 if __name__ == "__main__":

@@ -191,6 +191,17 @@ class BridgeSolutionLoader(SolutionLoader):
         values = ComponentMap(zip(self._nlp.variables, self._outcome.x.tolist()))
         return values if vars_to_load is None else _select(values, vars_to_load, "variable")
 
+    def load_vars(self, vars_to_load: Sequence | None = None) -> None:
+        """Set the model's variables (all free variables of the NLP, or ``vars_to_load``)."""
+        if vars_to_load is not None:
+            return super().load_vars(vars_to_load)
+        if not self._valid:
+            raise RuntimeError("The results in the solver are no longer valid (it solved again).")
+        for var, value in zip(self._nlp.variables, self._outcome.x.tolist()):
+            if not var.fixed:
+                var.set_value(value, skip_validation=True)
+        StaleFlagManager.mark_all_as_stale(delayed=True)
+
     def get_duals(self, cons_to_load: Sequence | None = None) -> dict:
         constraints, values = self._suffix("dual")
         duals = dict(zip(constraints, values))
@@ -261,12 +272,13 @@ def _compile(model, config) -> CompiledNlp:
     return CompiledNlp(model, writer_options=options)
 
 
-def _run_ipopt(backend, nlp: CompiledNlp, config, x0, multipliers):
-    """Run IPOPT from ``x0`` with the model's current bounds; returns the outcome and its log."""
+def _run_ipopt(backend, nlp: CompiledNlp, config, x0, multipliers, bounds=None):
+    """Run IPOPT from ``x0`` within ``bounds`` (default: the model's current variable bounds);
+    returns the outcome and its log."""
     streams = list(config.tee)
     options = run_options(config.solver_options.value(), bool(streams), multipliers is not None,
                           config.time_limit, None, limit_name="time_limit")
-    lbx, ubx = nlp.variable_bounds()
+    lbx, ubx = nlp.variable_bounds() if bounds is None else bounds
     start = np.clip(x0, lbx, ubx)
     if int(options.get("print_level", 0)) == 0 and not streams:
         return backend.solve(start, lbx, ubx, multipliers, options), ""
@@ -435,6 +447,10 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
         self._dirty = False
         self._snapshot = self._structure(model)
         self._jac_rows = self._jac_cols = self._g_fun = None
+        backend = self._backend(config.backend)
+        for warm in (False, True):  # CasADi builds one nlpsol per option set: both ahead of solves
+            backend.prepare(run_options(config.solver_options.value(), bool(config.tee), warm,
+                                        config.time_limit, None, limit_name="time_limit"))
         self._constants = record_constants(model)
 
     @staticmethod
@@ -520,22 +536,6 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
         self._require_instance(who)
         self._dirty = True
 
-    def add_variables(self, variables) -> None:
-        """Recompile before the next solve (new variables enter through constraints or objective)."""
-        self._declare_change("add_variables")
-
-    def remove_variables(self, variables) -> None:
-        """Recompile before the next solve."""
-        self._declare_change("remove_variables")
-
-    def add_parameters(self, params) -> None:
-        """Recompile before the next solve."""
-        self._declare_change("add_parameters")
-
-    def remove_parameters(self, params) -> None:
-        """Recompile before the next solve."""
-        self._declare_change("remove_parameters")
-
     def add_constraints(self, cons) -> None:
         """Recompile before the next solve with the model's active constraints (``cons`` among them)."""
         inactive = [c for c in cons if not c.active]
@@ -552,14 +552,6 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
                              "active in the model; deactivate or delete them first (the compiled "
                              "NLP holds the model's active constraints).")
         self._declare_change("remove_constraints")
-
-    def add_block(self, block) -> None:
-        """Recompile before the next solve."""
-        self._declare_change("add_block")
-
-    def remove_block(self, block) -> None:
-        """Recompile before the next solve."""
-        self._declare_change("remove_block")
 
     def set_objective(self, obj) -> None:
         """Recompile before the next solve with ``obj``, which must be the model's active objective."""
@@ -589,7 +581,8 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
                     self.update(config)
                     if self._dirty:
                         self.set_instance(model)
-                self._check_trivial_constraints()
+                bounds = self._nlp.variable_bounds()
+                self._check_trivial_constraints(*bounds)
             except InfeasibleConstraintException as err:  # the instance is cleared
                 timer.stop("compile")
                 return _finish(_infeasible_results(self, model, config, err), t0, start_timestamp,
@@ -601,7 +594,7 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
             x0, multipliers = ((warm.x, (warm.lam_g, warm.z_l, warm.z_u)) if warm is not None
                                else (self._nlp.initial_point(), None))
             timer.start("ipopt")
-            outcome, log = _run_ipopt(backend, self._nlp, config, x0, multipliers)
+            outcome, log = _run_ipopt(backend, self._nlp, config, x0, multipliers, bounds)
             timer.stop("ipopt")
             if outcome.return_status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
                 self._warm = outcome
@@ -612,12 +605,13 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
         finally:
             self._active_config = self.config
 
-    def _check_trivial_constraints(self) -> None:
-        """Raise ``InfeasibleConstraintException`` if a constraint all of whose variables have
-        been fixed since compilation is violated (beyond the NL writer's tolerance), as the NL
-        writer does for the constraints it finds constant when it compiles."""
+    def _check_trivial_constraints(self, lbx, ubx) -> None:
+        """Raise ``InfeasibleConstraintException`` if a constraint all of whose variables are
+        fixed now (fixed or with equal bounds ``lbx == ubx``, as IPOPT treats them) is violated
+        beyond the NL writer's tolerance, as the NL writer does for the constraints it finds
+        constant when it compiles."""
         nlp = self._nlp
-        fixed = np.fromiter((v.fixed for v in nlp.variables), dtype=bool, count=nlp.n)
+        fixed = lbx == ubx
         if not fixed.any() or nlp.m == 0:
             return
         if self._jac_rows is None:
@@ -627,8 +621,7 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
         rows = np.flatnonzero(free_per_row == 0)
         if rows.size == 0:
             return
-        x = np.array([v.value for v in nlp.variables], dtype=float)
-        x[~fixed] = 0.0
+        x = np.where(fixed, lbx, 0.0)
         g = self._g_fun(x).full().ravel()[rows]
         bad = rows[(nlp.g_lb[rows] - g > TOL) | (nlp.g_ub[rows] - g < -TOL)]
         if bad.size:
@@ -655,6 +648,26 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
 
     def _get_reduced_costs(self, vars_to_load=None):
         return self._last_loader().get_reduced_costs(vars_to_load)
+
+
+#: Persistent-interface methods that only mark the NLP for recompilation from the model's active
+#: components (the argument says what changed; the model is read again in full).
+RECOMPILING_METHODS = ("add_variables", "remove_variables", "add_parameters", "remove_parameters",
+                       "add_block", "remove_block")
+
+
+def _recompiling(method: str):
+    def declare(self, components) -> None:
+        self._declare_change(method)
+
+    declare.__name__ = declare.__qualname__ = method
+    declare.__doc__ = "Recompile the NLP from the model's active components before the next solve."
+    return declare
+
+
+for _method in RECOMPILING_METHODS:
+    setattr(PersistentIpoptContrib, _method, _recompiling(_method))
+del _method
 
 
 SolverFactory.register("hevptm_ipopt", legacy_name="hevptm_ipopt_v2",
