@@ -35,8 +35,10 @@ Configuration (``opt.config`` or keywords of ``solve``)
     ``time_limit`` [s] (IPOPT ``max_wall_time`` unless ``max_wall_time``/``max_cpu_time`` are in
     ``solver_options``), ``solver_options`` (any IPOPT option, passed through), ``timer``; plus
     ``backend`` (``"casadi"``, default, or ``"cyipopt"``) and ``writer_config`` (the NL writer's
-    options; ``linear_presolve`` and ``scale_model`` must stay ``False``, see
-    :func:`~hevptm.solvers.ipopt_nlp.nl_writer_options`).  ``threads`` and ``working_dir`` have
+    options, with its defaults as for Pyomo's ``ipopt`` except ``linear_presolve`` and
+    ``scale_model``, which must stay ``False``: the compiled NLP reads every variable's bounds and
+    value from the model; a trivially infeasible constraint found by the writer ends the solve as
+    ``provenInfeasible``).  ``threads`` and ``working_dir`` have
     no effect (IPOPT's MUMPS runs single-threaded; no solver files are written), with a warning.
 
 Results
@@ -406,7 +408,8 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
       given a new expression (``check_for_new_or_removed_constraints``, ``update_constraints``), a
       new active objective or a new objective expression or sense (``check_for_new_objective``,
       ``update_objective``), a parameter the NLP uses that changed value (``update_parameters``),
-      a variable fixed at compilation that was unfixed or given a new value (``update_vars``);
+      a variable fixed at compilation that was unfixed or given a new value (``update_vars``), a
+      named ``Expression`` of the model given a new expression (``update_named_expressions``);
     * declared: :meth:`add_constraints`, :meth:`remove_constraints`, :meth:`add_block`,
       :meth:`remove_block`, :meth:`set_objective`, :meth:`add_variables`,
       :meth:`remove_variables`, :meth:`add_parameters`, :meth:`remove_parameters`, and
@@ -414,8 +417,9 @@ class PersistentIpoptContrib(IpoptContrib, PersistentSolverBase):
 
     The compiled NLP always mirrors the model's active components: a constraint passed to
     :meth:`remove_constraints` must be deactivated or deleted from the model first, and the
-    objective passed to :meth:`set_objective` must be its active objective.  Changes inside named
-    ``Expression`` components are not detected; call :meth:`set_instance` after them.
+    objective passed to :meth:`set_objective` must be its active objective.  A constraint all of
+    whose variables are fixed (or have equal bounds) at a re-solve and that is violated ends the
+    solve as ``provenInfeasible`` without a solution, as when the NL writer finds it constant.
     """
 
     CONFIG = PersistentIpoptContribConfig()
