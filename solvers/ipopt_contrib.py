@@ -44,7 +44,9 @@ Configuration (``opt.config`` or keywords of ``solve``)
 Results
     ``termination_condition`` and ``solution_status`` from IPOPT's return status
     (:data:`CONTRIB_STATUSES`), ``incumbent_objective`` for a feasible or optimal result,
-    ``objective_bound`` ``None`` (a local NLP solver proves no bound), ``solver_name``,
+    ``objective_bound`` ``-inf`` for a minimisation and ``inf`` for a maximisation (the
+    interface's value for a solver that proves no bound: IPOPT is a local solver; ``None``
+    without an objective), ``solver_name``,
     ``solver_version`` (the back-end's Ipopt), ``solver_log`` (the captured IPOPT output),
     ``timing_info`` (``start_timestamp``, ``wall_time``, ``compile_time``, ``ipopt_time``,
     ``callback_time`` [s] and the ``timer``), ``extra_info`` (``iteration_count``,
@@ -325,8 +327,11 @@ def _results(solver, model, nlp: CompiledNlp, outcome: IpoptOutcome, config, log
     results = _base_results(solver, model, config, termination, status, message, log)
     if status != SS.noSolution:
         results.solution_loader = BridgeSolutionLoader(model, nlp, outcome)
-    if status in (SS.feasible, SS.optimal) and nlp.objective is not None:
-        results.incumbent_objective = float(outcome.objective)
+    if nlp.objective is not None:
+        # the interface's value for a solver that proves no bound (IPOPT is a local solver)
+        results.objective_bound = -np.inf if nlp.sense > 0 else np.inf
+        if status in (SS.feasible, SS.optimal):
+            results.incumbent_objective = float(outcome.objective)
     results.extra_info.iteration_count = outcome.iterations
     results.extra_info.return_status = outcome.return_status
     results.timing_info.ipopt_time = outcome.solve_time_s

@@ -196,7 +196,7 @@ def test_same_solution_as_legacy_plugin(backend):
     assert res.solver_version == tuple(SolverFactory("hevptm_ipopt", backend=backend).version())
     assert res.extra_info.backend == backend and res.extra_info.iteration_count > 0
     assert res.incumbent_objective == pytest.approx(pyo.value(legacy_model.obj), abs=1e-9)
-    assert res.objective_bound is None  # a local NLP solver proves no bound
+    assert res.objective_bound == -float("inf")  # a local NLP solver proves no bound
     for i in legacy_model.x:
         assert new_model.x[i].value == pytest.approx(legacy_model.x[i].value, abs=1e-9)
     for con in ("prod", "sumsq"):
