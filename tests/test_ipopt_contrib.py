@@ -301,9 +301,10 @@ def test_refused_options_and_models():
         opt.solve(k)
 
 
-def test_tee_to_streams_and_log():
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_tee_to_streams_and_log(backend):
     stream = io.StringIO()
-    res = SolverFactory("hevptm_ipopt").solve(hs71(), tee=stream)
+    res = SolverFactory("hevptm_ipopt", backend=backend).solve(hs71(), tee=stream)
     assert "EXIT: Optimal Solution Found." in stream.getvalue()
     assert res.solver_log == stream.getvalue()
 
