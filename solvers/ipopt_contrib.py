@@ -181,17 +181,19 @@ class BridgeSolutionLoader(SolutionLoader):
         """Mark the loader stale (a persistent solver re-solved); its getters then raise."""
         self._valid = False
 
-    def _suffix(self, name):
+    def _check_valid(self) -> None:
         if not self._valid:
             raise RuntimeError("The results in the solver are no longer valid (it solved again).")
+
+    def _suffix(self, name):
+        self._check_valid()
         return suffix_values(self._nlp, self._outcome)[name]
 
     def get_number_of_solutions(self) -> int:
         return 1
 
     def get_vars(self, vars_to_load: Sequence | None = None) -> ComponentMap:
-        if not self._valid:
-            raise RuntimeError("The results in the solver are no longer valid (it solved again).")
+        self._check_valid()
         values = ComponentMap(zip(self._nlp.variables, self._outcome.x.tolist()))
         return values if vars_to_load is None else _select(values, vars_to_load, "variable")
 
@@ -199,8 +201,7 @@ class BridgeSolutionLoader(SolutionLoader):
         """Set the model's variables (all free variables of the NLP, or ``vars_to_load``)."""
         if vars_to_load is not None:
             return super().load_vars(vars_to_load)
-        if not self._valid:
-            raise RuntimeError("The results in the solver are no longer valid (it solved again).")
+        self._check_valid()
         for var, value in zip(self._nlp.variables, self._outcome.x.tolist()):
             if not var.fixed:
                 var.set_value(value, skip_validation=True)
