@@ -169,6 +169,32 @@ class EquivalentCircuitBattery(_Battery):
         """
         return self.soc_increment_from_terminal_pct(self.terminal_power_w(p_mg_w, p_ac_w), soc_pct)
 
+    def terminal_power_from_current_w(self, i_a, soc_pct):
+        """Pack terminal power [W] that draws current ``i_a`` [A] at ``soc_pct`` [%]: ``V_oc I - R I²``
+        (the circuit equation that :meth:`current_a` solves for ``I``)."""
+        return self.ocv_v(soc_pct) * i_a - self.resistance_ohm(soc_pct) * i_a * i_a
+
+    def current_for_increment_a(self, dsoc_pct):
+        """Pack current [A] whose SOC change over one step is ``dsoc_pct`` [%] (the inverse of the
+        coulomb count in :meth:`soc_increment_from_terminal_pct`; it does not depend on SOC)."""
+        i_eff = -np.asarray(dsoc_pct, dtype=float) / (self._k_pct_per_as * self.params.dt_s)
+        return np.where(i_eff < 0.0, i_eff / self.ecm.coulombic_eff, i_eff)
+
+    def mg_power_for_terminal_w(self, p_bat_w, p_ac_w, iterations: int = 30):
+        """``P_M/G`` [W] whose terminal power (:meth:`terminal_power_w`) is ``p_bat_w`` [W] with A/C load
+        ``p_ac_w`` [W] (numeric; Newton iterations on the M/G loss model, a monotone function)."""
+        target = np.asarray(p_bat_w, dtype=float) - p_ac_w - self.ecm.aux_w
+        p = np.array(target, dtype=float)
+        dp = 1.0
+        for _ in range(iterations):
+            f = pt.motor_electric_power_w(p, self.motor) - target
+            slope = (pt.motor_electric_power_w(p + dp, self.motor) - pt.motor_electric_power_w(p - dp, self.motor)) / (2 * dp)
+            step = f / slope
+            p = p - step
+            if np.all(np.abs(step) < 1e-9):
+                break
+        return float(p) if p.ndim == 0 else p
+
     def soc_increment_from_terminal_pct(self, p_bat_w, soc_pct):
         """SOC change over one step [%] for pack terminal power ``p_bat_w`` [W] at ``soc_pct`` [%]."""
         i = self.current_a(p_bat_w, soc_pct)

@@ -89,6 +89,7 @@ from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
 from hevptm.formulations.params import PlantParams, check_range
 from hevptm.formulations.powertrain import InfeasibleDemandError, demand_exceeds_message, split_limits
+from hevptm.solvers.dp_kernels import run_backward
 
 BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
 EPS_CELLS = 1e-9    # feasibility tolerance at the boundary lines, in grid cells
@@ -121,7 +122,8 @@ def _pmg_for_dsoc(d, beta, alpha, gamma):
 
 
 def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, check: bool = True,
-                grid: str = "pmg", h_pct: float | None = None, n_sub: int = 4, soc_pct=None) -> dict:
+                grid: str = "pmg", h_pct: float | None = None, n_sub: int = 4, soc_pct=None,
+                levels: bool = True) -> dict:
     """Candidate controls of every step (engine off + ``n_pmg`` engine-on levels).
 
     Parameters
@@ -182,24 +184,38 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     elif grid == "lattice":
         if h_pct is None or n_sub < 1:
             raise ValueError("grid='lattice' needs h_pct > 0 and n_sub >= 1")
-        if bat.state_dependent:
-            raise ValueError(f"grid='lattice' inverts Eq. (3); the {bat.name!r} battery needs grid='pmg'")
-        beta, alpha, gamma = _dsoc_coeffs(p_ac, bat)
         dl = h_pct / n_sub
-        d_a = beta + alpha * on_hi + gamma * on_hi**2           # least charging end (decreasing in P)
-        d_b = beta + alpha * on_lo + gamma * on_lo**2
+        if bat.state_dependent:
+            if soc_pct is None:
+                raise ValueError(f"grid='lattice' with the {bat.name!r} battery needs soc_pct (its lattice depends on SOC)")
+            d_a = bat.soc_increment_pct(on_hi, p_ac, soc_pct)        # least charging end
+            d_b = bat.soc_increment_pct(on_lo, p_ac, soc_pct)
+        else:
+            beta, alpha, gamma = _dsoc_coeffs(p_ac, bat)
+            d_a = beta + alpha * on_hi + gamma * on_hi**2           # least charging end (decreasing in P)
+            d_b = beta + alpha * on_lo + gamma * on_lo**2
         t_lo = np.ceil(d_a / dl - 1e-9).astype(np.int64)
         t_hi = np.floor(d_b / dl + 1e-9).astype(np.int64)
-        n_lat = np.where(on_ok, np.maximum(t_hi - t_lo + 1, 0), 0)
+        n_lat = np.where(on_ok, np.maximum(t_hi - t_lo + 1, 0), 0) if levels else np.zeros(n, np.int64)
         n_max = int(n_lat.max()) if n_lat.size else 0
         t = t_lo[:, None] + np.arange(n_max)[None, :]
         lat_ok = np.arange(n_max)[None, :] < n_lat[:, None]
         d_lat = t * dl
-        p_lat = _pmg_for_dsoc(d_lat, beta[:, None], alpha[:, None], gamma[:, None])
+        if bat.state_dependent:
+            # the lattice is one of pack currents: P_M/G from the terminal power V_oc I - R I² at soc_pct
+            p_b = bat.terminal_power_from_current_w(bat.current_for_increment_a(d_lat), soc_pct)
+            p_lat = bat.mg_power_for_terminal_w(p_b, p_ac[:, None])
+        else:
+            p_lat = _pmg_for_dsoc(d_lat, beta[:, None], alpha[:, None], gamma[:, None])
         p_lat = np.where(lat_ok, np.clip(p_lat, on_lo[:, None], on_hi[:, None]), on_hi[:, None])
-        p_mg_on = np.concatenate([on_hi[:, None], on_lo[:, None], p_lat], axis=1)
+        ends = [on_hi[:, None], on_lo[:, None]]
+        if bat.state_dependent:
+            # the pack's M/G loss has a no-load knee at P_M/G = 0: the engine alone (M/G idle) is a control
+            ends.append(np.clip(0.0, on_lo, on_hi)[:, None])
+            idle_ok = (on_lo <= 0.0) & (on_hi >= 0.0)
+        p_mg_on = np.concatenate([*ends, p_lat], axis=1)
         n_pmg = p_mg_on.shape[1]
-        extra = {"t_lo": t_lo, "n_lat": n_lat, "n_gen": 3, "lat_ok": lat_ok, "d_lat": d_lat}
+        extra = {"t_lo": t_lo, "n_lat": n_lat, "n_gen": 1 + len(ends), "lat_ok": lat_ok, "d_lat": d_lat}
     else:
         raise ValueError(f"grid must be 'pmg' or 'lattice', got {grid!r}")
     p_mg = np.concatenate([p_mg_off[:, None], p_mg_on], axis=1)
@@ -214,9 +230,11 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     if bat.state_dependent:
         extra["p_bat_w"] = bat.terminal_power_w(p_mg, p_ac_cols)
     if grid == "lattice":
-        lat_ok = extra.pop("lat_ok")
-        valid[:, 3:] &= lat_ok
-        dsoc[:, 3:] = extra.pop("d_lat")                       # exactly on the lattice
+        lat_ok, g = extra.pop("lat_ok"), extra["n_gen"]
+        valid[:, g:] &= lat_ok
+        if bat.state_dependent:
+            valid[:, 3] &= idle_ok
+        dsoc[:, g:] = extra.pop("d_lat")                       # exactly on the lattice
         fuel = np.where(valid, fuel, np.inf)
     dsoc = np.where(valid, dsoc, 0.0)
     return {"p_eng_w": p_eng, "p_mg_w": p_mg, "fuel_j": fuel, "dsoc_pct": dsoc, "valid": valid, **extra}
@@ -442,11 +460,14 @@ class DPSolution:
     def h(self) -> float:
         return float(self.soc_grid_pct[1] - self.soc_grid_pct[0])
 
-    def step_controls(self, k: int, p_trac_w: float | None = None, p_ac_w: float | None = None) -> dict:
+    def step_controls(self, k: int, p_trac_w: float | None = None, p_ac_w: float | None = None,
+                      soc_pct: float | None = None) -> dict:
+        """The control set of step ``k`` (at ``soc_pct`` [%] for a SOC-dependent battery; default SOC(0))."""
         pt_ = self.p_trac_w[k] if p_trac_w is None else p_trac_w
         pa_ = self.p_ac_w[k] if p_ac_w is None else p_ac_w
+        soc = self.soc0_pct if soc_pct is None else soc_pct
         c = control_set([pt_], [pa_], self.plant, self.n_pmg, check=False, grid=self.control_grid, h_pct=self.h,
-                        n_sub=self.n_sub, soc_pct=self.soc0_pct)  # a SOC-dependent dsoc is re-evaluated in _dsoc_at
+                        n_sub=self.n_sub, soc_pct=soc)  # a SOC-dependent dsoc is re-evaluated in _dsoc_at
         return {key: (v[0] if isinstance(v, np.ndarray) else v) for key, v in c.items()}
 
     @property
@@ -456,8 +477,8 @@ class DPSolution:
 
     def _dsoc_at(self, c: dict, soc_pct: float) -> np.ndarray:
         """SOC increments of a step's controls at ``soc_pct`` (per-state for a SOC-dependent battery)."""
-        if not self.battery.state_dependent:
-            return c["dsoc_pct"]
+        if not self.battery.state_dependent or self.control_grid == "lattice":
+            return c["dsoc_pct"]           # SOC-independent, or a lattice built at soc_pct (step_controls)
         d = self.battery.soc_increment_from_terminal_pct(c["p_bat_w"], soc_pct)
         return np.where(c["valid"], d, 0.0)
 
@@ -467,7 +488,7 @@ class DPSolution:
         When no control is feasible (the state has left the reachable set), the control that moves
         SOC towards it is returned and ``value_j`` is inf.
         """
-        c = self.step_controls(k, p_trac_w, p_ac_w)
+        c = self.step_controls(k, p_trac_w, p_ac_w, soc_pct)
         c["dsoc_pct"] = self._dsoc_at(c, soc_pct)
         V = evaluate([soc_pct], c["dsoc_pct"], c["fuel_j"], self.ctg[k + 1], self.soc_grid_pct[0], self.h)[0]
         j = int(np.argmin(V))
@@ -623,15 +644,24 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     if terminal not in ("equal", "cost"):
         raise ValueError(f"terminal must be 'equal' or 'cost', got {terminal!r}")
-    if kernel not in ("auto", "fast", "reference"):
-        raise ValueError(f"kernel must be 'auto', 'fast' or 'reference', got {kernel!r}")
+    if kernel not in ("auto", "compiled", "fast", "reference"):
+        raise ValueError(f"kernel must be 'auto', 'compiled', 'fast' or 'reference', got {kernel!r}")
+    if control_grid == "auto":
+        control_grid = "lattice"
+    if control_grid not in ("lattice", "pmg"):
+        raise ValueError(f"control_grid must be 'lattice' or 'pmg', got {control_grid!r}")
+    phys_lattice = model.state_dependent and control_grid == "lattice"
     if kernel == "auto":
-        kernel = "reference" if model.state_dependent else "fast"
+        kernel = "reference" if model.state_dependent and control_grid == "pmg" else "compiled"
     if kernel == "fast" and model.state_dependent:
         raise ValueError(f"kernel='fast' needs a SOC-independent increment; the {model.name!r} battery "
-                         "depends on SOC: use kernel='reference' (or 'auto')")
-    if control_grid == "auto":
-        control_grid = "pmg" if model.state_dependent else "lattice"
+                         "depends on SOC: use kernel='compiled' or 'reference' (or 'auto')")
+    if kernel == "compiled" and model.state_dependent and control_grid == "pmg":
+        raise ValueError(f"kernel='compiled' takes the {model.name!r} battery on control_grid='lattice'; "
+                         "control_grid='pmg' needs kernel='reference' (or 'auto')")
+    if kernel == "reference" and phys_lattice:
+        raise ValueError(f"the {model.name!r} battery's lattice controls depend on SOC, which the reference kernel "
+                         "cannot represent: use control_grid='pmg' with kernel='reference', or kernel='compiled'")
     if int(n_pmg) < 2:
         raise ValueError(f"n_pmg must be >= 2, got {n_pmg}")
     n_pmg = int(n_pmg)
@@ -649,12 +679,21 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     soc_f = soc0 if soc_final_pct is None else float(soc_final_pct)
     check_range("soc_tol_pct", soc_tol_pct, 0.0, 100.0, "%")
 
-    if control_grid not in ("lattice", "pmg"):
-        raise ValueError(f"control_grid must be 'lattice' or 'pmg', got {control_grid!r}")
-    ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid=control_grid, h_pct=h, n_sub=int(n_sub),
-                      soc_pct=soc0)
+    if phys_lattice:
+        # the three SOC-independent columns (off and the engine-on range ends); the lattice levels
+        # between them are the pack currents of SOC increments t h / n_sub (see dp_kernels)
+        ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid="lattice", h_pct=h, n_sub=int(n_sub),
+                          soc_pct=soc0, levels=False)
+    else:
+        ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid=control_grid, h_pct=h,
+                          n_sub=int(n_sub), soc_pct=soc0)
     n_cols = ctl["dsoc_pct"].shape[1]
-    if terminal == "equal":
+    if terminal == "equal" and phys_lattice:
+        if 2.0 * soc_tol_pct < h / int(n_sub) - 1e-12:
+            raise ValueError(f"soc_tol_pct = {soc_tol_pct} % is below half the lattice spacing h / n_sub = "
+                             f"{h / int(n_sub):.4f} %: the terminal window would fall between controls. Use "
+                             f"soc_tol_pct >= {h / int(n_sub) / 2:.4f} % or a larger n_sub")
+    elif terminal == "equal":
         # the union of the terminal window shifted by the discrete controls must have no gaps
         # (otherwise the boundary lines would enclose unreachable states): window >= control spacing
         on = np.where(valid_cols := ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
@@ -665,7 +704,10 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
                 f"soc_tol_pct = {soc_tol_pct} % is below half the engine-on SOC-increment spacing of the control grid "
                 f"({spacing:.4f} %): the terminal window would fall between controls. Use soc_tol_pct >= "
                 f"{spacing / 2:.4f} % or a finer control grid (n_sub / n_pmg)")
-    if control_grid == "lattice":
+    if phys_lattice:
+        d_on = ctl["dsoc_pct"][:, 1:3] / (h / int(n_sub))
+        ncol_k = ctl["n_gen"] + np.where(ctl["valid"][:, 1], np.floor(d_on[:, 1] + 1e-9) - np.ceil(d_on[:, 0] - 1e-9) + 1, 0).astype(int)
+    elif control_grid == "lattice":
         ncol_k = ctl["n_gen"] + ctl["n_lat"]
     else:
         ncol_k = np.full(n, n_cols)
@@ -730,7 +772,15 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         if kernel == "fast" else None
     n_ref_steps = 0
     last = time.perf_counter()
-    for k in range(n - 1, -1, -1):
+    if kernel == "compiled":
+        c_n = ctg[n]
+        J, b_lo, b_hi, J_lo, J_hi, status = run_backward(xg, hi_r, EPS_CELLS * h, (c_n.J, c_n.b_lo, c_n.b_hi, c_n.J_lo,
+                                                         c_n.J_hi), ctl, control_grid, int(n_sub), plant, p_trac, p_ac)
+        if status >= 0:
+            raise TerminalInfeasibleError(status, float(t_s[status]), "no SOC in the grid range can reach the terminal "
+                                          f"set [{t_lo:.3f}, {t_hi:.3f}] % from this second")
+        ctg[:n] = [CostToGo(J[k], float(b_lo[k]), float(b_hi[k]), float(J_lo[k]), float(J_hi[k])) for k in range(n)]
+    for k in range(n - 1, -1, -1) if kernel != "compiled" else ():
         nxt = ctg[k + 1]
         if model.state_dependent:
             b_lo = max(x0, boundary(nxt.b_lo, k, np.nanmax))
