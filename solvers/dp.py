@@ -252,6 +252,21 @@ class CostToGo:
     J_hi: float
 
 
+class _CostToGoRows:
+    """The compiled kernel's cost-to-go as a sequence of :class:`CostToGo` (made on access)."""
+
+    def __init__(self, J, b_lo, b_hi, J_lo, J_hi):
+        self.J, self.b_lo, self.b_hi, self.J_lo, self.J_hi = J, b_lo, b_hi, J_lo, J_hi
+
+    def __len__(self) -> int:
+        return self.J.shape[0]
+
+    def __getitem__(self, k: int) -> CostToGo:
+        if not -len(self) <= k < len(self):
+            raise IndexError(k)
+        return CostToGo(self.J[k], float(self.b_lo[k]), float(self.b_hi[k]), float(self.J_lo[k]), float(self.J_hi[k]))
+
+
 def _inside(x0: float, h: float, n_s: int, b_lo: float, b_hi: float):
     """First and last grid index strictly inside ``(b_lo, b_hi)`` (may give i_first > i_last)."""
     tol = EPS_CELLS * h
@@ -696,9 +711,17 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     elif terminal == "equal":
         # the union of the terminal window shifted by the discrete controls must have no gaps
         # (otherwise the boundary lines would enclose unreachable states): window >= control spacing
-        on = np.where(valid_cols := ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
-        srt = np.sort(on, axis=1)
-        spacing = float(np.nanmax(np.diff(srt, axis=1))) if srt.shape[1] > 1 and np.isfinite(srt).sum() > 1 else 0.0
+        if control_grid == "lattice":
+            # sorted by construction: range end, lattice levels t h / n_sub (spacing dl), range end
+            dl = h / int(n_sub)
+            d_a, d_b, n_l = ctl["dsoc_pct"][:, 1], ctl["dsoc_pct"][:, 2], ctl["n_lat"]
+            t_a = ctl["t_lo"] * dl
+            gap = np.where(n_l >= 2, dl, np.where(n_l == 1, np.maximum(t_a - d_a, d_b - t_a), d_b - d_a))
+            spacing = float(gap[ctl["valid"][:, 1]].max()) if ctl["valid"][:, 1].any() else 0.0
+        else:
+            on = np.where(ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
+            srt = np.sort(on, axis=1)
+            spacing = float(np.nanmax(np.diff(srt, axis=1))) if srt.shape[1] > 1 and np.isfinite(srt).sum() > 1 else 0.0
         if 2.0 * soc_tol_pct < spacing - 1e-12:
             raise ValueError(
                 f"soc_tol_pct = {soc_tol_pct} % is below half the engine-on SOC-increment spacing of the control grid "
@@ -779,7 +802,7 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         if status >= 0:
             raise TerminalInfeasibleError(status, float(t_s[status]), "no SOC in the grid range can reach the terminal "
                                           f"set [{t_lo:.3f}, {t_hi:.3f}] % from this second")
-        ctg[:n] = [CostToGo(J[k], float(b_lo[k]), float(b_hi[k]), float(J_lo[k]), float(J_hi[k])) for k in range(n)]
+        ctg = _CostToGoRows(J, b_lo, b_hi, J_lo, J_hi)
     for k in range(n - 1, -1, -1) if kernel != "compiled" else ():
         nxt = ctg[k + 1]
         if model.state_dependent:

@@ -112,17 +112,19 @@ def _mg_lookup(p_elec, mt0, mtd, Mp, M1, M2):
     return (Mp[j] + f * (Mp[j + 1] - Mp[j]), M1[j] + f * (M1[j + 1] - M1[j]), M2[j] + f * (M2[j + 1] - M2[j]))
 
 
-@njit(cache=True, fastmath={"nnan", "nsz"})
-def _min_plus(best, cost, k, F, base, n_l):
-    """``min(best, min_l cost[k, l] + F[base + l])`` (no NaN enters: F holds inf, never NaN)."""
-    for l in range(n_l):
-        best = min(best, cost[k, l] + F[base + l])
-    return best
+@njit(cache=True)
+def _min_shifted(Jv, i0, i1, cost, Fr, off):
+    """``Jv[i] = min(Jv[i], cost + Fr[i + off])`` for the states ``i0..i1`` (one lattice level)."""
+    for i in range(i0, i1 + 1):
+        v = cost + Fr[i + off]
+        if v < Jv[i]:
+            Jv[i] = v
 
 
 @njit(cache=True, fastmath={"nnan", "nsz"})
 def _min_plus_quadratic(best, C0, C1, C2, bi, s, F, base, l0, n_l):
-    """``min(best, min_l C0 + s (C1 + s C2) + F[base + l])`` (table entries ``[bi, l0 + l]``)."""
+    """``min(best, min_l C0 + s (C1 + s C2) + F[base + l])`` (table entries ``[bi, l0 + l]``; no NaN
+    enters: F holds inf, never NaN)."""
     for l in range(n_l):
         j = l0 + l
         best = min(best, C0[bi, j] + s * (C1[bi, j] + s * C2[bi, j]) + F[base + l])
@@ -214,6 +216,10 @@ def backward_pass(x0, h, hi_r, tol, JN, bN_lo, bN_hi, JN_lo, JN_hi,
     elif lat_mode == 2:
         pad_t = max(abs(tt0), abs(tt0 + t_span))
     F = np.empty((n_s + 2) * m + 2 * pad_t + 2)
+    FR = np.empty((m, n_s + 2 * (pad_t // m) + 8))
+    s_i = np.empty(n_s)
+    for i in range(n_s):
+        s_i[i] = xg[i] - x_ref[min(i // blk_w, x_ref.size - 1)]
     blk_lo = np.empty(n_blk, np.int64)
     blk_hi = np.empty(n_blk, np.int64)
     t_a = np.empty(n_s + 2, np.int64)
@@ -314,6 +320,12 @@ def backward_pass(x0, h, hi_r, tol, JN, bN_lo, bN_hi, JN_lo, JN_hi,
                         F[j0 + r] = np.inf
             for p in range(max(p_b + 1, p_min), p_max + 1):
                 F[p - p_min] = _interp_aug(x0 + p * dl, Jn, x0, h, i_first, i_last, b_lo_n, b_hi_n, Jl_n, Jh_n, tol)
+            # the same table by residue: FR[r, c - c_min] is fine point c m + r (contiguous in the state)
+            c_min = p_min // m
+            for c in range(c_min, p_max // m + 1 if lat_mode == 1 else c_min):
+                for r in range(m):
+                    p = c * m + r
+                    FR[r, c - c_min] = F[p - p_min] if p_min <= p <= p_max else np.inf
         # ---- generic controls
         if n_a == 1:
             for g in range(ng[k]):
@@ -363,14 +375,15 @@ def backward_pass(x0, h, hi_r, tol, JN, bN_lo, bN_hi, JN_lo, JN_hi,
         # ---- lattice controls at the grid states
         if tmax >= tmin:
             if lat_mode == 1:
-                for i in range(i0, i1 + 1):
-                    Jv[i] = _min_plus(Jv[i], cl, k, F, i * m + tmin - p_min, n_lat[k])
+                for l in range(n_lat[k]):
+                    t = t_lo[k] + l
+                    o = t // m
+                    _min_shifted(Jv, i0, i1, cl[k, l], FR[t - o * m], o - c_min)
             else:
                 for i in range(i0, i1 + 1):
                     ta, tb = t_a[i - i0], t_b[i - i0]
-                    bi = i // blk_w
                     if tb >= ta:
-                        Jv[i] = _min_plus_quadratic(Jv[i], C0, C1, C2, bi, xg[i] - x_ref[bi], F, i * m + ta - p_min,
+                        Jv[i] = _min_plus_quadratic(Jv[i], C0, C1, C2, i // blk_w, s_i[i], F, i * m + ta - p_min,
                                                     ta - tmin, tb - ta + 1)
         for i in range(n_s):
             J_out[k, i] = Jv[i] if Jv[i] < UNREACHABLE else np.inf

@@ -66,6 +66,11 @@ DEFAULT_KP_PER_PCT = 0.05
 S_BRACKET = (0.0, 5.0)
 #: Engine-on levels of the decision with a SOC-dependent battery (uniform on ``[L_k, U_k]``).
 N_LEVELS = 161
+#: Passes of the fixed-point rollout before the sequential one takes over (see :func:`rollout`).
+MAX_FIXED_POINT_PASSES = 60
+#: The fixed-point trajectory has settled when no SOC moves by more than this in a pass [%]: a few
+#: units in the last place of a SOC near 60 % (a sum of 1000+ increments can oscillate there).
+SOC_SETTLED_PCT = 1e-13
 
 
 def _charge_per_pct_j(plant: PlantParams, soc0: float) -> float:
@@ -119,20 +124,28 @@ def ecms_engine_power_w(p_trac_w, p_ac_w, s, plant: PlantParams, soc0_pct: float
     return float(out[0]) if np.ndim(p_trac_w) == 0 else out
 
 
-def _ecms_levels(d, p_ac, lam, plant, model, soc_pct):
-    """The decision for a SOC-dependent battery: ``H`` over :data:`N_LEVELS` engine-on levels and off."""
-    eng, dt = plant.engine, plant.battery.dt_s
+def _level_table(d, p_ac, plant, model) -> dict:
+    """The SOC-independent part of the decision with a SOC-dependent battery: the :data:`N_LEVELS`
+    engine-on levels of every step, their fuel energy [J] and the pack's terminal power [W] (and
+    the engine-off terminal power)."""
     L, U, p_pt = d["L"], d["U"], d["p_pt"]
-    soc = np.broadcast_to(np.asarray(soc_pct, float), p_pt.shape)[:, None]
     frac = np.linspace(0.0, 1.0, N_LEVELS)[None, :]
     levels = L[:, None] + (np.maximum(U, L) - L)[:, None] * frac
-    h_on = pt.engine_fuel_power_w(levels, eng) * dt \
-        + lam[:, None] * model.soc_increment_pct(p_pt[:, None] - levels, p_ac[:, None], soc)
-    h_on = np.where(d["on_ok"][:, None], h_on, np.inf)
+    return {"levels": levels, "fuel_j": pt.engine_fuel_power_w(levels, plant.engine) * plant.battery.dt_s,
+            "p_bat_w": model.terminal_power_w(p_pt[:, None] - levels, p_ac[:, None]),
+            "p_bat_off_w": model.terminal_power_w(p_pt, p_ac), "on_ok": d["on_ok"], "off_ok": d["off_ok"]}
+
+
+def _ecms_levels(d, p_ac, lam, plant, model, soc_pct, table: dict | None = None):
+    """The decision for a SOC-dependent battery: ``H`` over :data:`N_LEVELS` engine-on levels and off."""
+    tab = _level_table(d, p_ac, plant, model) if table is None else table
+    soc = np.broadcast_to(np.asarray(soc_pct, float), d["p_pt"].shape)
+    h_on = tab["fuel_j"] + lam[:, None] * model.soc_increment_from_terminal_pct(tab["p_bat_w"], soc[:, None])
+    h_on = np.where(tab["on_ok"][:, None], h_on, np.inf)
     best = np.argmin(h_on, axis=1)
-    rows = np.arange(p_pt.size)
-    h_off = np.where(d["off_ok"], lam * model.soc_increment_pct(p_pt, p_ac, soc[:, 0]), np.inf)
-    return np.where(h_on[rows, best] < h_off, levels[rows, best], 0.0)
+    rows = np.arange(soc.size)
+    h_off = np.where(tab["off_ok"], lam * model.soc_increment_from_terminal_pct(tab["p_bat_off_w"], soc), np.inf)
+    return np.where(h_on[rows, best] < h_off, tab["levels"][rows, best], 0.0)
 
 
 class ECMSController:
@@ -168,15 +181,76 @@ class ECMSController:
 
 
 def rollout(p_trac_w, p_ac_w, s: float, plant: PlantParams, soc0_pct: float, k_p_per_pct: float = 0.0,
-            soc_ref_pct: float | None = None) -> dict:
+            soc_ref_pct: float | None = None, soc_guess_pct=None, _cache: dict | None = None) -> dict:
     """ECMS over given loads with the plant's battery model: arrays ``p_eng_w`` (n) and
-    ``soc_pct`` (n + 1)."""
+    ``soc_pct`` (n + 1).
+
+    With a SOC-dependent battery and a constant factor, the sequential rollout ``SOC(k+1) = SOC(k) + ΔSOC(u_k(SOC(k)), SOC(k))`` is solved as a fixed point
+    over the whole trajectory: decide every step at the current SOC trajectory in one vectorized
+    pass (over steps and engine-on levels), recompute the trajectory, repeat until it no longer
+    changes (the decisions bit for bit, the SOC to :data:`SOC_SETTLED_PCT`), so the result is the
+    sequential rollout's (:func:`rollout_reference`).
+    The SOC dependence is weak, so this takes a few passes; ``soc_guess_pct`` (n + 1) starts it
+    (e.g. the trajectory of a nearby factor).  If it has not settled after
+    :data:`MAX_FIXED_POINT_PASSES`, the sequential rollout finishes the job.  The adaptive factor
+    (``k_p_per_pct > 0``) is rolled out step by step.
+    """
     p_trac, p_ac = np.asarray(p_trac_w, float), np.asarray(p_ac_w, float)
-    p_pt = powersplit_data(p_trac, p_ac, plant)["p_pt"]
-    model = battery_model(plant)
+    cache = _prepare(p_trac, p_ac, plant) if _cache is None else _cache
+    d, model = cache["d"], cache["model"]
+    p_pt = d["p_pt"]
     if k_p_per_pct == 0.0 and not model.state_dependent:  # decisions independent of SOC: one vectorized pass
         p_eng = ecms_engine_power_w(p_trac, p_ac, s, plant, soc0_pct)
         return {"p_eng_w": p_eng, "soc_pct": pt.soc_trajectory_pct(soc0_pct, p_pt - p_eng, p_ac, plant.battery)}
+    if k_p_per_pct != 0.0:
+        # the SOC feedback flips decisions along the trajectory: the fixed point need not settle
+        return rollout_reference(p_trac, p_ac, s, plant, soc0_pct, k_p_per_pct, soc_ref_pct)
+    ctl = ECMSController(s, k_p_per_pct, soc_ref_pct)
+    ctl.reset(plant, soc0_pct)
+    lam0 = _charge_per_pct_j(plant, soc0_pct)
+    soc = np.full(p_pt.size + 1, float(soc0_pct)) if soc_guess_pct is None else np.array(soc_guess_pct, float)
+    soc[0] = soc0_pct
+
+    def decide(x):
+        factor = np.maximum(0.0, ctl.s + ctl.k_p * (ctl.soc_ref - x))
+        if model.state_dependent:
+            return _ecms_levels(d, p_ac, factor * lam0, plant, model, x, cache["table"])
+        return ecms_engine_power_w(p_trac, p_ac, factor, plant, soc0_pct)
+
+    p_eng = decide(soc[:-1])
+    for _ in range(MAX_FIXED_POINT_PASSES):
+        # the trajectory of these decisions (a cheap fixed point: one control per step) ...
+        p_bat = model.terminal_power_w(p_pt - p_eng, p_ac)
+        for _ in range(MAX_FIXED_POINT_PASSES):
+            inc = np.atleast_1d(model.soc_increment_from_terminal_pct(p_bat, soc[:-1]))
+            new = np.cumsum(np.concatenate([[float(soc0_pct)], inc]))
+            with np.errstate(invalid="ignore"):     # a drained pack has no SOC (NaN) from some step on
+                settled = bool(np.all((np.abs(new - soc) <= SOC_SETTLED_PCT) | (np.isnan(new) & np.isnan(soc))))
+            soc = new
+            if settled:
+                break
+        # ... and the decisions along it: unchanged means the sequential rollout's fixed point
+        p_new = decide(soc[:-1])
+        if settled and np.array_equal(p_new, p_eng):
+            return {"p_eng_w": p_eng, "soc_pct": soc}
+        p_eng = p_new
+    return rollout_reference(p_trac, p_ac, s, plant, soc0_pct, k_p_per_pct, soc_ref_pct)
+
+
+def _prepare(p_trac, p_ac, plant) -> dict:
+    """The SOC- and factor-independent data of the rollouts over one set of loads."""
+    d = powersplit_data(p_trac, p_ac, plant)
+    model = battery_model(plant)
+    return {"d": d, "model": model, "table": _level_table(d, p_ac, plant, model) if model.state_dependent else None}
+
+
+def rollout_reference(p_trac_w, p_ac_w, s: float, plant: PlantParams, soc0_pct: float, k_p_per_pct: float = 0.0,
+                      soc_ref_pct: float | None = None) -> dict:
+    """:func:`rollout` step by step (one decision per second at the SOC just reached): the
+    reference the fixed-point rollout is tested against."""
+    p_trac, p_ac = np.asarray(p_trac_w, float), np.asarray(p_ac_w, float)
+    p_pt = powersplit_data(p_trac, p_ac, plant)["p_pt"]
+    model = battery_model(plant)
     ctl = ECMSController(s, k_p_per_pct, soc_ref_pct)
     ctl.reset(plant, soc0_pct)
     n = p_trac.size
@@ -245,8 +319,17 @@ def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     if not 0.0 <= lo < hi:
         raise ParameterError(f"bracket = {bracket}: expected 0 <= lo < hi")
 
+    p_trac, p_ac = np.asarray(p_trac_w, float), np.asarray(p_ac_w, float)
+    cache = _prepare(p_trac, p_ac, plant)
+    trajectories = {}
+
     def end(s):
-        e = float(rollout(p_trac_w, p_ac_w, s, plant, soc0, k_p_per_pct, soc0)["soc_pct"][-1])
+        # start the fixed point from the trajectory of the nearest factor tried so far
+        guess = trajectories[min(trajectories, key=lambda q: abs(q - s))] if trajectories else None
+        soc = rollout(p_trac, p_ac, s, plant, soc0, k_p_per_pct, soc0, soc_guess_pct=guess, _cache=cache)["soc_pct"]
+        if np.all(np.isfinite(soc)):
+            trajectories[s] = soc
+        e = float(soc[-1])
         # a rollout that drains the physical pack beyond its model's range has no final SOC: below any target
         return e if np.isfinite(e) else -np.inf
 

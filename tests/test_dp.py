@@ -1,12 +1,17 @@
 """Stage III DP: correctness of the fast kernel, replay, terminal condition, grid convergence, errors."""
 
+from functools import partial
+from unittest import mock
+
 import numpy as np
 import pytest
 
 from hevptm.formulations import powertrain as pt
-from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
+from hevptm.solvers import dp as dp_module
+from hevptm.solvers import dp_kernels
 from hevptm.solvers.dp import TerminalInfeasibleError, solve_dp
 from hevptm.solvers.mip import baseline_loads
 from hevptm.solvers.simulate import InfeasibleDemandError, simulate
@@ -108,3 +113,101 @@ def test_bad_arguments(short):
     bad[3] = np.nan
     with pytest.raises(ValueError, match="step 3"):
         solve_dp(L["p_trac_w"], bad, PLANT, SOC0)
+
+
+# ------------------------------------------------------------------ compiled kernel vs reference
+SC_PHYS = load_scenario("physical")
+
+
+@pytest.fixture(scope="module")
+def udds():
+    trace = load_trace("udds", PLANT.vehicle.speed_limit_mps)
+    return {"eq3": baseline_loads(trace, SC), "physical": baseline_loads(trace, SC_PHYS)}
+
+
+def _same_cost_to_go(a, b, rtol):
+    for k in range(len(a.ctg)):
+        fa, fb = np.isfinite(a.ctg[k].J), np.isfinite(b.ctg[k].J)
+        assert np.array_equal(fa, fb), k
+        np.testing.assert_allclose(a.ctg[k].J[fa], b.ctg[k].J[fb], rtol=rtol, atol=1e-6)
+        assert a.ctg[k].b_lo == pytest.approx(b.ctg[k].b_lo, abs=1e-12)
+        assert a.ctg[k].b_hi == pytest.approx(b.ctg[k].b_hi, abs=1e-12)
+
+
+@pytest.mark.parametrize("step", [0.2, 0.1, 0.05])
+def test_compiled_kernel_equals_reference_on_udds(udds, step):
+    L = udds["eq3"]
+    a = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=step)
+    b = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, soc_step_pct=step, kernel="reference")
+    assert a.kernel == "compiled" and b.kernel == "reference" and a.control_grid == b.control_grid == "lattice"
+    assert a.objective_j == pytest.approx(b.objective_j, rel=1e-9)
+    _same_cost_to_go(a, b, 1e-9)
+
+
+@pytest.mark.parametrize("grid,step", [("lattice", 0.5), ("lattice", 0.1), ("pmg", 0.5), ("pmg", 0.2)])
+def test_compiled_kernel_equals_reference_on_a_short_cycle(short, grid, step):
+    _, L = short
+    kw = dict(soc_step_pct=step, control_grid=grid, n_pmg=41, soc_range_pct=(45.0, 75.0))
+    a = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="compiled", **kw)
+    b = solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="reference", **kw)
+    assert a.objective_j == pytest.approx(b.objective_j, rel=1e-9)
+    _same_cost_to_go(a, b, 1e-9)
+
+
+def test_compiled_kernel_equals_reference_with_a_narrow_terminal_window(short):
+    _, L = short
+    kw = dict(soc_step_pct=0.5, soc_tol_pct=0.02, n_sub=32, soc_range_pct=(50, 70))
+    a = solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], PLANT, SOC0, **kw)
+    b = solve_dp(L["p_trac_w"][:120], L["p_ac_w"][:120], PLANT, SOC0, kernel="reference", **kw)
+    assert a.objective_j == pytest.approx(b.objective_j, rel=1e-9)
+
+
+#: Stated error of the physical pack's compiled DP (lattice of pack currents, cost expanded per
+#: 2.5-% block, engine-off/range-end increments interpolated between 1-% anchors) against the
+#: reference kernel on the control set the pack used before (201 P_M/G levels, exact per-state
+#: increments): relative difference of the optima (measured on UDDS and the short cycle,
+#: 0.2-0.05 %: -6e-5 ... +2e-5), and of the replayed equivalent energy.
+PHYSICAL_OPTIMUM_RTOL = 2e-4
+PHYSICAL_REPLAY_RTOL = 2e-4
+
+
+@pytest.mark.parametrize("cycle,step", [("udds", 0.2), ("udds", 0.1), ("short", 0.2), ("short", 0.05)])
+def test_physical_compiled_dp_against_the_reference_kernel(udds, short, cycle, step):
+    plant = SC_PHYS.plant
+    if cycle == "udds":
+        L = udds["physical"]
+    else:
+        L = baseline_loads(short[0], SC_PHYS)
+    a = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=step)
+    b = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=step, control_grid="pmg")
+    assert a.kernel == "compiled" and a.control_grid == "lattice" and b.kernel == "reference"
+    assert a.objective_j == pytest.approx(b.objective_j, rel=PHYSICAL_OPTIMUM_RTOL)
+    if cycle == "short":
+        trace = short[0]
+        ra = simulate(trace, ConstantSetpointAC.from_scenario(SC_PHYS), a.controller(), SC_PHYS).summary
+        rb = simulate(trace, ConstantSetpointAC.from_scenario(SC_PHYS), b.controller(), SC_PHYS).summary
+        assert ra["energy_equiv_mj"] == pytest.approx(rb["energy_equiv_mj"], rel=PHYSICAL_REPLAY_RTOL)
+        assert abs(ra["soc_end_pct"] - SOC0) <= 0.1 + 1e-9
+        # the replay reproduces the DP's value up to the interpolation of the cost-to-go
+        assert ra["energy_equiv_mj"] * 1e6 == pytest.approx(a.objective_j, rel=3e-3)
+
+
+def test_physical_cost_model_error_is_stated(short):
+    """The per-block quadratic cost and the anchor interpolation against (nearly) exact versions."""
+    L = baseline_loads(short[0], SC_PHYS)
+    plant = SC_PHYS.plant
+    a = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=0.2)
+    with mock.patch.object(dp_module, "run_backward", partial(dp_kernels.run_backward, block_pct=1e-3, anchor_pct=0.1)):
+        b = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=0.2)
+    assert a.objective_j == pytest.approx(b.objective_j, rel=1e-6)
+    assert a.objective_j != b.objective_j          # the patch took effect
+
+
+def test_kernel_and_grid_combinations_are_checked(short):
+    _, L = short
+    with pytest.raises(ValueError, match="reference kernel"):
+        solve_dp(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, SOC0, kernel="reference")
+    with pytest.raises(ValueError, match="control_grid='pmg' needs kernel='reference'"):
+        solve_dp(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, SOC0, kernel="compiled", control_grid="pmg")
+    with pytest.raises(ValueError, match="kernel must be"):
+        solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="numba")

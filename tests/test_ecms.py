@@ -1,10 +1,12 @@
 """ECMS and adaptive ECMS: exact per-step minimization, bisection tuning, replay, DP agreement."""
 
+from unittest import mock
+
 import numpy as np
 import pytest
 
 from hevptm.formulations import powertrain as pt
-from hevptm.formulations.cycles import stop_and_go_trace
+from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.powersplit_mip import powersplit_data
@@ -96,3 +98,38 @@ def test_bad_input_names_the_field(case):
         ecms.ECMSController(1.0, k_p_per_pct=-1.0)
     with pytest.raises(ParameterError, match="soc0_pct"):
         ecms.tune_ecms(loads["p_trac_w"], loads["p_ac_w"], PLANT, 99.0)
+
+
+SC_PHYS = load_scenario("physical")
+
+
+@pytest.mark.parametrize("s", [0.6, 0.9, 1.3, 4.0])
+def test_fixed_point_rollout_is_the_sequential_rollout_on_the_pack(case, s):
+    _, loads = case
+    L = baseline_loads(case[0], SC_PHYS)
+    a = ecms.rollout(L["p_trac_w"], L["p_ac_w"], s, SC_PHYS.plant, 60.0)
+    b = ecms.rollout_reference(L["p_trac_w"], L["p_ac_w"], s, SC_PHYS.plant, 60.0)
+    np.testing.assert_array_equal(a["p_eng_w"], b["p_eng_w"])
+    np.testing.assert_allclose(a["soc_pct"], b["soc_pct"], rtol=0, atol=1e-11)
+
+
+def test_tuned_ecms_on_the_pack_is_the_step_by_step_tuning(case):
+    L = baseline_loads(case[0], SC_PHYS)
+    tu = ecms.tune_ecms(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, 60.0)
+
+    def step_by_step(*args, soc_guess_pct=None, _cache=None):
+        return ecms.rollout_reference(*args)
+
+    with mock.patch.object(ecms, "rollout", step_by_step):
+        ref = ecms.tune_ecms(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, 60.0)
+    assert tu.s == ref.s and tu.iterations == ref.iterations
+    assert tu.soc_end_pct == pytest.approx(ref.soc_end_pct, abs=1e-11)
+
+
+def test_tuned_ecms_on_the_pack_reproduces_the_figures_measured_before():
+    """UDDS, physical pack: factor, bisection steps and final SOC measured with the step-by-step
+    rollout before the fixed point replaced it (Dec 2026)."""
+    L = baseline_loads(load_trace("udds", PLANT.vehicle.speed_limit_mps), SC_PHYS)
+    tu = ecms.tune_ecms(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, 60.0)
+    assert tu.s == pytest.approx(0.904693603515625, abs=1e-15) and tu.iterations == 46
+    assert tu.soc_end_pct == pytest.approx(59.9990170265234, abs=1e-9)
