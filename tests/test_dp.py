@@ -129,7 +129,8 @@ def _same_cost_to_go(a, b, rtol):
     for k in range(len(a.ctg)):
         fa, fb = np.isfinite(a.ctg[k].J), np.isfinite(b.ctg[k].J)
         assert np.array_equal(fa, fb), k
-        np.testing.assert_allclose(a.ctg[k].J[fa], b.ctg[k].J[fb], rtol=rtol, atol=1e-6)
+        scale = float(np.abs(b.ctg[k].J[fb]).max()) if fb.any() else 0.0     # errors scale with the largest cost
+        np.testing.assert_allclose(a.ctg[k].J[fa], b.ctg[k].J[fb], rtol=rtol, atol=rtol * scale)
         assert a.ctg[k].b_lo == pytest.approx(b.ctg[k].b_lo, abs=1e-12)
         assert a.ctg[k].b_hi == pytest.approx(b.ctg[k].b_hi, abs=1e-12)
 
@@ -162,13 +163,15 @@ def test_compiled_kernel_equals_reference_with_a_narrow_terminal_window(short):
     assert a.objective_j == pytest.approx(b.objective_j, rel=1e-9)
 
 
-#: Stated error of the physical pack's compiled DP (lattice of pack currents, cost expanded per
-#: 2.5-% block, engine-off/range-end increments interpolated between 1-% anchors) against the
-#: reference kernel on the control set the pack used before (201 P_M/G levels, exact per-state
-#: increments): relative difference of the optima (measured on UDDS and the short cycle,
-#: 0.2-0.05 %: -6e-5 ... +2e-5), and of the replayed equivalent energy.
-PHYSICAL_OPTIMUM_RTOL = 2e-4
-PHYSICAL_REPLAY_RTOL = 2e-4
+#: Stated error of the physical pack's compiled DP (lattice of pack currents plus the M/G-idle
+#: control, cost expanded per 2.5-% block, the other columns' increments interpolated between 1-%
+#: anchors) against the reference kernel on the control set the pack used before (201 P_M/G
+#: levels, exact per-state increments).  Its optimum is lower (its control set holds the engine-
+#: alone split at the M/G loss's no-load knee): on UDDS by 2.1e-4 / 2.2e-4 / 2.3e-4 at grids
+#: 0.2 / 0.1 / 0.05 %, on the short cycle by 4.8e-5 at 0.2 % (benchmarks/dp.py, Dec 2026).
+PHYSICAL_OPTIMUM_BELOW = 3e-4      # at most this much below the reference (relative)
+PHYSICAL_OPTIMUM_ABOVE = 1e-5      # and at most this much above it
+PHYSICAL_REPLAY_RTOL = 3e-4
 
 
 @pytest.mark.parametrize("cycle,step", [("udds", 0.2), ("udds", 0.1), ("short", 0.2), ("short", 0.05)])
@@ -181,7 +184,8 @@ def test_physical_compiled_dp_against_the_reference_kernel(udds, short, cycle, s
     a = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=step)
     b = solve_dp(L["p_trac_w"], L["p_ac_w"], plant, SOC0, soc_step_pct=step, control_grid="pmg")
     assert a.kernel == "compiled" and a.control_grid == "lattice" and b.kernel == "reference"
-    assert a.objective_j == pytest.approx(b.objective_j, rel=PHYSICAL_OPTIMUM_RTOL)
+    rel = (a.objective_j - b.objective_j) / b.objective_j
+    assert -PHYSICAL_OPTIMUM_BELOW <= rel <= PHYSICAL_OPTIMUM_ABOVE
     if cycle == "short":
         trace = short[0]
         ra = simulate(trace, ConstantSetpointAC.from_scenario(SC_PHYS), a.controller(), SC_PHYS).summary
