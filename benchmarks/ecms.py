@@ -22,7 +22,7 @@ import numpy as np
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import ecms
-from hevptm.solvers.mip import baseline_loads
+from hevptm.sim.replay import baseline_loads
 
 
 def _load() -> str:

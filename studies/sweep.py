@@ -15,7 +15,7 @@ The spec (YAML) names a study and a grid::
 Keys of ``fixed`` and ``grid`` are the corridor study's settings
 (:class:`~hevptm.studies.corridor.CorridorConfig`: ``comm_range_m``, ``demand_scale``,
 ``n_vehicles``, ``seed``, ``twin_driver``, ``design``, ``controller``, ``battery``, ...) and
-controller options written ``ecodrive.<option>`` (:class:`~hevptm.solvers.ecodrive.EcoDriveParams`,
+controller options written ``ecodrive.<option>`` (:class:`~hevptm.control.ecodrive.EcoDriveParams`,
 e.g. ``ecodrive.cruise_speed_frac``).  Every value is validated as the study validates it; an
 unknown key, an empty or repeated list, or a key in both sections is refused with the key named.
 
@@ -63,7 +63,7 @@ import pandas as pd
 import yaml
 
 from hevptm.formulations.params import ParameterError
-from hevptm.solvers.ecodrive import EcoDriveParams, load_ecodrive_params
+from hevptm.control.ecodrive import EcoDriveParams, load_ecodrive_params
 
 from . import corridor as cs
 from . import engine as engines
@@ -334,6 +334,7 @@ def run_sweep(args, out_dir, engine: engines.Engine | None = None) -> dict:
         raise ParameterError("--spec: direction must be the same in every scenario (sweep it in separate specs)")
     out = Path(out_dir)
     with rundir.open_run(out, "sweep", config={"spec": spec.text}) as rd:
+        rd.check_arguments(dict(study=spec.study, fixed=spec.fixed, grid=spec.grid), what="sweep")
         progress.say(f"sweep: {len(scens)} scenario(s) x {len(scens[0].studies)} seed(s), {len(studies)} corridor "
                      f"stud(ies) -> {out}", quiet=quiet)
         fleet = cs.run_studies(rd, studies, make, retry_failed=bool(a.get("retry_failed", False)), quiet=quiet)
