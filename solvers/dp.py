@@ -225,12 +225,15 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     p_eng = np.where(valid, p_eng, 0.0)
     fuel = np.concatenate([np.zeros((n, 1)), pt.engine_fuel_power_w(p_eng[:, 1:], eng) * plant.battery.dt_s], axis=1)
     fuel = np.where(valid, fuel, np.inf)
-    p_ac_cols = np.repeat(p_ac[:, None], n_pmg + 1, axis=1)
-    dsoc = bat.soc_increment_pct(p_mg, p_ac_cols, soc_pct)
+    # SOC increments: every column, or (lattice) the generic columns; the lattice levels' are t h / n_sub
+    g = extra["n_gen"] if grid == "lattice" else n_pmg + 1
+    p_ac_cols = np.repeat(p_ac[:, None], g, axis=1)
+    dsoc = np.empty_like(p_mg)
+    dsoc[:, :g] = bat.soc_increment_pct(p_mg[:, :g], p_ac_cols, soc_pct)
     if bat.state_dependent:
-        extra["p_bat_w"] = bat.terminal_power_w(p_mg, p_ac_cols)
+        extra["p_bat_w"] = bat.terminal_power_w(p_mg, np.repeat(p_ac[:, None], n_pmg + 1, axis=1))
     if grid == "lattice":
-        lat_ok, g = extra.pop("lat_ok"), extra["n_gen"]
+        lat_ok = extra.pop("lat_ok")
         valid[:, g:] &= lat_ok
         if bat.state_dependent:
             valid[:, 3] &= idle_ok
