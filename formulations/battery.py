@@ -24,7 +24,8 @@ with the current ``I`` of ``P_bat = V_oc I - R I²``, i.e. ``I = 2 P_bat / (V_oc
 
 ``V_oc`` and ``R`` are polynomials in SOC fitted to the tables (so the Pyomo models see smooth
 functions); the fit error is checked in the tests.  Its increment depends on SOC (weakly: through
-``V_oc`` and ``R``), so the DP uses its reference kernel with a state-dependent transition.
+``V_oc`` and ``R``) for a given power, not for a given current, so the DP's control lattice on this
+pack is one of pack currents (:meth:`current_for_increment_a`, :meth:`terminal_power_from_current_w`).
 
 Domain of Eq. (3)
 -----------------

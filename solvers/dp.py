@@ -25,8 +25,8 @@ friction brakes taking the rest, as the simulator does) and ``n_pmg`` engine-**o
 ``P_M/G`` uniform in ``[max(lo, P_trac - p_max), min(hi, P_trac - p_min_on)]`` and
 ``P_eng = P_trac - P_M/G``.
 
-Speed: the transition is a pure shift
--------------------------------------
+Speed: the transition is a pure shift, the pass is compiled
+-----------------------------------------------------------
 Eq. (3)'s SOC increment depends on ``P_M/G`` and ``P_A/C`` only, never on SOC.  On a uniform SOC
 grid of spacing ``h`` every control ``j`` therefore moves *every* grid point by the same
 ``Δ_j = (o_j + w_j) h`` (``o_j`` integer, ``0 ≤ w_j < 1``): the linear interpolation of the
@@ -34,17 +34,27 @@ cost-to-go at all next states is ``J[i + o_j] + w_j (J[i + o_j + 1] - J[i + o_j]
 row-gathers from a sliding-window view of the padded cost-to-go plus one fused multiply-add per
 control, with no search and no index arithmetic per state (:func:`_backward_step_fast`).
 :func:`_backward_step_reference` is the straightforward vectorized NumPy DP (``np.interp`` on the
-full state × control matrix) kept for the benchmark and as a cross-check.
+full state × control matrix) kept for the benchmark and as a cross-check.  The default kernel
+(``kernel="compiled"``, :mod:`hevptm.solvers.dp_kernels`) runs the whole backward pass in one
+compiled function with the same arithmetic (``benchmarks/dp.py`` times it against the reference).
 
 A SOC-dependent battery (the equivalent-circuit pack)
 -----------------------------------------------------
-With ``plant.battery_model = "physical"`` the increment ``Δ(x, u)`` depends (weakly) on the SOC
-``x`` through the open-circuit voltage and the resistance, so the transition is no longer a
-shift.  The DP then uses the reference kernel with a per-state increment matrix
-(``Δ(x_i, u_j)`` for every grid state; :func:`_backward_step_reference`), a control grid uniform
-in ``P_M/G`` (the lattice inverts Eq. 3), and boundary lines found by a fixed-point iteration of
-``b = b_next - max_j Δ(b, u_j)`` (a contraction: ``|∂Δ/∂x| ≪ 1``).  This is exact on the grid,
-not an approximation of the SOC dependence.
+With ``plant.battery_model = "physical"`` the increment ``Δ(x, u)`` of a given ``P_M/G`` depends
+(weakly) on the SOC ``x`` through the open-circuit voltage and the resistance, so a control grid in
+``P_M/G`` is no longer a shift.  But the increment of a given *pack current* does not depend on SOC
+(``ΔSOC = -100 I Δt / 3600 Q``): the default control grid on this pack (``"lattice"``) is the
+lattice of pack currents whose increments are ``t h / n_sub``, so their next states are the same
+fine grid points as on Eq. (3); what depends on SOC is the power that current takes
+(``V_oc I - R I²``) and hence the fuel.  The compiled kernel (:mod:`hevptm.solvers.dp_kernels`)
+expands that fuel cost to second order in the SOC offset from the centre of blocks of 2.5 % of
+SOC, and interpolates the increments of the other columns (engine off, the ends of the
+engine-on range, and the engine alone with the M/G idle — the M/G loss has a no-load knee at
+``P_M/G = 0``) linearly between anchor SOCs 1 % apart; the boundary lines follow by a fixed-point
+iteration of ``b = b_next - max_j Δ(b, u_j)`` (a contraction: ``|∂Δ/∂x| ≪ 1``).  The stated error
+of these two approximations and of the different control set against the reference kernel (which
+keeps ``control_grid="pmg"``: a grid uniform in ``P_M/G`` with exact per-state increments, the
+pack's DP before) is tested in ``tests/test_dp.py``.
 
 Infeasible states and the terminal set: boundary-line method
 ------------------------------------------------------------
@@ -141,8 +151,9 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     grid : {"pmg", "lattice"}
         ``"pmg"``: ``n_pmg`` engine-on levels uniform in ``P_M/G``.  ``"lattice"``: the two ends
         of the engine-on range plus every ``P_M/G`` whose SOC increment is a multiple of
-        ``h_pct / n_sub`` (Eq. 3 inverted), so the transitions land on a fixed sub-grid of the
-        SOC grid and the DP needs no per-control interpolation weights (see :class:`_FastKernel`).
+        ``h_pct / n_sub`` (Eq. 3 inverted; on a SOC-dependent battery the pack current of that
+        increment at ``soc_pct``, plus the M/G idle), so the transitions land on a fixed sub-grid
+        of the SOC grid and the DP needs no per-control interpolation weights.
     h_pct : float
         SOC grid spacing [%] (``grid="lattice"``).
     n_sub : int
@@ -156,8 +167,9 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     dict of arrays (n, n_c), column 0 = engine off: ``p_eng_w``, ``p_mg_w``, ``fuel_j``
     (inf where the control is inadmissible), ``dsoc_pct`` (0 where inadmissible), ``valid``;
     with ``grid="lattice"`` also ``t_lo`` (first lattice index, ΔSOC = t h / n_sub), ``n_lat``
-    (lattice levels per step), ``n_gen`` = 3 (columns 0-2: off and the on-range ends;
-    lattice levels follow).  The admissible set is :func:`hevptm.formulations.powertrain.split_limits`.
+    (lattice levels per step), ``n_gen`` = 3 (columns 0-2: off and the on-range ends; on a
+    SOC-dependent battery 4, the M/G idle added; lattice levels follow).  ``levels=False`` leaves
+    the lattice levels out (their columns only).  The admissible set is :func:`hevptm.formulations.powertrain.split_limits`.
     """
     p_trac = np.atleast_1d(np.asarray(p_trac_w, float))
     p_ac = np.atleast_1d(np.asarray(p_ac_w, float))
@@ -613,7 +625,8 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     n_pmg : int
         Engine-on ``P_M/G`` levels per step for ``control_grid="pmg"`` (≥ 2; default 201).
     control_grid : {"auto", "lattice", "pmg"}
-        ``"auto"`` (default): ``"lattice"`` for Eq. (3), ``"pmg"`` for a SOC-dependent battery.
+        ``"auto"`` (default): ``"lattice"`` (on the physical pack a lattice of pack currents, see
+        the module notes).
         ``"lattice"``: engine-on levels whose SOC increments are the multiples of
         ``h / n_sub`` in the admissible range plus the two range ends (≈ ``n_sub ×`` range / h
         levels, e.g. ≈ 190 at h = 0.05 %, n_sub = 4); ``"pmg"``: ``n_pmg`` levels uniform in
@@ -628,10 +641,12 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         Terminal target [%]; default ``soc0_pct``.
     phi_quad_j_per_pct2 : float
         Optional quadratic terminal penalty [J/%²].
-    kernel : {"auto", "fast", "reference"}
-        Shift-structured kernel or the straightforward ``np.interp`` one (same result); ``"auto"``
-        (default) takes the fast one for Eq. (3) and the reference one (per-state increments) for
-        a SOC-dependent battery, which the fast kernel cannot represent.
+    kernel : {"auto", "compiled", "fast", "reference"}
+        ``"compiled"``: the compiled backward pass (:mod:`hevptm.solvers.dp_kernels`; Eq. (3) on
+        either control grid, the physical pack on its lattice); ``"fast"``: the NumPy shift kernel
+        (Eq. 3); ``"reference"``: the straightforward ``np.interp`` one (Eq. 3 on either grid, the
+        physical pack on ``"pmg"`` with per-state increments).  ``"auto"`` (default): compiled,
+        except the physical pack on ``"pmg"``, which takes the reference.
     t_s : array (n,), optional
         Step times [s] for messages; default ``0..n-1``.
 

@@ -34,7 +34,8 @@ minimum is the clipped vertex of a convex parabola — exact, no grid.
   SOC increment depends on SOC and, through the M/G loss, is not quadratic in the engine power.
   The decision then uses the battery model at the step's SOC (known to the controller, as to any
   on-line ECMS) and minimizes ``H`` over :data:`N_LEVELS` engine-on levels uniform on ``[L_k,
-  U_k]`` (or the off control); the rollout is sequential.  ``φ`` is the equivalent-energy charge
+  U_k]`` (or the off control); the rollout is the fixed point of the sequential one, computed over
+  the whole trajectory at once (:func:`rollout`).  ``φ`` is the equivalent-energy charge
   of one percent at the start SOC (the OCV integral); the bisection absorbs its scale.
 
 The tuning rollouts use the simulator's split rule for an admissible command (engine power in
