@@ -117,12 +117,15 @@ def short_loads():
     return trace, baseline_loads(trace, SC_PHYS)
 
 
-def test_dp_on_physical_battery_is_exact_on_its_grid(short_loads):
+@pytest.mark.parametrize("grid", ["pmg", "lattice"])
+def test_dp_on_physical_battery_replays_its_value(short_loads, grid):
     trace, L = short_loads
     with pytest.raises(ValueError, match="depends on SOC"):
         solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0, kernel="fast")
-    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0, soc_step_pct=0.05, soc_range_pct=(45, 75), n_pmg=101)
-    assert sol.kernel == "reference" and sol.control_grid == "pmg"
+    sol = solve_dp(L["p_trac_w"], L["p_ac_w"], PHYS, 60.0, soc_step_pct=0.05, soc_range_pct=(45, 75), n_pmg=101,
+                   control_grid=grid)
+    # the reference kernel with exact per-state increments, or the compiled one on the lattice of pack currents
+    assert (sol.kernel, sol.control_grid) == (("reference", "pmg") if grid == "pmg" else ("compiled", "lattice"))
     ctl = sol.controller()
     res = simulate(trace, AC, ctl, SC_PHYS)
     assert not ctl.infeasible_steps and abs(res.summary["soc_end_pct"] - 60.0) <= 0.1 + 1e-9
