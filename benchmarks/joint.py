@@ -104,7 +104,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     forms = ("convex", "exact") if a.mg_loss == "both" else (a.mg_loss,)
     if not a.skip_corridor:
-        bench_case(corridor_case(1, 600.0, 0), a.battery, forms)
+        bench_case(corridor_case(), a.battery, forms)
     bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms)
 
 

@@ -37,7 +37,6 @@ from hevptm.sim.simulate import simulate
 
 TARGET_S = 20.0
 GAP = 0.005
-SOC_TOL_PCT = 0.1
 
 
 def _timed(fn, *a, **k):
@@ -70,7 +69,8 @@ def bench_cycle(name: str, sc, reference_time_limit_s: float, previous: bool) ->
     t_gap = r.build_time_s + r.solve_time_s
     rep = simulate(trace, ConstantSetpointAC.from_scenario(sc), ScheduleController.of(r), sc)
     soc_end = rep.summary["soc_end_pct"]
-    inside = abs(soc_end - soc0) <= SOC_TOL_PCT
+    soc_tol_pct = plant.accounting.soc_tol_pct
+    inside = abs(soc_end - soc0) <= soc_tol_pct
     c = r.info["correction"]
     verdict = "meets" if (t_gap < TARGET_S and r.gap_reached) else "MISSES"
     print(f"  MILP               {t_gap:6.2f} s wall to the gap (build {r.build_time_s:.2f} s + HiGHS "
@@ -83,7 +83,7 @@ def bench_cycle(name: str, sc, reference_time_limit_s: float, previous: bool) ->
     print(f"  exact correction   {r.correction_time_s:6.2f} s   SOC end of the MILP's own schedule "
           f"{c['soc_end_exact_before_pct']:.3f} % (model {r.soc_model_pct[-1]:.3f} %) -> {c['soc_end_exact_after_pct']:.3f} %")
     print(f"  replay             {rep.summary['energy_equiv_mj']:.4f} MJ ({100 * (rep.summary['energy_equiv_mj'] / e_dp - 1):+.3f} % "
-          f"vs DP), SOC end {soc_end:.3f} %: {'inside' if inside else 'OUTSIDE'} the window {soc0:g} +- {SOC_TOL_PCT:g} %")
+          f"vs DP), SOC end {soc_end:.3f} %: {'inside' if inside else 'OUTSIDE'} the window {soc0:g} +- {soc_tol_pct:g} %")
     if previous:
         print(f"  formulation change: previous / new time to the gap {out['previous_s'] / t_gap:.1f}x "
               f"(previous {'reached' if out['previous_gap_reached'] else 'did not reach'} the gap)")

@@ -49,10 +49,13 @@ from pyomo.opt import TerminationCondition
 from hevptm.formulations import ac_mpc as am
 from hevptm.formulations import cabin as cab
 from hevptm.formulations.params import ACBaselineParams, CabinParams, ComfortParams, ParameterError, PlantParams, check_range
+from hevptm.formulations.blocks.cabin import SOLUTION_COLUMNS
 from hevptm.formulations.scenario import Scenario
 from hevptm.control.baseline import ConstantSetpointAC
 from hevptm.solvers.convex import check_cvxpy_solver, solve_qp_cvxpy
 from hevptm.solvers.ipopt_bridge import PersistentIpopt
+from hevptm.solvers.nlp import nlp_options
+from hevptm.solvers.solution import solution_frame
 
 __all__ = ["HMPCController", "SchedulingNLP", "PilotingNLP", "PilotingQP", "PilotingQPData", "LayerResult",
            "PILOTING_KINDS", "check_mpc_comfort", "T_UL_ABOVE_SP_MAX_K"]
@@ -73,9 +76,7 @@ class LayerResult:
 
 
 def _ipopt_options(mp: am.ACMPCParams, extra: dict | None) -> dict:
-    opts = {"print_level": 0, "max_iter": int(mp.ipopt_max_iter), "tol": float(mp.ipopt_tol)}
-    opts.update(extra or {})
-    return opts
+    return nlp_options("ac_mpc", {"max_iter": int(mp.ipopt_max_iter), "tol": float(mp.ipopt_tol), **(extra or {})})
 
 
 class _PersistentLayer:
@@ -160,10 +161,9 @@ class SchedulingNLP(_PersistentLayer):
         ok, status, it = self._run()
         plan = None
         if ok:
-            plan = {"eps_c": np.array([m.eps[i].value for i in m.K]),
-                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K]),
-                    "w_bl_kgps": np.array([m.w_bl[i].value for i in m.U]),
-                    "t_evap_sp_c": np.array([m.t_evap_sp[i].value for i in m.U])}
+            sol = solution_frame(m, am.SCHEDULING_COLUMNS, ("eps", "t_cab", "w_bl", "t_evap_sp"))
+            plan = {c: sol[c].to_numpy() for c in ("eps_c", "t_cab_c")}
+            plan.update({c: sol[c].to_numpy()[:-1] for c in ("w_bl_kgps", "t_evap_sp_c")})
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 
@@ -192,8 +192,8 @@ class PilotingNLP(_PersistentLayer):
         ok, status, it = self._run()
         plan = None
         if ok:
-            plan = {"u": np.array([[m.w_bl[i].value, m.t_evap_sp[i].value] for i in m.U]),
-                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K])}
+            sol = solution_frame(m, SOLUTION_COLUMNS, ("t_cab", "w_bl", "t_evap_sp"))
+            plan = {"u": sol[["w_bl_kgps", "t_evap_sp_c"]].to_numpy()[:-1], "t_cab_c": sol["t_cab_c"].to_numpy()}
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 

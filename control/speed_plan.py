@@ -23,11 +23,7 @@ import pyomo.environ as pyo
 
 from hevptm.formulations.params import PlantParams
 from hevptm.formulations.speed_profile import (
-    DEFAULT_A_MAX_MPS2,
-    DEFAULT_B_MAX_MPS2,
-    DEFAULT_J_MAX_MPS3,
     FIT_TYPES,
-    MIN_CRUISE_FRAC,
     DrivingLimits,
     ProfileInputError,
     ProfileParams,
@@ -44,6 +40,7 @@ from hevptm.formulations.speed_profile import (
 )
 
 from hevptm.solvers.ipopt_bridge import PersistentIpopt
+from hevptm.solvers.nlp import nlp_options
 
 __all__ = ["SpeedFitError", "solve_speed_fit", "plan_approach", "N_ARRIVAL_CANDIDATES", "HOLD_SPEED_MPS"]
 
@@ -78,7 +75,7 @@ def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantP
     if hit is None:
         mdl = build_speed_fit_model(v0, d, t_arr, profile_type, lim.v_limit_mps, lim.a_max_mps2, lim.b_max_mps2,
                                     lim.j_max_mps3, lim.min_cruise_frac, plant, n_samples, fix_vp)
-        opt = PersistentIpopt(options={"tol": 1e-9, "max_iter": 300, "print_level": 0})
+        opt = PersistentIpopt(options=nlp_options("speed_fit"))
         opt.set_instance(mdl)
         hit = _FIT_CACHE[key] = (mdl, opt, plant)
         while len(_FIT_CACHE) > _FIT_CACHE_SIZE:
@@ -90,9 +87,9 @@ def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantP
 
 
 def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type: str,
-                    v_limit_mps: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
-                    b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
-                    min_cruise_frac: float = MIN_CRUISE_FRAC, *, plant: PlantParams,
+                    v_limit_mps: float, a_max_mps2: float | None = None,
+                    b_max_mps2: float | None = None, j_max_mps3: float | None = None,
+                    min_cruise_frac: float | None = None, *, plant: PlantParams,
                     n_energy_samples: int | None = None, fix_vp_to_mean: bool = False,
                     solver_options: dict | None = None, t_start_s: float = 0.0,
                     message: str = "") -> SpeedPlan:
@@ -153,9 +150,9 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
 
 
 def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_end_s: float, now_s: float,
-                  v_limit_mps: float, h_sat_s: float, a_max_mps2: float = DEFAULT_A_MAX_MPS2,
-                  b_max_mps2: float = DEFAULT_B_MAX_MPS2, j_max_mps3: float = DEFAULT_J_MAX_MPS3,
-                  min_cruise_frac: float = MIN_CRUISE_FRAC, *, plant: PlantParams,
+                  v_limit_mps: float, h_sat_s: float, a_max_mps2: float | None = None,
+                  b_max_mps2: float | None = None, j_max_mps3: float | None = None,
+                  min_cruise_frac: float | None = None, *, plant: PlantParams,
                   n_energy_samples: int | None = None, solver_options: dict | None = None,
                   later_windows: Sequence[tuple[float, float]] = (), stop_dist_m: float | None = None,
                   relax_rolling_stops: bool = False) -> SpeedPlan:

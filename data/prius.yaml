@@ -67,3 +67,4 @@ accounting:
   eta_engine_ref:        {value: 0.38, unit: "-", source: "FASTSim peak engine efficiency (fc curve maximum)"}
   eta_engine_to_battery: {value: 0.85, unit: "-", source: "chosen: generator (FASTSim em ~0.9-0.94) times battery charge path (~0.92)"}
   aux_base_w:            {value: 0.0, unit: W, source: "chosen 0: Eq. (3) already contains the base electrical load in xi6/xi9 (FASTSim lists 1050 W aux)"}
+  soc_tol_pct:           {value: 0.1, unit: "%", source: "chosen: the terminal SOC window of the charge-sustaining splits (DP, MILP, convex, NLP, ECMS tuning, joint) and the band within which compared runs count as ending at the same SOC (issue 8)"}

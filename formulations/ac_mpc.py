@@ -56,7 +56,7 @@ import pyomo.environ as pyo
 
 from . import cabin as cab
 from .blocks import Horizon, add_horizon, param_var, set_param
-from .blocks.cabin import CABIN_LATEX, add_cabin_block
+from .blocks.cabin import CABIN_LATEX, SOLUTION_COLUMNS, add_cabin_block
 from .params import ACMPCParams, CabinParams, ComfortParams, ParameterError, load_ac_mpc
 from .scenario import load_scenario
 from .vehicle import step_kinematics
@@ -65,8 +65,12 @@ __all__ = [
     "ACMPCParams", "load_ac_mpc", "add_scheduling_block", "add_piloting_block",
     "build_scheduling_model", "build_piloting_model", "build_ac_scheduling_model",
     "build_ac_piloting_model", "set_param", "eta_preview", "block_means", "LATEX_SCHEDULING",
-    "LATEX_PILOTING", "SCHEDULING_LATEX", "PILOTING_LATEX", "CABIN_LATEX",
+    "LATEX_PILOTING", "SCHEDULING_LATEX", "PILOTING_LATEX", "CABIN_LATEX", "SCHEDULING_COLUMNS",
 ]
+
+#: What the scheduling block exposes to :func:`hevptm.solvers.solution.solution_frame`: the
+#: cabin block's columns and the IOCH slack per node [K].
+SCHEDULING_COLUMNS = {**SOLUTION_COLUMNS, "eps": "eps_c"}
 
 
 # --------------------------------------------------------------------------------------------

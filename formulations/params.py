@@ -181,6 +181,8 @@ class AccountingParams(Validated):
     eta_engine_ref: float = param(0.1, 0.6, "-")
     eta_engine_to_battery: float = param(0.3, 1.0, "-")
     aux_base_w: float = param(0.0, 5e3, "W")
+    soc_tol_pct: float = param(0.0, 10.0, "%", "terminal SOC window of the charge-sustaining splits; runs whose end "
+                               "SOC differ by at most this count as ending at the same SOC")
 
 
 @dataclass(frozen=True)
@@ -248,6 +250,12 @@ class PlantParams:
 
     def replace(self, **changes) -> "PlantParams":
         return dataclasses.replace(self, **changes)
+
+
+def terminal_soc_tol_pct(plant: PlantParams, given: float | None = None) -> float:
+    """The terminal SOC window [%]: ``given``, or by default the plant's
+    ``accounting.soc_tol_pct`` (``data/prius.yaml``)."""
+    return plant.accounting.soc_tol_pct if given is None else given
 
 
 def data_path(name: str) -> Path:

@@ -86,6 +86,7 @@ Paper: shared/reference/sequential-ptm-paper.tex, §IV-A, Eq. (4).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -149,13 +150,20 @@ def read_limit_defaults(path=None) -> dict[str, float]:
     return {k: float(v) for k, v in values.items()}
 
 
-_LIMITS = read_limit_defaults()
-#: Default driving limits, from ``data/corridor/ecodrive.yaml`` (comfortable-driving values,
-#: chosen; the paper's 70 % minimum cruise speed).
-DEFAULT_A_MAX_MPS2 = _LIMITS["a_max_mps2"]    # peak acceleration [m/s^2]
-DEFAULT_B_MAX_MPS2 = _LIMITS["b_max_mps2"]    # peak deceleration [m/s^2]
-DEFAULT_J_MAX_MPS3 = _LIMITS["j_max_mps3"]    # peak jerk [m/s^3]
-MIN_CRUISE_FRAC = _LIMITS["min_cruise_frac"]  # paper §IV-A: minimum cruise speed / speed limit [-]
+@functools.lru_cache(maxsize=1)
+def driving_limit_defaults() -> dict[str, float]:
+    """The default driving limits, :func:`read_limit_defaults` of ``data/corridor/ecodrive.yaml``
+    (comfortable-driving values, chosen; the paper's 70 % minimum cruise speed), read at the first
+    call: peak acceleration ``a_max_mps2`` and deceleration ``b_max_mps2`` [m/s^2], peak jerk
+    ``j_max_mps3`` [m/s^3], ``min_cruise_frac`` (minimum cruise speed / speed limit) [-]."""
+    return read_limit_defaults()
+
+
+def limits_or_defaults(**given) -> tuple[float, ...]:
+    """The driving limits named in ``given`` (``a_max_mps2=...``, ...), each ``None`` replaced by
+    its :func:`driving_limit_defaults` value, in the order given."""
+    d = driving_limit_defaults()
+    return tuple(d[k] if v is None else v for k, v in given.items())
 
 
 LATEX = r"""
@@ -494,12 +502,15 @@ class DrivingLimits:
     """Limits of a fit: speed limit [m/s], peak acceleration/deceleration [m/s^2], jerk [m/s^3]."""
 
     v_limit_mps: float
-    a_max_mps2: float = DEFAULT_A_MAX_MPS2
-    b_max_mps2: float = DEFAULT_B_MAX_MPS2
-    j_max_mps3: float = DEFAULT_J_MAX_MPS3
-    min_cruise_frac: float = MIN_CRUISE_FRAC
+    a_max_mps2: float | None = None      # default: driving_limit_defaults()
+    b_max_mps2: float | None = None
+    j_max_mps3: float | None = None
+    min_cruise_frac: float | None = None
 
     def __post_init__(self):
+        names = ("a_max_mps2", "b_max_mps2", "j_max_mps3", "min_cruise_frac")
+        for name, value in zip(names, limits_or_defaults(**{k: getattr(self, k) for k in names})):
+            object.__setattr__(self, name, value)
         check_value("v_limit_mps", self.v_limit_mps, 0.0, 100.0, "m/s", lo_open=True)
         check_value("a_max_mps2", self.a_max_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
         check_value("b_max_mps2", self.b_max_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
@@ -557,8 +568,8 @@ def _fit_bounds(v0: float, t_arr: float, profile_type: str, lim: DrivingLimits) 
 
 def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s: float = 22.0,
                           profile_type: str = "speed_up", v_limit_mps: float = 20.0,
-                          a_max_mps2: float = DEFAULT_A_MAX_MPS2, b_max_mps2: float = DEFAULT_B_MAX_MPS2,
-                          j_max_mps3: float = DEFAULT_J_MAX_MPS3, min_cruise_frac: float = MIN_CRUISE_FRAC,
+                          a_max_mps2: float | None = None, b_max_mps2: float | None = None,
+                          j_max_mps3: float | None = None, min_cruise_frac: float | None = None,
                           plant: PlantParams | None = None,
                           n_energy_samples: int | None = None,
                           fix_vp_to_mean: bool = False,
@@ -577,7 +588,8 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
         Direction of the speed change: ``v_p >= v0`` or ``v_p <= v0``.
     v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac : float
         Speed limit [m/s], peak acceleration and deceleration [m/s^2], peak jerk [m/s^3],
-        minimum cruise speed as a fraction of the limit [-] (see :class:`DrivingLimits`).
+        minimum cruise speed as a fraction of the limit [-] (see :class:`DrivingLimits`; the
+        limits default to :func:`driving_limit_defaults`).
     plant : PlantParams, optional
         Default :func:`~hevptm.formulations.params.load_plant`.
     n_energy_samples : int, optional
@@ -872,8 +884,8 @@ def departure_params(v0_mps: float, v_target_mps: float, a_peak_mps2: float, j_m
     return ProfileParams(float(v0_mps), float(v0_mps) + vr, m, n, max(t_q, t_end_s or 0.0))
 
 
-def min_stopping_distance_m(v_mps: float, b_max_mps2: float = DEFAULT_B_MAX_MPS2,
-                            j_max_mps3: float = DEFAULT_J_MAX_MPS3) -> float:
+def min_stopping_distance_m(v_mps: float, b_max_mps2: float | None = None,
+                            j_max_mps3: float | None = None) -> float:
     """Shortest stop profile (:func:`stop_params`) from ``v`` within the deceleration and jerk limits [m].
 
     Notes
@@ -881,6 +893,7 @@ def min_stopping_distance_m(v_mps: float, b_max_mps2: float = DEFAULT_B_MAX_MPS2
     The stop cosine over ``d`` has peak deceleration ``pi v^2 / (4 d)`` and peak jerk
     ``(v/2) (pi v / (2 d))^2``, so ``d >= max(pi v^2 / (4 b_max), (pi v / 2) sqrt(v / (2 j_max)))``.
     """
+    b_max_mps2, j_max_mps3 = limits_or_defaults(b_max_mps2=b_max_mps2, j_max_mps3=j_max_mps3)
     v = check_value("v_mps", v_mps, 0.0, 100.0, "m/s")
     b = check_value("b_max_mps2", b_max_mps2, 0.0, 10.0, "m/s^2", lo_open=True)
     j = check_value("j_max_mps3", j_max_mps3, 0.0, 50.0, "m/s^3", lo_open=True)

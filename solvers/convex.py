@@ -47,7 +47,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from hevptm.formulations import powertrain as pt
-from hevptm.formulations.params import ParameterError, PlantParams, check_range
+from hevptm.formulations.params import ParameterError, PlantParams, check_range, terminal_soc_tol_pct
 from hevptm.formulations.powersplit_mip import powersplit_data
 
 KW = 1e3
@@ -186,7 +186,7 @@ class ConvexResult:
 
 
 def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: float, *, solver: str = "CLARABEL", terminal: str = "equal",
-                       soc_tol_pct: float = 0.1, soc_final_pct: float | None = None,
+                       soc_tol_pct: float | None = None, soc_final_pct: float | None = None,
                        time_limit_s: float | None = None) -> ConvexResult:
     """Convex power split for a given engine on/off sequence (see the module notes).
 
@@ -204,8 +204,8 @@ def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct
         cvxpy solver (``"CLARABEL"`` default; ``"ECOS"``, ``"SCS"`` if installed).
     terminal : {"equal", "cost"}
         Terminal SOC within ``soc_tol_pct`` of ``soc_final_pct``, or the terminal charge only.
-    soc_tol_pct : float
-        Terminal tolerance [%].
+    soc_tol_pct : float, optional
+        Terminal tolerance [%]; default ``accounting.soc_tol_pct`` of the plant, ``data/prius.yaml``.
     soc_final_pct : float, optional
         Terminal target [%]; default ``soc0_pct``.
     time_limit_s : float, optional
@@ -229,6 +229,7 @@ def solve_convex_split(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct
     bat, eng = plant.battery, plant.engine
     soc0 = float(soc0_pct)
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
+    soc_tol_pct = terminal_soc_tol_pct(plant, soc_tol_pct)
     check_range("soc_tol_pct", float(soc_tol_pct), 0.0, 100.0, "%")
     if terminal not in ("equal", "cost"):
         raise ParameterError(f"terminal = {terminal!r}; allowed ('equal', 'cost')")

@@ -87,7 +87,7 @@ from numpy.lib.stride_tricks import sliding_window_view
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import PlantParams, check_range
+from hevptm.formulations.params import PlantParams, check_range, terminal_soc_tol_pct
 from hevptm.formulations.powertrain import InfeasibleDemandError, demand_exceeds_message, split_limits
 
 BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
@@ -552,7 +552,7 @@ def _terminal_phi(x, soc_ref, plant, phi_quad):
 
 def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
              n_soc: int | None = None, soc_step_pct: float = 0.05, soc_range_pct: tuple | None = None,
-             n_pmg: int = 201, control_grid: str = "auto", n_sub: int = 4, terminal: str = "equal", soc_tol_pct: float = 0.1,
+             n_pmg: int = 201, control_grid: str = "auto", n_sub: int = 4, terminal: str = "equal", soc_tol_pct: float | None = None,
              soc_final_pct: float | None = None, phi_quad_j_per_pct2: float = 0.0,
              kernel: str = "auto", t_s=None, progress: bool = False) -> DPSolution:
     """Solve the power-split DP backward over the horizon.
@@ -583,8 +583,8 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         Lattice sub-divisions of one SOC cell.
     terminal : {"equal", "cost"}
         Terminal SOC within ``soc_tol_pct`` of ``soc_final_pct`` (with Φ inside), or Φ only.
-    soc_tol_pct : float
-        Terminal tolerance [%] (``terminal="equal"``).
+    soc_tol_pct : float, optional
+        Terminal tolerance [%] (``terminal="equal"``); default ``accounting.soc_tol_pct`` of the plant, ``data/prius.yaml``.
     soc_final_pct : float, optional
         Terminal target [%]; default ``soc0_pct``.
     phi_quad_j_per_pct2 : float
@@ -647,6 +647,7 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     if not (lo_r - 1e-9 <= soc0 <= hi_r + 1e-9):
         raise ValueError(f"soc0_pct = {soc0} % lies outside the DP grid range [{lo_r}, {hi_r}] %")
     soc_f = soc0 if soc_final_pct is None else float(soc_final_pct)
+    soc_tol_pct = terminal_soc_tol_pct(plant, soc_tol_pct)
     check_range("soc_tol_pct", soc_tol_pct, 0.0, 100.0, "%")
 
     if control_grid not in ("lattice", "pmg"):

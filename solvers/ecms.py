@@ -57,7 +57,7 @@ import numpy as np
 
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import ParameterError, PlantParams, check_range
+from hevptm.formulations.params import ParameterError, PlantParams, check_range, terminal_soc_tol_pct
 from hevptm.formulations.powersplit_mip import powersplit_data
 
 #: Adaptive-ECMS feedback gain [1/%] (chosen, see the module notes).
@@ -204,7 +204,7 @@ class ECMSTuning:
 
 
 def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
-              k_p_per_pct: float = 0.0, soc_target_pct: float | None = None, soc_window_pct: float = 0.1,
+              k_p_per_pct: float = 0.0, soc_target_pct: float | None = None, soc_window_pct: float | None = None,
               bracket: tuple[float, float] = S_BRACKET, max_iter: int = 80) -> ECMSTuning:
     """Equivalence factor ``s`` (or ``s_0``) that ends the loads charge-sustaining, by bisection.
 
@@ -224,9 +224,9 @@ def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         Adaptive-ECMS gain [1/%] (0: plain ECMS).
     soc_target_pct : float, optional
         Final SOC to reach [%]; default ``soc0_pct``.
-    soc_window_pct : float
-        ``converged`` when ``|SOC(N) - target| <= soc_window_pct`` [%] (default 0.1 %, the
-        terminal window of the DP and the MILP).
+    soc_window_pct : float, optional
+        ``converged`` when ``|SOC(N) - target| <= soc_window_pct`` [%]; default the terminal
+        window of the DP and the MILP, ``accounting.soc_tol_pct`` of the plant, ``data/prius.yaml``.
     bracket : (lo, hi)
         Initial interval of ``s``; it must bracket the target.
     max_iter : int
@@ -240,6 +240,7 @@ def tune_ecms(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     soc0 = float(soc0_pct)
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     target = soc0 if soc_target_pct is None else float(soc_target_pct)
+    soc_window_pct = terminal_soc_tol_pct(plant, soc_window_pct)
     check_range("soc_window_pct", float(soc_window_pct), 0.0, 10.0, "%")
     lo, hi = (float(b) for b in bracket)
     if not 0.0 <= lo < hi:

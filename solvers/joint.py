@@ -19,23 +19,21 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-import numpy as np
+import pandas as pd
 import pyomo.environ as pyo
-from pyomo.opt import TerminationCondition
-
-from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
 
 from hevptm.formulations.blocks import add_horizon, set_scaling
+from hevptm.formulations.blocks.cabin import SOLUTION_COLUMNS as CABIN_COLUMNS
 from hevptm.formulations.blocks.joint import JointScenario, build_joint_model
 from hevptm.formulations.blocks.longitudinal import DrivingTask, add_longitudinal_block, speed_trace
+from hevptm.formulations.blocks.powersplit import SOLUTION_COLUMNS as SPLIT_COLUMNS
 from hevptm.formulations.params import PlantParams
 from hevptm.solvers.scaling import factor, scale_in_place
+from hevptm.solvers.nlp import SOLVED, nlp_options, solve_nlp
+from hevptm.solvers.solution import solution_frame
 
-__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "IPOPT_OPTIONS",
-           "CONVEX_MAX_ITER"]
+__all__ = ["JointSolveError", "NlpOutcome", "solve_stage1", "solve_joint", "CONVEX_MAX_ITER"]
 
-#: IPOPT options of the joint and Stage I solves (chosen: tolerances of a planning problem).
-IPOPT_OPTIONS = {"print_level": 0, "max_iter": 3000, "tol": 1e-6, "acceptable_tol": 1e-4}
 #: Iterations allowed to the joint model with the convex M/G-loss envelope before the exact loss is
 #: solved instead (chosen: where the envelope converges it takes far fewer, 56 on the full UDDS).
 CONVEX_MAX_ITER = 400
@@ -68,15 +66,13 @@ class NlpOutcome:
 
 
 def _solve(m, options: dict | None, tee: bool) -> tuple[pyo.SolverResults, float]:
-    opts = dict(IPOPT_OPTIONS)
-    opts.update(options or {})
-    t0 = time.perf_counter()
-    res = pyo.SolverFactory("hevptm_ipopt").solve(m, options=opts, tee=tee)
-    return res, time.perf_counter() - t0
+    """IPOPT on a planning problem (:func:`hevptm.solvers.nlp.solve_nlp`)."""
+    res, _, solve_s = solve_nlp(m, "planning", options, tee=tee)
+    return res, solve_s
 
 
 def _ok(res) -> bool:
-    return res.solver.termination_condition in (TerminationCondition.optimal, TerminationCondition.locallyOptimal)
+    return res.solver.termination_condition in SOLVED
 
 
 def solve_stage1(task: DrivingTask, plant: PlantParams, *, options: dict | None = None, tee: bool = False) -> NlpOutcome:
@@ -150,7 +146,7 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
     """
     if mg_loss == "convex" and plant.battery_model != "eq3":
         opts = dict(options or {})
-        opts["max_iter"] = min(int(opts.get("max_iter", IPOPT_OPTIONS["max_iter"])), CONVEX_MAX_ITER)
+        opts["max_iter"] = min(int(opts.get("max_iter", nlp_options("planning")["max_iter"])), CONVEX_MAX_ITER)
         try:
             return _solve_joint(scenario, plant, frozen, warm, opts, tee, "convex")
         except JointSolveError as exc:
@@ -175,20 +171,13 @@ def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOut
         raise JointSolveError(
             f"joint model{' (frozen: ' + ', '.join(sorted(frozen)) + ')' if frozen else ''}: {status}",
             status=status, iterations=int(res.solver.iterations), build_s=build_s, solve_s=solve_s)
-    K, T = list(m.steps), list(m.time)
-    fs = factor
-    policy = {
-        "v_mps": speed_trace(m.speed),
-        "w_bl_kgps": np.array([pyo.value(m.cabin.w_bl[k]) for k in K]),
-        "t_evap_sp_c": np.array([pyo.value(m.cabin.t_evap_sp[k]) for k in K]),
-        "p_eng_w": np.array([pyo.value(m.split.p_eng[k]) / fs(m, m.split.p_eng[k]) for k in K]),
-        "u": np.array([pyo.value(m.split.u[k]) for k in K]),
-        "soc_pct": np.array([pyo.value(m.split.soc[t]) for t in T]),
-        "p_ac_w": np.array([pyo.value(m.cabin.p_ac_w[k]) for k in K]),
-        "t_cab_c": np.array([pyo.value(m.cabin.t_cab[t]) for t in T]),
-    }
+    sol = pd.concat([solution_frame(m.cabin, CABIN_COLUMNS, ("t_cab", "w_bl", "t_evap_sp", "p_ac_w")),
+                     solution_frame(m.split, SPLIT_COLUMNS, ("u", "p_eng", "soc"))], axis=1)
+    steps = sol.iloc[:-1]
+    policy = {"v_mps": speed_trace(m.speed), **{c: steps[c].to_numpy() for c in ("w_bl_kgps", "t_evap_sp_c", "p_eng_w", "u")},
+              "soc_pct": sol["soc_pct"].to_numpy(), "p_ac_w": steps["p_ac_w"].to_numpy(), "t_cab_c": sol["t_cab_c"].to_numpy()}
     return NlpOutcome(str(res.solver.return_status), str(res.solver.termination_condition), int(res.solver.iterations),
-                      build_s, solve_s, pyo.value(m.obj) / fs(m, m.obj), policy,
+                      build_s, solve_s, pyo.value(m.obj) / factor(m, m.obj), policy,
                       res.problem.number_of_variables, res.problem.number_of_constraints,
                       info={"setup_s": float(res.solver.setup_time), "ipopt_s": float(res.solver.ipopt_time),
                             "mg_loss": m.mg_loss})

@@ -67,7 +67,7 @@ from pyomo.contrib.solver.common.results import TerminationCondition
 from hevptm.formulations import powersplit_mip as psm
 from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
-from hevptm.formulations.params import PlantParams
+from hevptm.formulations.params import PlantParams, terminal_soc_tol_pct
 from hevptm.solvers import convex
 from hevptm.solvers.scaling import factor, scale_in_place, unscaled_value
 
@@ -234,11 +234,12 @@ def _solve_with_start(opt, m, cfg: dict, values: dict | None, progress=None):
 
 
 def correct_schedule(p_trac_w, p_ac_w, engine_on, plant: PlantParams, soc0_pct: float, *, terminal: str = "equal",
-                     soc_tol_pct: float = 0.1, soc_final_pct: float | None = None,
+                     soc_tol_pct: float | None = None, soc_final_pct: float | None = None,
                      solver: str = "CLARABEL", time_limit_s: float | None = None) -> convex.ConvexResult:
     """The exact correction of the module notes: the engine powers re-optimized for fixed modes
     (:func:`hevptm.solvers.convex.solve_convex_split`), terminal window shrunk by
     :data:`CORRECTION_MARGIN_PCT` (at most half the tolerance) on each side."""
+    soc_tol_pct = terminal_soc_tol_pct(plant, soc_tol_pct)
     margin = min(CORRECTION_MARGIN_PCT, 0.5 * soc_tol_pct)
     return convex.solve_convex_split(p_trac_w, p_ac_w, engine_on, plant, soc0_pct, solver=solver, terminal=terminal,
                                      soc_tol_pct=soc_tol_pct - margin, soc_final_pct=soc_final_pct,
@@ -376,7 +377,7 @@ def _apply_correction(out: MIPResult, p_trac_w, p_ac_w, plant, soc0, formulation
     t0 = time.perf_counter()
     try:
         c = correct_schedule(p_trac_w, p_ac_w, on, plant, soc0, terminal=formulation.get("terminal", "equal"),
-                             soc_tol_pct=formulation.get("soc_tol_pct", 0.1),
+                             soc_tol_pct=formulation.get("soc_tol_pct"),
                              soc_final_pct=formulation.get("soc_final_pct"), time_limit_s=time_limit_s)
     except (convex.ConvexSolveError, ValueError) as exc:
         rec["status"] = f"failed ({exc}); the MILP's own schedule is replayed"
@@ -393,7 +394,7 @@ def _apply_correction(out: MIPResult, p_trac_w, p_ac_w, plant, soc0, formulation
 
 def solve_mip_rolling(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
                       window_s: int = 300, overlap_s: int = 100, rel_gap: float = 0.005,
-                      time_limit_s: float = 60.0, soc_tol_pct: float = 0.1, progress: bool = False,
+                      time_limit_s: float = 60.0, soc_tol_pct: float | None = None, progress: bool = False,
                       **formulation) -> MIPResult:
     """Rolling-horizon decomposition: MILPs over windows of ``window_s`` steps.
 

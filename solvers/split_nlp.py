@@ -23,18 +23,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pyomo.environ as pyo
-from pyomo.opt import TerminationCondition
 
+from hevptm.formulations.blocks.powersplit import SOLUTION_COLUMNS as SPLIT_COLUMNS
 from hevptm.formulations.blocks.powersplit import build_powersplit_nlp_model
 from hevptm.formulations.params import PlantParams
-from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
 from hevptm.solvers.mip import CORRECTION_MARGIN_PCT
+from hevptm.solvers.nlp import solve_nlp
 from hevptm.solvers.scaling import factor, scale_in_place
+from hevptm.solvers.solution import solution_frame
 
-__all__ = ["SplitNlpError", "SplitNlpResult", "solve_split_nlp", "IPOPT_OPTIONS"]
-
-#: IPOPT options of both solves (chosen: tolerances of a planning problem).
-IPOPT_OPTIONS = {"print_level": 0, "max_iter": 3000, "tol": 1e-7, "acceptable_tol": 1e-5}
+__all__ = ["SplitNlpError", "SplitNlpResult", "solve_split_nlp"]
 
 
 class SplitNlpError(RuntimeError):
@@ -64,15 +62,6 @@ class SplitNlpResult:
         return np.where(self.engine_on, np.maximum(self.p_eng_w, 0.0), 0.0)
 
 
-def _solve(m, options: dict, backend: str):
-    opt = pyo.SolverFactory("hevptm_ipopt")
-    opt.options.update({**IPOPT_OPTIONS, **options, "backend": backend})
-    t0 = time.perf_counter()
-    res = opt.solve(m)
-    ok = res.solver.termination_condition in (TerminationCondition.optimal, TerminationCondition.locallyOptimal)
-    return res, ok, time.perf_counter() - t0
-
-
 def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *, threshold: float = 0.5,
                     backend: str = "casadi", time_limit_s: float | None = None,
                     options: dict | None = None) -> SplitNlpResult:
@@ -81,8 +70,8 @@ def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *, th
     Parameters
     ----------
     p_trac_w, p_ac_w : array (n,)
-        Loads [W] (those of the DP and the MILP); the terminal window is ``±0.1 %`` around the
-        initial SOC (the block's default).
+        Loads [W] (those of the DP and the MILP); the terminal window is the block's default,
+        ``±accounting.soc_tol_pct`` (``data/prius.yaml``) around the initial SOC.
     plant : PlantParams
         ``plant.battery_model`` selects Eq. (3) or the equivalent-circuit pack.
     soc0_pct : float
@@ -114,30 +103,31 @@ def solve_split_nlp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *, th
         con.set_value(m.soc[last] >= bound if shift > 0 else m.soc[last] <= bound)
     scale_in_place(m)
     build_s = time.perf_counter() - t0
-    K, T = list(m.steps), list(m.time)
-    res, ok, t_relax = _solve(m, opts, backend)
+    K = list(m.steps)
+    res, ok, t_relax = solve_nlp(m, "split", opts, backend=backend)
     it_relax = int(res.solver.iterations or 0)
     if not ok:
         raise SplitNlpError(f"relaxed power-split NLP: IPOPT returned {res.solver.return_status} "
                             f"({res.solver.termination_condition}) after {it_relax} iterations")
     obj_relaxed = pyo.value(m.obj) / factor(m, m.obj)
-    u = np.array([pyo.value(m.u[k]) for k in K])
+    u = solution_frame(m, SPLIT_COLUMNS, ("u", "soc"))["u"].to_numpy()[:-1]
     on = u > threshold
     for k, is_on in zip(K, on):
         if not m.u[k].fixed:
             m.u[k].fix(1.0 if is_on else 0.0)
-    on = np.array([pyo.value(m.u[k]) > 0.5 for k in K])   # steps whose mode the block fixed keep it
-    res2, ok2, t_fixed = _solve(m, opts, backend)
+    res2, ok2, t_fixed = solve_nlp(m, "split", opts, backend=backend)
     it_fixed = int(res2.solver.iterations or 0)
     if not ok2:
         raise SplitNlpError(f"fixed-mode power-split NLP (modes rounded at {threshold:g}): IPOPT returned "
                             f"{res2.solver.return_status} ({res2.solver.termination_condition}) after {it_fixed} "
                             "iterations")
-    p_eng = np.array([pyo.value(m.p_eng[k]) / factor(m, m.p_eng[k]) for k in K])
+    sol = solution_frame(m, SPLIT_COLUMNS, ("u", "p_eng", "soc"))
+    on = sol["u"].to_numpy()[:-1] > 0.5   # steps whose mode the block fixed keep it
+    p_eng = sol["p_eng_w"].to_numpy()[:-1]
     frac = int(np.sum((u > 1e-3) & (u < 1.0 - 1e-3)))
     return SplitNlpResult(
         status="optimal", objective_relaxed_j=float(obj_relaxed), objective_j=float(pyo.value(m.obj) / factor(m, m.obj)),
         iterations=it_relax + it_fixed, solve_time_s=t_relax + t_fixed, build_time_s=build_s, u_relaxed=u,
-        engine_on=on, p_eng_w=np.where(on, p_eng, 0.0), soc_model_pct=np.array([pyo.value(m.soc[t]) for t in T]),
+        engine_on=on, p_eng_w=np.where(on, p_eng, 0.0), soc_model_pct=sol["soc_pct"].to_numpy(),
         info={"iterations_relaxed": it_relax, "iterations_fixed": it_fixed, "time_relaxed_s": t_relax,
               "time_fixed_s": t_fixed, "fractional_modes": frac, "n_on": int(on.sum()), "battery": plant.battery_model})

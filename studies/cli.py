@@ -38,14 +38,11 @@ from .corridor import CorridorRunFailed, add_corridor_arguments, one_vehicle_tra
 from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
-from .sequential import run_sequential
+from .sequential import main_vehicle, run_sequential
 from .options import add_battery_argument, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 from .sweep import add_sweep_arguments, check_spec, run_sweep
-
-DEMO_SEED = 1          # SUMO seed of the demo vehicle's corridor run
-DEMO_RELEASE_S = 600.0  # its release time [s], after the background traffic has built up
 
 # file extensions accepted for each export format
 EXPORT_SUFFIXES = {"nl": (".nl",), "lp": (".lp",), "gms": (".gms",), "mps": (".mps",), "latex": (".tex", ".latex"),
@@ -210,9 +207,10 @@ def _cmd_demo(args) -> int:
         s = run_simulate(argparse.Namespace(**vars(sim), out=rd.work))
     print(f"baseline on UDDS -> {rd.path}")
     _print_summary(s)
-    config = {"seed": DEMO_SEED, "release": DEMO_RELEASE_S, "lane": 0, "piloting": "nlp"}
+    mv = main_vehicle()
+    config = {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane, "piloting": "nlp"}
     with rundir.open_run(out / "sequential", "sequential", config=config) as rd:
-        return _sequential(rd, DEMO_SEED, DEMO_RELEASE_S, 0, "nlp", args=args)
+        return _sequential(rd, mv.seed, mv.release_s, mv.lane, "nlp", args=args)
 
 
 # --------------------------------------------------------------------------------------------
@@ -250,9 +248,11 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
 
 
 def _add_sequential_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seed", type=int, default=DEMO_SEED, help="SUMO seed (default %(default)s)")
-    p.add_argument("--release", type=float, default=DEMO_RELEASE_S, help="release time [s] (default %(default)s)")
-    p.add_argument("--lane", type=int, choices=(0, 1), default=0, help="entry lane (default 0)")
+    mv = main_vehicle()
+    p.add_argument("--seed", type=int, default=mv.seed, help="SUMO seed (default %(default)s, data/corridor/study.yaml)")
+    p.add_argument("--release", type=float, default=mv.release_s,
+                   help="release time [s] (default %(default)s, data/corridor/study.yaml)")
+    p.add_argument("--lane", type=int, choices=(0, 1), default=mv.lane, help="entry lane (default %(default)s)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
     add_battery_argument(p)
     engines.add_engine_arguments(p)

@@ -691,6 +691,19 @@ def _override_episodes(vid: str, traj: pd.DataFrame, crossings: list) -> list[di
     return out
 
 
+def scored_fields(sb: dict, se: dict) -> dict:
+    """The scored figures of a vehicle's row from the simulator summaries of its baseline and eco
+    traces (``fuel_g``, ``energy_equiv_mj``, ``soc_end_pct``, ``distance_m``): both fuels and
+    energies, the savings [%], end SOCs [%] and distances [m]."""
+    return dict(
+        baseline_fuel_g=sb["fuel_g"], eco_fuel_g=se["fuel_g"],
+        fuel_saving_pct=100.0 * (sb["fuel_g"] - se["fuel_g"]) / sb["fuel_g"] if sb["fuel_g"] > 0 else math.nan,
+        baseline_energy_mj=sb["energy_equiv_mj"], eco_energy_mj=se["energy_equiv_mj"],
+        saving_pct=100.0 * (sb["energy_equiv_mj"] - se["energy_equiv_mj"]) / sb["energy_equiv_mj"],
+        baseline_soc_end_pct=sb["soc_end_pct"], eco_soc_end_pct=se["soc_end_pct"],
+        baseline_distance_m=sb["distance_m"], eco_distance_m=se["distance_m"])
+
+
 def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path | None,
                    scoring: ScoringParams, scenario: Scenario, as_saved: bool | None = None) -> dict:
     """Resample, save (or render), read back and score one vehicle's pair of traces; its record.
@@ -737,14 +750,9 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
     row = dict(
         vehicle_id=vid, batch=meta["batch"], sumo_seed=meta["sumo_seed"], attempt=int(meta.get("attempt", 0)),
         release_s=meta["release_s"], lane=meta["lane"], depart_s=float(eco.trajectory["t_s"].iloc[0]),
-        baseline_fuel_g=sb["fuel_g"], eco_fuel_g=se["fuel_g"],
-        fuel_saving_pct=100.0 * (sb["fuel_g"] - se["fuel_g"]) / sb["fuel_g"] if sb["fuel_g"] > 0 else math.nan,
-        baseline_energy_mj=sb["energy_equiv_mj"], eco_energy_mj=se["energy_equiv_mj"],
-        saving_pct=100.0 * (sb["energy_equiv_mj"] - se["energy_equiv_mj"]) / sb["energy_equiv_mj"],
-        baseline_soc_end_pct=sb["soc_end_pct"], eco_soc_end_pct=se["soc_end_pct"],
+        **scored_fields(sb, se),
         baseline_travel_time_s=round(tt_b, 1), eco_travel_time_s=round(tt_e, 1),
         travel_time_change_pct=100.0 * (tt_e - tt_b) / tt_b,
-        baseline_distance_m=sb["distance_m"], eco_distance_m=se["distance_m"],
         baseline_stops=count_stops(base.trajectory["v_mps"], stop, go),
         eco_stops=count_stops(eco.trajectory["v_mps"], stop, go),
         overrides=len(overrides), override_s=round(sum(o["duration_s"] for o in overrides), 1),
@@ -753,6 +761,7 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
         eco_red_crossings=sum(c["signal_state"] == "r" for c in eco.crossings),
         baseline_red_crossings=sum(c["signal_state"] == "r" for c in base.crossings),
     )
+    row = {k: row[k] for k in VEHICLE_COLUMNS}
     plans = [{k: v for k, v in p.items() if not io.is_timing_key(k)} for p in eco.plans]
     return dict(row=row, crossings=base.crossings + eco.crossings, overrides=overrides, plans=plans,
                 predictions=eco.predictions, plan_solve_s=float(sum(p.get("solve_time_s", 0.0) for p in eco.plans)),

@@ -71,7 +71,7 @@ from hevptm.formulations.battery import battery_model
 from hevptm.formulations.blocks.joint import COUPLINGS, MG_LOSS_FORMS, JointScenario
 from hevptm.formulations.blocks.longitudinal import Arrival, DrivingTask, check_task
 from hevptm.formulations.cycles import TraceError, load_trace
-from hevptm.formulations.params import ComfortParams, ParameterError, PlantParams, check_range
+from hevptm.formulations.params import ComfortParams, ParameterError, PlantParams, check_range, terminal_soc_tol_pct
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.control.baseline import RuleBasedSplit
@@ -85,7 +85,8 @@ from . import io, plots
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, scenario_from_args
 from .progress import Steps
-from .ranking import SOC_TOL_PCT, marginal_figures, rank_runs
+from .ranking import marginal_figures, rank_runs
+from .sequential import main_vehicle
 
 __all__ = ["add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive", "scenario_for",
            "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
@@ -121,14 +122,19 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--duration", type=int, default=None,
                         help="length of the window [s]: of the cycle (default 300; 0 = to the end of the cycle) or "
                              "of the corridor trip (default the whole trip)")
-    parser.add_argument("--seed", type=int, default=1, help="corridor: SUMO seed of the main study's vehicle (default 1)")
-    parser.add_argument("--release", type=float, default=600.0, help="corridor: release time [s] (default 600)")
-    parser.add_argument("--lane", type=int, choices=(0, 1), default=0, help="corridor: entry lane (default 0)")
+    mv = main_vehicle()
+    parser.add_argument("--seed", type=int, default=mv.seed,
+                        help="corridor: SUMO seed of the main study's vehicle (default %(default)s, data/corridor/study.yaml)")
+    parser.add_argument("--release", type=float, default=mv.release_s,
+                        help="corridor: release time [s] (default %(default)s)")
+    parser.add_argument("--lane", type=int, choices=(0, 1), default=mv.lane,
+                        help="corridor: entry lane (default %(default)s)")
     parser.add_argument("--windows", default=None,
                         help="cycle source: a CSV of green windows (columns position_m, t_open_s, t_close_s[, name]; "
                              "metres from the window's start, seconds from its start) that both sides must meet")
-    parser.add_argument("--soc-tol", type=float, default=SOC_TOL_PCT,
-                        help="terminal SOC tolerance of both sides [%%] (default %(default)s)")
+    parser.add_argument("--soc-tol", type=float, default=None,
+                        help="terminal SOC tolerance of both sides [%%] (default data/prius.yaml: "
+                             "accounting.soc_tol_pct, 0.1)")
     parser.add_argument("--soc-window", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
                         help="SOC window of both sides [%%] (default data/prius.yaml: 25 95)")
     add_comfort_arguments(parser)
@@ -181,9 +187,11 @@ def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, window
                      {"source": "cycle", "cycle": str(cycle), "start_s": int(start), "duration_s": int(duration)})
 
 
-def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces=None,
+def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
                   duration_s: int | None = None) -> JointCase:
     """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
+
+    ``seed``, ``release_s`` and ``lane`` default to :func:`~hevptm.studies.sequential.main_vehicle`'s.
 
     The windows are those Stage I planned with (``window_start_s``, ``window_end_s`` of every eco
     stop-bar crossing recorded by :func:`hevptm.studies.corridor.one_vehicle_traces`); the stop-bar
@@ -192,7 +200,9 @@ def corridor_case(seed: int = 1, release_s: float = 600.0, lane: int = 0, traces
     trip) keeps the first seconds of the trip, with the stop bars crossed in them.
     """
     if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane)
+        mv = main_vehicle()
+        traces = one_vehicle_traces(mv.seed if seed is None else seed, mv.release_s if release_s is None else release_s,
+                                    mv.lane if lane is None else lane)
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):
@@ -291,7 +301,8 @@ def _gap(seq: float, joint: float) -> float:
 
 
 # ------------------------------------------------------------------------------------ helpers
-def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value_j_per_pct: float, k_cool: int) -> dict:
+def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value_j_per_pct: float, k_cool: int,
+                 soc_tol_pct: float) -> dict:
     s, ts = res.summary, res.timeseries
     t_cab = ts["t_cab_c"].to_numpy()
     n = len(t_cab)
@@ -302,7 +313,7 @@ def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value
                              "engine_starts", "friction_brake_mj")}
     out.update(marginal_figures(s, value_j_per_pct))
     out["mean_cabin_after_cooldown_c"] = float(t_cab[k_cool:].mean()) if k_cool < n else float("nan")
-    out["terminal_soc_ok"] = bool(abs(s["soc_end_pct"] - s["soc_start_pct"]) <= SOC_TOL_PCT + 1e-6)
+    out["terminal_soc_ok"] = bool(abs(s["soc_end_pct"] - s["soc_start_pct"]) <= soc_tol_pct + 1e-6)
     out["comfort_max_excess_c"] = float(max(over.max(), under.max()))
     out["comfort_excess_c_s"] = float(over.sum() + under.sum())
     if "eq3_out_of_domain_s" in s:
@@ -393,10 +404,11 @@ def run_joint(args, out_dir, case: JointCase | None = None, progress: bool = Tru
 
 
 def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dict:
-    check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     out = Path(out_dir)
     t_start = time.perf_counter()
     base = scenario_from_args(dict(a, battery="eq3"))  # comfort band from --t-ul, --cooldown-rate
+    a["soc_tol"] = terminal_soc_tol_pct(base.plant, a["soc_tol"])
+    check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     try:
         check_mpc_comfort(base.comfort)  # Stage II's range of T_UL, before anything is computed
     except ParameterError as exc:
@@ -468,7 +480,8 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
             n = len(v)
             res_, sol_ = repair_and_replay(v, _fit(cmds["w_bl_kgps"], n), _fit(cmds["t_evap_sp_c"], n), scn,
                                            dp_kwargs=dp_kw)
-            return res_, _run_figures(res_, _fit(t_ul, n + 1), comfort, sol_.marginal_soc_value_j_per_pct(), k_cool)
+            return res_, _run_figures(res_, _fit(t_ul, n + 1), comfort, sol_.marginal_soc_value_j_per_pct(), k_cool,
+                                      plant.accounting.soc_tol_pct)
 
         def score_driven(drv: DrivenPlan, cmds, planned):
             """The as-driven trace's replay (the planned one when the plan was not driven through traffic)."""
@@ -556,7 +569,8 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
                     "solve_s": fo.build_s + fo.solve_s,
                     "rms_speed_diff_mps": f_drv.departure.get("rms_speed_diff_mps")}
                 runs[(bname, f"joint, {cpl} frozen")] = f_res
-        table = rank_runs(pd.DataFrame([dict(case="sequential", **seq_fig), dict(case="joint", **j_fig)]))
+        table = rank_runs(pd.DataFrame([dict(case="sequential", **seq_fig), dict(case="joint", **j_fig)]),
+                          plant.accounting.soc_tol_pct)
         ok = bool(j_fig["feasible"] and j_fig["terminal_soc_ok"] and j_fig["comfort_max_excess_c"] <= 0.05)
         reason = None
         if j_fig["energy_equiv_mj"] > seq_fig["energy_equiv_mj"] * (1 + 1e-4):

@@ -24,6 +24,7 @@ from pathlib import Path
 import pandas as pd
 
 from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.params import terminal_soc_tol_pct
 from hevptm.formulations.scenario import Scenario
 from hevptm.control.baseline import ConstantSetpointAC, ScheduleController
 from hevptm.solvers.dp import solve_dp
@@ -47,7 +48,8 @@ def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.Argume
     add_soc0_argument(parser)
     parser.add_argument("--terminal", choices=("equal", "cost"), default="equal",
                         help="terminal SOC within --soc-tol of the initial (equal) or cost Φ only")
-    parser.add_argument("--soc-tol", type=float, default=0.1, help="terminal SOC tolerance [%%] (default 0.1)")
+    parser.add_argument("--soc-tol", type=float, default=None,
+                        help="terminal SOC tolerance [%%] (default data/prius.yaml: accounting.soc_tol_pct, 0.1)")
     parser.add_argument("--soc-step", type=float, default=0.05, help="DP SOC grid spacing [%%] (default 0.05)")
     parser.add_argument("--control-grid", choices=("lattice", "pmg"), default="lattice", help="DP control grid")
     parser.add_argument("--n-sub", type=int_at_least(1), default=4, help="DP lattice sub-divisions per SOC cell (default 4)")
@@ -128,6 +130,7 @@ def run_powersplit(args, out_dir) -> dict:
     out = Path(out_dir)
     sc = scenario_from_args(o)
     plant, soc0 = sc.plant, sc.initial.soc_pct
+    o["soc_tol"] = terminal_soc_tol_pct(plant, o["soc_tol"])
     trace = load_cycle(o["cycle"])
     print(f"powersplit: cycle {o['cycle']} ({len(trace)} s), {plant.battery_model} battery, baseline loads ...", flush=True)
     loads = baseline_loads(trace, sc, soc_window="flag")
@@ -164,7 +167,7 @@ def run_powersplit(args, out_dir) -> dict:
     return summary
 
 
-def comparison_table(results: dict, soc_tol_pct: float = 0.1) -> pd.DataFrame:
+def comparison_table(results: dict, soc_tol_pct: float) -> pd.DataFrame:
     """One row per method (replayed figures; ``terminal_ok``: |SOC_end - SOC_0| within the tolerance).
 
     ``energy_equiv_mj`` charges the SOC change at the fixed factor, ``energy_marginal_mj`` at the

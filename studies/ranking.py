@@ -16,10 +16,7 @@ import pandas as pd
 
 from hevptm.formulations.battery import marginal_equivalent_energy_j
 
-__all__ = ["marginal_figures", "rank_runs", "SOC_TOL_PCT"]
-
-#: Runs whose end SOC differ by at most this are "at the same SOC" [%] (issue 8).
-SOC_TOL_PCT = 0.1
+__all__ = ["marginal_figures", "rank_runs"]
 
 
 def marginal_figures(summary: dict, value_j_per_pct: float) -> dict:
@@ -30,11 +27,12 @@ def marginal_figures(summary: dict, value_j_per_pct: float) -> dict:
     return {"energy_marginal_mj": e / 1e6, "soc_value_j_per_pct": float(value_j_per_pct)}
 
 
-def rank_runs(table: pd.DataFrame, soc_tol_pct: float = SOC_TOL_PCT) -> pd.DataFrame:
+def rank_runs(table: pd.DataFrame, soc_tol_pct: float) -> pd.DataFrame:
     """Add ``rank_fixed``, ``rank_marginal`` (1 = least energy; none for infeasible runs),
-    ``same_soc`` (end SOC within ``soc_tol_pct`` of the start) and ``rank_flip`` (the two ranks
-    differ) to a table with ``energy_equiv_mj``, ``energy_marginal_mj``, ``soc_start_pct``,
-    ``soc_end_pct`` and ``feasible``."""
+    ``same_soc`` (end SOC within ``soc_tol_pct`` [%] of the start; the plant's
+    ``accounting.soc_tol_pct``, ``data/prius.yaml``, unless a study says otherwise) and
+    ``rank_flip`` (the two ranks differ) to a table with ``energy_equiv_mj``,
+    ``energy_marginal_mj``, ``soc_start_pct``, ``soc_end_pct`` and ``feasible``."""
     t = table.copy()
     feas = t["feasible"].astype(bool) if "feasible" in t else pd.Series(True, index=t.index)
     t["same_soc"] = (t["soc_end_pct"] - t["soc_start_pct"]).abs() <= soc_tol_pct + 1e-9

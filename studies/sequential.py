@@ -29,11 +29,13 @@ from __future__ import annotations
 
 import contextlib
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from hevptm.formulations.params import Validated, load_section, param
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
 from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
@@ -43,12 +45,33 @@ from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
+from .corridor import scored_fields
 from .ranking import marginal_figures, rank_runs
+
+#: Where :class:`MainVehicle` is read from (a file of ``data/``).
+MAIN_VEHICLE_FILE = "corridor/study.yaml"
 
 CASES = ("baseline", "speed", "speed_cooling", "sequential")
 PAPER_CUMULATIVE_SAVING_PCT = {"baseline": 0.0, "speed": 11.9, "speed_cooling": 14.2, "sequential": 18.8}
 LABELS = {"baseline": "baseline (own speed, 26 °C, rule)", "speed": "I: eco speed",
           "speed_cooling": "I+II: + eco-cooling (H-MPC)", "sequential": "I+II+III: + DP power split"}
+
+
+@dataclass(frozen=True)
+class MainVehicle(Validated):
+    """The main study's corridor vehicle: its SUMO seed, release time and entry lane
+    (``data/corridor/study.yaml``, section ``main_vehicle``), the defaults of ``hevptm demo``,
+    ``sequential`` and ``joint --source corridor``."""
+
+    SECTION = "main_vehicle"
+    seed: int = param(0, 2_000_000_000, "-", "SUMO seed of its corridor run")
+    release_s: float = param(0.0, 3600.0, "s", "release time")
+    lane: int = param(0, 1, "-", "entry lane (0 right, 1 left)")
+
+
+def main_vehicle(path: str | Path | None = None) -> MainVehicle:
+    """The main study's vehicle from ``path`` (default ``data/corridor/study.yaml``)."""
+    return load_section(MainVehicle, path, MAIN_VEHICLE_FILE)
 
 
 def _load_case(d: Path) -> SimResult | None:
@@ -120,6 +143,16 @@ def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_di
             return _run_cases(rd, eng, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info, progress)
 
 
+def vehicle_block(info: dict | None, done: dict[str, SimResult]) -> dict:
+    """The corridor vehicle's record (``info``, as saved with its traces) with its scored figures —
+    fuel, energy, savings, end SOC, distance of the baseline and the eco trace — taken from the
+    ``baseline`` and ``speed`` cases: the same two traces with the same baseline controllers, on
+    the study's plant (so on the chosen battery, not the one the traces were saved with)."""
+    if not info:
+        return {}
+    return dict(info, **scored_fields(done["baseline"].summary, done["speed"].summary))
+
+
 def _save_case(out: Path, name: str, res: SimResult) -> None:
     summary = dict(res.summary)
     io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
@@ -172,7 +205,7 @@ def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace
             "soc_start_pct": s["soc_start_pct"], "feasible": bool(s.get("feasible", True)),
             "paper_energy_saving_pct": PAPER_CUMULATIVE_SAVING_PCT[name],
         })
-    table = rank_runs(pd.DataFrame(rows)) if all("energy_marginal_mj" in done[n].summary for n in CASES) \
+    table = rank_runs(pd.DataFrame(rows), scenario.plant.accounting.soc_tol_pct) if all("energy_marginal_mj" in done[n].summary for n in CASES) \
         else pd.DataFrame(rows)
     io.write_csv(out / "stages.csv", table)
     io.atomic_write_text(out / "stages.md", io.markdown_table(table.drop(columns=["description"])))
@@ -186,7 +219,7 @@ def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace
         "energy_saving_pct": {r["case"]: r["energy_saving_pct"] for r in rows},
         "eco_cooling_increment_pct": rows[2]["energy_saving_pct"] - rows[1]["energy_saving_pct"],
         "power_split_increment_pct": rows[3]["energy_saving_pct"] - rows[2]["energy_saving_pct"],
-        "vehicle": info or {},
+        "vehicle": vehicle_block(info, done),
     }
     io.write_json(out / "summary.json", summary)
     return summary

@@ -269,9 +269,10 @@ def run_isolated(target: Callable, args: tuple = (), kwargs: dict | None = None,
     return value
 
 
-def _replay_checks(row: Row, res, plant, soc0: float, soc_tol_pct: float = 0.1) -> None:
-    """Flag a replay that leaves the SOC window or ends outside the terminal window."""
-    bat = plant.battery
+def _replay_checks(row: Row, res, plant, soc0: float) -> None:
+    """Flag a replay that leaves the SOC window or ends outside the terminal window (the plant's
+    ``accounting.soc_tol_pct``)."""
+    bat, soc_tol_pct = plant.battery, plant.accounting.soc_tol_pct
     soc = res.timeseries["soc_pct"].to_numpy()
     soc_end = res.summary["soc_end_pct"]
     flags = []

@@ -182,7 +182,7 @@ def test_fair_ranking_flags_flips_and_skips_infeasible_runs():
                       dict(case="B", energy_equiv_mj=e_fixed(b), feasible=True, **b, **fb),
                       dict(case="C", energy_equiv_mj=1.0, energy_marginal_mj=1.0, fuel_mj=1.0, soc_start_pct=60.0,
                            soc_end_pct=20.0, feasible=False)])
-    r = rank_runs(t).set_index("case")
+    r = rank_runs(t, PLANT.accounting.soc_tol_pct).set_index("case")
     assert r.loc["B", "rank_fixed"] == 1 and r.loc["B", "rank_marginal"] == 2 and r.loc["B", "rank_flip"]
     assert r.loc["A", "same_soc"] and not r.loc["B", "same_soc"]
     assert np.isnan(r.loc["C", "rank_fixed"]) and not r.loc["C", "rank_flip"]   # infeasible: never ranked

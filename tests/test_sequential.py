@@ -7,6 +7,7 @@ import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
+from hevptm.studies.corridor import score_trace
 from hevptm.studies.sequential import CASES, run_sequential
 
 SC = load_scenario()
@@ -49,3 +50,23 @@ def test_rerun_resumes_without_recomputing(study, capsys):
     s2 = run_sequential(base, eco, out, SC, progress=True)
     assert capsys.readouterr().out.count("loaded from") == len(CASES)
     assert s2["energy_saving_pct"] == pytest.approx(s["energy_saving_pct"])
+
+
+def test_physical_battery_scores_the_vehicle_block_on_the_physical_pack(tmp_path):
+    """``--battery physical``: the summary's vehicle block (saved with the traces, scored there on
+    Eq. 3) carries the energies of the cases, on the physical pack."""
+    base = stop_and_go_trace(n_stops=2, stop_s=20, cruise_s=30)
+    eco = stop_and_go_trace(n_stops=1, stop_s=15, cruise_s=50, accel_mps2=0.8, decel_mps2=0.8)
+    sb, se = score_trace(base, SC), score_trace(eco, SC)          # as saved with the traces: Eq. (3)
+    info = {"vehicle_id": "veh", "baseline_energy_mj": sb["energy_equiv_mj"], "eco_energy_mj": se["energy_equiv_mj"],
+            "baseline_fuel_g": sb["fuel_g"], "eco_fuel_g": se["fuel_g"], "saving_pct": 0.0}
+    phys = load_scenario("physical")
+    s = run_sequential(base, eco, tmp_path, phys, progress=False, info=info)
+    cases = {c: json.loads((tmp_path / "cases" / c / "summary.json").read_text()) for c in ("baseline", "speed")}
+    v = json.loads((tmp_path / "summary.json").read_text())["vehicle"]
+    assert v == s["vehicle"] and v["vehicle_id"] == "veh"
+    assert v["baseline_energy_mj"] == cases["baseline"]["energy_equiv_mj"] == s["cases"]["baseline"]["energy_equiv_mj"]
+    assert v["eco_energy_mj"] == cases["speed"]["energy_equiv_mj"]
+    assert v["eco_fuel_g"] == cases["speed"]["fuel_g"] and v["eco_soc_end_pct"] == cases["speed"]["soc_end_pct"]
+    assert v["saving_pct"] == pytest.approx(s["cases"]["speed"]["energy_saving_pct"], rel=1e-12)
+    assert v["baseline_energy_mj"] != pytest.approx(sb["energy_equiv_mj"], rel=1e-6)  # not the Eq. (3) figure

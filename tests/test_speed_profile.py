@@ -15,7 +15,8 @@ from hevptm.formulations.params import load_plant
 from hevptm.control import speed_plan as spl
 
 V_LIM = 20.0
-LIMITS = dict(a_max_mps2=sp.DEFAULT_A_MAX_MPS2, b_max_mps2=sp.DEFAULT_B_MAX_MPS2, j_max_mps3=sp.DEFAULT_J_MAX_MPS3)
+DEFAULTS = sp.driving_limit_defaults()
+LIMITS = dict(a_max_mps2=DEFAULTS["a_max_mps2"], b_max_mps2=DEFAULTS["b_max_mps2"], j_max_mps3=DEFAULTS["j_max_mps3"])
 
 # Hand-designed approaches (absolute times, now = 0), one per profile type; the window starts at
 # the earliest arrival t3 + h (h = 2 s).
@@ -105,7 +106,7 @@ def test_limits_by_finite_differences(plans, name):
     # the analytic acceleration matches the finite difference (continuity of speed and accel)
     np.testing.assert_allclose(a, 0.5 * (sp.profile_accel(t[:-1], p) + sp.profile_accel(t[1:], p)), atol=2e-3)
     if plan.profile_type != "stop":
-        assert plan.v_arrival_mps >= sp.MIN_CRUISE_FRAC * case["v_limit_mps"] - 1e-6
+        assert plan.v_arrival_mps >= DEFAULTS["min_cruise_frac"] * case["v_limit_mps"] - 1e-6
     # the closed-form peaks are the sampled ones
     assert plan.max_accel_mps2 == pytest.approx(max(a.max(), 0.0), abs=1e-3)
     assert plan.max_decel_mps2 == pytest.approx(max(-a.min(), 0.0), abs=1e-3)
@@ -256,16 +257,16 @@ def test_plan_timeseries_for_cosimulation(plans):
 
 @pytest.mark.parametrize("v0, vt, a", [(0.0, 17.88, 1.5), (5.0, 17.88, 1.0), (12.0, 12.5, 1.5)])
 def test_departure_profile_respects_its_peak_and_the_jerk_limit(v0, vt, a):
-    p = sp.departure_params(v0, vt, a, sp.DEFAULT_J_MAX_MPS3)
+    p = sp.departure_params(v0, vt, a, DEFAULTS["j_max_mps3"])
     t = np.arange(0.0, p.t_arr_s + 5.0, 1e-3)
     v = sp.profile_speed(t, p)
     acc = np.diff(v) / 1e-3
     jerk = np.diff(sp.profile_accel(t, p)) / 1e-3
     assert v[0] == pytest.approx(v0) and v[-1] == pytest.approx(vt) and np.all(np.diff(v) >= -1e-12)
-    assert acc.max() <= a + 1e-3 and np.abs(jerk).max() <= sp.DEFAULT_J_MAX_MPS3 + 1e-2
+    assert acc.max() <= a + 1e-3 and np.abs(jerk).max() <= DEFAULTS["j_max_mps3"] + 1e-2
     # the first piece is the jerk-limited build-up of the acceleration: t_p = pi A / (2 j_max)
     peak = float(sp.peak_accel_mps2(p))
-    assert p.t_p_s == pytest.approx(math.pi * peak / (2 * sp.DEFAULT_J_MAX_MPS3))
+    assert p.t_p_s == pytest.approx(math.pi * peak / (2 * DEFAULTS["j_max_mps3"]))
     with pytest.raises(ValueError, match="must exceed"):
         sp.departure_params(10.0, 9.0, 1.0, 2.0)
 
@@ -277,15 +278,17 @@ def test_min_stopping_distance_is_the_shortest_feasible_stop():
     for p, feasible in ((ok, True), (too_short, False)):
         decel = -float(sp.peak_accel_mps2(p))
         jerk = max(abs(float(j)) for j in sp.peak_jerks_mps3(p))
-        assert (decel <= sp.DEFAULT_B_MAX_MPS2 + 1e-9 and jerk <= sp.DEFAULT_J_MAX_MPS3 + 1e-9) == feasible
+        assert (decel <= DEFAULTS["b_max_mps2"] + 1e-9 and jerk <= DEFAULTS["j_max_mps3"] + 1e-9) == feasible
     assert d == pytest.approx(math.pi * 17.88**2 / (4 * 3.0))  # the deceleration bound is the binding one here
 
 
 def test_limits_come_from_data():
     lim = sp.read_limit_defaults()
-    assert (lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"]) == \
-        (sp.DEFAULT_A_MAX_MPS2, sp.DEFAULT_B_MAX_MPS2, sp.DEFAULT_J_MAX_MPS3, sp.MIN_CRUISE_FRAC)
-    assert sp.MIN_CRUISE_FRAC == 0.7  # the paper's 70 %
+    assert lim == sp.driving_limit_defaults()
+    assert lim["min_cruise_frac"] == 0.7  # the paper's 70 %
+    d = sp.DrivingLimits(20.0)
+    assert (d.a_max_mps2, d.b_max_mps2, d.j_max_mps3, d.min_cruise_frac) == \
+        (lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"])
 
 
 def test_optimum_first_piece_sits_on_the_jerk_bound(plans):
@@ -293,8 +296,8 @@ def test_optimum_first_piece_sits_on_the_jerk_bound(plans):
     for name in ("speed_up", "slow_down"):
         p = plans[name].params
         j1 = abs(float(sp.peak_jerks_mps3(p)[0]))
-        assert j1 == pytest.approx(sp.DEFAULT_J_MAX_MPS3, rel=1e-4), name
-        assert p.t_p_s == pytest.approx(math.pi * abs(float(sp.peak_accel_mps2(p))) / (2 * sp.DEFAULT_J_MAX_MPS3),
+        assert j1 == pytest.approx(DEFAULTS["j_max_mps3"], rel=1e-4), name
+        assert p.t_p_s == pytest.approx(math.pi * abs(float(sp.peak_accel_mps2(p))) / (2 * DEFAULTS["j_max_mps3"]),
                                         rel=1e-4)
 
 

@@ -16,6 +16,11 @@ study:
   design:         {value: isolated, unit: "-", source: "chosen: a vehicle's eco run is its batch's baseline run with only that vehicle switched to eco-driving (batched: one eco run per batch, the eco vehicles change the traffic for each other)"}
   controller:     {value: ecodrive, unit: "-", source: "chosen: the eco-driving controller (sumo: the null controller, SUMO's own driver; every saving of the isolated design is then 0)"}
   battery:        {value: eq3, unit: "-", source: "Paper Eq. (3): the plant's battery model for scoring (physical: data/battery_ecm.yaml)"}
+# The main study's vehicle (hevptm.studies.sequential.MainVehicle): hevptm demo, sequential, joint --source corridor.
+main_vehicle:
+  seed:           {value: 1, unit: "-", source: "chosen: the SUMO seed of the main study's corridor run"}
+  release_s:      {value: 600.0, unit: s, source: "chosen: released after the background traffic has built up (warmup_s 300 s and three 100-s signal cycles)"}
+  lane:           {value: 0, unit: "-", source: "chosen: the right entry lane"}
 # The twins' SUMO driver (hevptm.sim.sumo.DriverParams).
 twin_ideal:
   sigma:          {value: 0.0, unit: "-", source: "corridor.rou.xml vType eco: sigma 0 (no driver imperfection)"}

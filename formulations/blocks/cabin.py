@@ -18,11 +18,14 @@ from ..params import CabinParams, ParameterError
 from ..scenario import load_scenario
 from . import Horizon, add_horizon, as_indexed, param_var, set_param
 
-__all__ = ["ComfortBand", "add_cabin_block", "STATE_NAMES", "build_cabin_model", "LATEX",
+__all__ = ["ComfortBand", "add_cabin_block", "STATE_NAMES", "SOLUTION_COLUMNS", "build_cabin_model", "LATEX",
            "CABIN_LATEX"]
 
 #: Block state variables and the keys of an initial-state dict.
 STATE_NAMES = (("t_cab", "t_cab_c"), ("t_int", "t_int_c"), ("t_shell", "t_shell_c"), ("t_evap", "t_evap_c"))
+#: What the block exposes to :func:`hevptm.solvers.solution.solution_frame`, ``{component: column}``:
+#: the states [°C] per node, the commands and the A/C load per step.
+SOLUTION_COLUMNS = {**dict(STATE_NAMES), "w_bl": "w_bl_kgps", "t_evap_sp": "t_evap_sp_c", "p_ac_w": "p_ac_w"}
 
 
 @dataclass(frozen=True)

@@ -161,8 +161,8 @@ class JointScenario:
         Ambient temperature [°C] and solar load [W].
     soc0_pct : float
         Initial SOC [%]; the terminal target is the same.
-    soc_tol_pct : float
-        Terminal tolerance [%].
+    soc_tol_pct : float, optional
+        Terminal tolerance [%]; default the plant's ``accounting.soc_tol_pct`` (``data/prius.yaml``).
     mean_cabin_max_c : float, optional
         Upper limit of the mean cabin temperature over the plant's rows from ``mean_from_node`` on
         [°C] (e.g. the sequential solution's mean after its cool-down), so that comfort is
@@ -181,7 +181,7 @@ class JointScenario:
     t_amb_c: float
     q_solar_w: float
     soc0_pct: float
-    soc_tol_pct: float = 0.1
+    soc_tol_pct: float | None = None
     mean_cabin_max_c: float | None = None
     mean_from_node: int = 0
     eq3_p_ac_max_w: tuple | None = None

@@ -34,7 +34,7 @@ from .. import ops
 from ..cycles import stop_and_go_trace
 from ..params import ParameterError, PlantParams, load_plant
 from ..powertrain import engine_fuel_power_w
-from ..speed_profile import DEFAULT_A_MAX_MPS2, DEFAULT_B_MAX_MPS2, DEFAULT_J_MAX_MPS3
+from ..speed_profile import limits_or_defaults
 from ..vehicle import step_kinematics, traction_power_w, wheel_power_w
 from . import Horizon, add_horizon, set_param, set_scaling
 
@@ -64,7 +64,8 @@ class DrivingTask:
     """What the speed must achieve: the same for the sequential and the joint solution.
 
     ``duration_s`` (steps of 1 s), ``distance_m``, start and end speed [m/s], speed limit [m/s],
-    acceleration/deceleration [m/s²] and jerk [m/s³] limits, and green-window arrivals.
+    acceleration/deceleration [m/s²] and jerk [m/s³] limits (default
+    :func:`~hevptm.formulations.speed_profile.driving_limit_defaults`), and green-window arrivals.
     ``hold_last`` (default True): the last step holds its speed (``a = 0``), the plant's convention
     for the last sample of a trace, so that the trace of the solution's first ``duration_s`` nodes
     is scored by the simulator over exactly the model's steps.
@@ -75,11 +76,16 @@ class DrivingTask:
     v0_mps: float
     v_end_mps: float | None
     v_max_mps: float
-    a_max_mps2: float = DEFAULT_A_MAX_MPS2
-    b_max_mps2: float = DEFAULT_B_MAX_MPS2
-    j_max_mps3: float = DEFAULT_J_MAX_MPS3
+    a_max_mps2: float | None = None      # default: speed_profile.driving_limit_defaults()
+    b_max_mps2: float | None = None
+    j_max_mps3: float | None = None
     arrivals: tuple = field(default_factory=tuple)
     hold_last: bool = True
+
+    def __post_init__(self):
+        names = ("a_max_mps2", "b_max_mps2", "j_max_mps3")
+        for name, value in zip(names, limits_or_defaults(**{k: getattr(self, k) for k in names})):
+            object.__setattr__(self, name, value)
 
     @classmethod
     def from_trace(cls, v_mps, v_max_mps: float | None = None, arrivals=(), **limits) -> "DrivingTask":

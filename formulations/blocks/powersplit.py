@@ -40,19 +40,22 @@ from .. import ops
 from .. import powertrain as pt
 from ..battery import battery_model
 from ..cycles import stop_and_go_trace
-from ..params import ParameterError, PlantParams, check_range
+from ..params import ParameterError, PlantParams, check_range, terminal_soc_tol_pct
 from ..scenario import Scenario, load_scenario
 from ..powertrain import InfeasibleDemandError, demand_exceeds_message
 from ..vehicle import trace_traction
 from . import Horizon, add_horizon, set_scaling
 
 __all__ = ["add_powersplit_block", "build_powersplit_nlp_model", "export_loads", "split_inputs", "FORMULATIONS", "ENGINE_MODES", "POWER_SCALE", "LATEX",
-           "SPLIT_DATA_LATEX", "SPLIT_FUNCTIONS_LATEX"]
+           "SPLIT_DATA_LATEX", "SPLIT_FUNCTIONS_LATEX", "SOLUTION_COLUMNS"]
 
 FORMULATIONS = ("linear", "nonlinear")
 ENGINE_MODES = ("binary", "relaxed")
 #: Scaling of powers [W] at the solver interface (to kW).
 POWER_SCALE = 1e-3
+#: What the block exposes to :func:`hevptm.solvers.solution.solution_frame`, ``{component: column}``:
+#: engine mode, engine and M/G power per step, SOC per node.
+SOLUTION_COLUMNS = {"u": "u", "p_eng": "p_eng_w", "p_mg": "p_mg_w", "soc": "soc_pct"}
 
 
 def _tangent(fun, x, d):
@@ -68,7 +71,7 @@ def _numeric(x) -> bool:
 def add_powersplit_block(b, horizon: Horizon, plant: PlantParams, p_trac_w, p_ac_w, *, soc0_pct: float,
                          formulation: str = "linear", engine_mode: str = "binary", fuel: str = "perspective",
                          n_fuel_cuts: int = 16, n_soc_cuts: int = 16, soc_cuts: str | None = None, terminal: str = "equal",
-                         soc_tol_pct: float = 0.1, soc_final_pct: float | None = None, min_on_s: int = 0,
+                         soc_tol_pct: float | None = None, soc_final_pct: float | None = None, min_on_s: int = 0,
                          min_off_s: int = 0, eq3_domain: bool = True, eq3_p_ac_max_w=None, t_s=None):
     """Add the power-split variables and constraints over ``horizon`` to block ``b``.
 
@@ -98,8 +101,8 @@ def add_powersplit_block(b, horizon: Horizon, plant: PlantParams, p_trac_w, p_ac
         Default: perspective with ``fuel="perspective"``, plain with ``fuel="bigm"``.
     terminal : {"equal", "cost"}
         ``|SOC_N - SOC_f| <= soc_tol_pct`` plus Φ, or Φ only.
-    soc_tol_pct : float
-        Terminal tolerance [%].
+    soc_tol_pct : float, optional
+        Terminal tolerance [%]; default ``accounting.soc_tol_pct`` of the plant, ``data/prius.yaml``.
     soc_final_pct : float, optional
         Terminal target [%] (default ``soc0_pct``).
     min_on_s, min_off_s : int
@@ -144,6 +147,7 @@ def add_powersplit_block(b, horizon: Horizon, plant: PlantParams, p_trac_w, p_ac
     check_range("soc0_pct", float(soc0_pct), bat.soc_min_pct, bat.soc_max_pct, "%")
     check_range("n_fuel_cuts", float(n_fuel_cuts), 2, 500, "-")
     check_range("n_soc_cuts", float(n_soc_cuts), 2, 500, "-")
+    soc_tol_pct = terminal_soc_tol_pct(plant, soc_tol_pct)
     check_range("soc_tol_pct", float(soc_tol_pct), 0.0, 100.0, "%")
     if abs(horizon.dt_s - bat.dt_s) > 1e-12:
         raise ParameterError(f"the power-split block needs {bat.dt_s:g}-s steps (Eq. 3), got {horizon.dt_s:g} s")
