@@ -153,9 +153,9 @@ def vehicle_block(info: dict | None, done: dict[str, SimResult]) -> dict:
     return dict(info, **scored_fields(done["baseline"].summary, done["speed"].summary))
 
 
-def _save_case(out: Path, name: str, res: SimResult) -> None:
+def _save_case(out: Path, name: str, res: SimResult) -> list[Path]:
     summary = dict(res.summary)
-    io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
+    return io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
 
 
 def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info,
