@@ -45,7 +45,7 @@ from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
-from .corridor import scored_fields
+from .corridor_vehicle import scored_fields
 from .ranking import marginal_figures, rank_runs
 
 #: Where :class:`MainVehicle` is read from (a file of ``data/``).

@@ -23,7 +23,7 @@ from hevptm.formulations import export
 from hevptm.formulations.scenario import load_scenario
 from hevptm.sim import corridor_network as net
 from hevptm.studies import cli, io, rundir
-from hevptm.studies import corridor as cs
+from hevptm.sim import corridor_run
 from hevptm.studies.cli import main
 from test_corridor import _fake_run  # the corridor's SUMO runs replaced: gridlock on given seeds
 
@@ -467,7 +467,7 @@ CORRIDOR = ("--vehicles", "2", "--seed", "2", "--demand-scale", "2", "--no-plot"
 
 def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monkeypatch):
     """The issue's ``corridor --vehicles 2 --demand-scale 2 --seed 2``: every batch gridlocks."""
-    monkeypatch.setattr(cs, "simulate_run", _fake_run({2000, 2200, 2400})[0])
+    monkeypatch.setattr(corridor_run, "simulate_run", _fake_run({2000, 2200, 2400})[0])
     out = tmp_path / "o"
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     line = _error_line(err, "corridor")
@@ -475,12 +475,12 @@ def test_gridlocked_corridor_is_one_line_and_a_failed_run(tmp_path, capsys, monk
     # a re-run does not replay the failure silently: it says so again, and how to retry
     code, _, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
     assert code == 1 and "--retry-failed" in _error_line(err, "corridor")
-    monkeypatch.setattr(cs, "simulate_run", _fake_run()[0])
+    monkeypatch.setattr(corridor_run, "simulate_run", _fake_run()[0])
     assert run(capsys, "corridor", *CORRIDOR, "--retry-failed", "--out", out)[0] == 0
 
 
 def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(cs, "simulate_run", _fake_run()[0])
+    monkeypatch.setattr(corridor_run, "simulate_run", _fake_run()[0])
     out = tmp_path / "o"
     assert run(capsys, "corridor", *CORRIDOR, "--out", out)[0] == 0
     veh = sorted((out / "vehicles").glob("veh_*.json"))[-1]

@@ -19,6 +19,10 @@ import pytest
 
 from hevptm.formulations.params import ParameterError
 from hevptm.sim.sumo import GridlockError
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
+from hevptm.formulations.scenario import load_scenario
+from hevptm.sim import corridor_run
+from hevptm.sim.simulate import simulate
 from hevptm.studies import corridor as cs
 from hevptm.studies import io
 
@@ -191,9 +195,9 @@ def test_scoring_is_the_simulator_on_the_saved_trace(study):
     for _, row in veh.iterrows():
         for mode in ("eco", "baseline"):
             tr = pd.read_csv(out / "traces" / f"{row['vehicle_id']}_{mode}.csv")
-            sc = cs.load_scenario()
-            res = cs.simulate(tr[["t_s", "v_mps"]], cs.ConstantSetpointAC.from_scenario(sc),
-                              cs.RuleBasedSplit.from_scenario(sc), sc)
+            sc = load_scenario()
+            res = simulate(tr[["t_s", "v_mps"]], ConstantSetpointAC.from_scenario(sc),
+                           RuleBasedSplit.from_scenario(sc), sc)
             assert row[f"{mode}_energy_mj"] == pytest.approx(res.summary["energy_equiv_mj"], rel=1e-5)
             assert row[f"{mode}_fuel_g"] == pytest.approx(res.summary["fuel_g"], rel=1e-5)
         expect = 100.0 * (row["baseline_energy_mj"] - row["eco_energy_mj"]) / row["baseline_energy_mj"]
@@ -319,7 +323,7 @@ def test_one_vehicle_traces_pair():
         assert list(tr.columns[:2]) == ["t_s", "v_mps"]
         assert tr["t_s"].iloc[0] == 0.0 and np.allclose(np.diff(tr["t_s"]), 1.0)
         assert 3300.0 < tr["pos_m"].iloc[-1] < 3600.0
-    assert info["eco_energy_mj"] == pytest.approx(cs.score_trace(eco, cs.load_scenario())["energy_equiv_mj"])
+    assert info["eco_energy_mj"] == pytest.approx(cs.score_trace(eco, load_scenario())["energy_equiv_mj"])
     assert {c["tls_id"] for c in info["crossings"] if c["run"] == "eco"} == {f"I{k}" for k in range(1, 7)}
     assert all(c["signal_state"] != "r" for c in info["crossings"])
     assert eco["v_cmd_mps"].iloc[1:].notna().all() and base["v_cmd_mps"].isna().all()
@@ -357,7 +361,7 @@ def _fake_run(gridlocked=frozenset()):
 
 def test_isolated_design_switches_one_vehicle_per_eco_run_and_shares_the_baseline(tmp_path, monkeypatch):
     fake, calls = _fake_run()
-    monkeypatch.setattr(cs, "simulate_run", fake)
+    monkeypatch.setattr(corridor_run, "simulate_run", fake)
     cs.run_corridor(dict(vehicles=5, batch_size=3, seed=2, no_plot=True, quiet=True), tmp_path / "iso")
     batches = [("veh_000", "veh_001", "veh_002"), ("veh_003", "veh_004")]
     base = [c for c in calls if c[0] == "baseline"]
@@ -377,7 +381,7 @@ def test_isolated_design_switches_one_vehicle_per_eco_run_and_shares_the_baselin
 
 def test_gridlocked_run_is_retried_with_another_seed(tmp_path, monkeypatch):
     fake, calls = _fake_run({2000})
-    monkeypatch.setattr(cs, "simulate_run", fake)
+    monkeypatch.setattr(corridor_run, "simulate_run", fake)
     s = cs.run_corridor(dict(vehicles=2, seed=2, demand_scale=2.0, no_plot=True), tmp_path / "out")
     assert [c[:2] for c in calls] == [("baseline", 2000), ("eco", 2000), ("eco", 2000),
                                       ("baseline", 2200), ("eco", 2200), ("eco", 2200)]
@@ -396,7 +400,7 @@ def test_a_failed_eco_run_retries_that_vehicle_only(tmp_path, monkeypatch):
             raise GridlockError("eco vehicle 'veh_001' advanced less than 1 m")
         return orig(sumo_seed, releases, eco_ids, cfg, settings)
 
-    monkeypatch.setattr(cs, "simulate_run", flaky)
+    monkeypatch.setattr(corridor_run, "simulate_run", flaky)
     cs.run_corridor(dict(vehicles=2, seed=2, no_plot=True, quiet=True), tmp_path / "out")
     veh = pd.read_csv(tmp_path / "out" / "vehicles.csv")
     assert list(veh["sumo_seed"]) == [2000, 2200] and list(veh["attempt"]) == [0, 1]
@@ -406,7 +410,7 @@ def test_a_failed_eco_run_retries_that_vehicle_only(tmp_path, monkeypatch):
 def test_vehicle_failing_every_attempt_is_reported_and_not_replayed_silently(tmp_path, monkeypatch, capsys):
     # two batches: batch 0 gridlocks on every seed, batch 1 runs
     fake, calls = _fake_run({2000, 2200, 2400})
-    monkeypatch.setattr(cs, "simulate_run", fake)
+    monkeypatch.setattr(corridor_run, "simulate_run", fake)
     args = dict(vehicles=2, batch_size=1, seed=2, demand_scale=2.0, no_plot=True)
     s = cs.run_corridor(args, tmp_path / "out")
     assert s["vehicles"] == 1 and list(s["failed_vehicles"]) == ["veh_000"]
@@ -421,7 +425,7 @@ def test_vehicle_failing_every_attempt_is_reported_and_not_replayed_silently(tmp
     assert "veh_000 failed every attempt in an earlier run" in capsys.readouterr().out  # ... and says so
     # ... unless asked to retry it
     fake2, calls2 = _fake_run()
-    monkeypatch.setattr(cs, "simulate_run", fake2)
+    monkeypatch.setattr(corridor_run, "simulate_run", fake2)
     s = cs.run_corridor(dict(args, retry_failed=True), tmp_path / "out")
     assert [c[:2] for c in calls2] == [("baseline", 2000), ("eco", 2000)]
     assert s["vehicles"] == 2 and s["failed_vehicles"] == {}
@@ -429,7 +433,7 @@ def test_vehicle_failing_every_attempt_is_reported_and_not_replayed_silently(tmp
 
 def test_no_vehicle_finished_is_one_clear_failure(tmp_path, monkeypatch):
     fake, _ = _fake_run({2000, 2200, 2400})
-    monkeypatch.setattr(cs, "simulate_run", fake)
+    monkeypatch.setattr(corridor_run, "simulate_run", fake)
     with pytest.raises(cs.CorridorRunFailed) as err:
         cs.run_corridor(dict(vehicles=2, seed=2, demand_scale=2.0), tmp_path / "out")
     msg = str(err.value)

@@ -16,7 +16,7 @@ import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.studies import cli, io
-from hevptm.studies import corridor as cs
+from hevptm.sim import corridor_run
 from hevptm.studies.cli import main
 from test_corridor import _fake_run
 
@@ -39,7 +39,7 @@ def _fake_traces(seed, release_s, lane, engine=None):
 
 @pytest.fixture
 def stand_ins(monkeypatch, tmp_path):
-    monkeypatch.setattr(cs, "simulate_run", _fake_run()[0])
+    monkeypatch.setattr(corridor_run, "simulate_run", _fake_run()[0])
     monkeypatch.setattr(cli, "one_vehicle_traces", _fake_traces)
     cycle = tmp_path / "short.csv"
     io.write_csv(cycle, stop_and_go_trace(**SHORT))

@@ -1,0 +1,298 @@
+"""Configuration of a corridor study: :class:`CorridorConfig` (validated; defaults in
+``data/corridor/study.yaml``), the settings built once from ``data/`` (:class:`CorridorSettings`,
+:func:`load_settings`), the checks of both (:func:`check_inputs`) and the release schedule of the
+study vehicles (:func:`release_schedule`).  The study itself is :mod:`hevptm.studies.corridor`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hevptm.formulations.params import (
+    BATTERY_MODELS,
+    ParameterError,
+    Validated,
+    build_section,
+    check_range,
+    data_path,
+    param,
+    read_param_file,
+)
+from hevptm.formulations.queue import QueueModelParams, load_queue_params
+from hevptm.formulations.scenario import Scenario, load_scenario
+from hevptm.formulations.speed_profile import DrivingLimits, min_stopping_distance_m, read_limit_defaults
+from hevptm.control.ecodrive import EcoDriveParams, load_ecodrive_params
+from hevptm.sim.corridor_network import CORRIDOR_DIR, CorridorFiles, TrafficError, corridor_files, route_speed_limit_mps
+from hevptm.sim.sumo import DriverParams
+
+__all__ = ["STUDY_FILE", "TWIN_DRIVERS", "DESIGNS", "CONTROLLERS", "ATTEMPT_SEED_STRIDE", "CorridorRunFailed",
+           "SavedStateError", "CorridorConfig", "ScoringParams", "CorridorSettings", "load_settings", "check_inputs",
+           "release_schedule"]
+
+#: Defaults of the study and the twins' drivers (inside the ``hevptm.data`` package).
+STUDY_FILE = "corridor/study.yaml"
+
+
+TWIN_DRIVERS = ("ideal", "human")
+
+
+#: Study designs (see the module docstring) and controllers of the "eco" vehicle.
+DESIGNS = ("isolated", "batched")
+
+
+CONTROLLERS = ("ecodrive", "sumo")
+
+
+#: Seed offset between two attempts of a batch (more than the number of batches).
+ATTEMPT_SEED_STRIDE = 200
+
+
+class CorridorRunFailed(TrafficError):
+    """No vehicle of a study finished (every attempt failed); the message says why and what to do.
+
+    A :class:`~hevptm.sim.corridor_network.TrafficError`, so a ``ValueError``: the command
+    line prints its one line (a command line that tells failed runs apart can catch this class).
+    """
+
+
+class SavedStateError(ValueError):
+    """A file of a previous run in the output directory cannot be read; the message names it."""
+
+
+_INT_FIELDS = {"n_vehicles": (1, 200), "seed": (0, 1_000_000), "batch_size": (1, 20), "max_attempts": (1, 5)}
+
+
+_FLOAT_FIELDS = {"spacing_s": (30.0, 600.0, "s"), "jitter_s": (0.0, 600.0, "s"), "warmup_s": (0.0, 3600.0, "s"),
+                 "comm_range_m": (50.0, 1000.0, "m"), "demand_scale": (0.1, 2.0, "-"),
+                 "trip_budget_s": (300.0, 7200.0, "s")}
+
+
+@dataclass(frozen=True)
+class CorridorConfig:
+    """Settings of one corridor study (validated); defaults in ``data/corridor/study.yaml``.
+
+    Build with :meth:`defaults` (``CorridorConfig.defaults(n_vehicles=20)``).
+
+    Attributes
+    ----------
+    n_vehicles : int
+        Eco vehicles (each with a twin) [-], in [1, 200] (more: several seeds, e.g. a sweep).
+    seed : int
+        Study seed [-], in [0, 1e6]: draws release times and lanes; batch ``b`` runs SUMO with
+        seed ``seed * 1000 + b`` (:meth:`sumo_seed`).
+    batch_size : int
+        Eco vehicles per pair of runs [-], in [1, 20].
+    spacing_s : float
+        Release spacing within a batch [s], in [30, 600].
+    jitter_s : float
+        Random release offset, uniform in ``[0, jitter_s)`` [s], in [0, 600].
+    warmup_s : float
+        Background traffic before the first release of a batch [s], in [0, 3600].
+    comm_range_m : float
+        V2I communication range: planning starts this far from the stop bar [m], in [50, 1000]
+        and at least the stopping distance at the speed limit (:func:`check_inputs`).
+    demand_scale : float
+        Background demand multiplier [-], in [0.1, 2].
+    direction : str
+        ``"eb"`` (peak direction) or ``"wb"``.
+    trip_budget_s : float
+        Simulated time allowed after the last release of a run [s], in [300, 7200].
+    twin_driver : str
+        ``"ideal"`` or ``"human"``: the twins' SUMO driver (``study.yaml``).
+    max_attempts : int
+        SUMO seeds tried for a vehicle at most before it counts as failed [-], in [1, 5].
+    design : str
+        ``"isolated"`` (default): a vehicle's eco run is its batch's baseline run with only that
+        vehicle switched to the controller; ``"batched"``: one eco run carries the whole batch
+        (the eco vehicles change the traffic for each other).  See the module docstring.
+    controller : str
+        ``"ecodrive"`` (default): :class:`~hevptm.control.ecodrive.EcoDriver`; ``"sumo"``: the
+        null controller — the "eco" vehicle keeps the twin's SUMO driver, so every saving of
+        the isolated design is exactly 0 (a check of the design).
+    battery : str
+        The plant's battery model for scoring: ``"eq3"`` (default) or ``"physical"``.
+    """
+
+    n_vehicles: int
+    seed: int
+    batch_size: int
+    spacing_s: float
+    jitter_s: float
+    warmup_s: float
+    comm_range_m: float
+    demand_scale: float
+    direction: str
+    trip_budget_s: float
+    twin_driver: str
+    max_attempts: int
+    design: str
+    controller: str
+    battery: str
+
+    def __post_init__(self):
+        for name, (lo, hi) in _INT_FIELDS.items():
+            val = getattr(self, name)
+            if isinstance(val, bool) or not isinstance(val, (int, float, np.integer, np.floating)) \
+                    or not math.isfinite(val) or int(val) != val:
+                raise ParameterError(f"{name}: expected an integer in the allowed range [{lo}, {hi}], got {val!r}")
+            check_range(name, int(val), lo, hi, "-")
+            object.__setattr__(self, name, int(val))
+        for name, (lo, hi, unit) in _FLOAT_FIELDS.items():
+            val = getattr(self, name)
+            check_range(name, val, lo, hi, unit)
+            object.__setattr__(self, name, float(val))
+        if self.direction not in ("eb", "wb"):
+            raise ParameterError(f"direction must be 'eb' or 'wb', got {self.direction!r}")
+        for name, allowed in (("twin_driver", TWIN_DRIVERS), ("design", DESIGNS), ("controller", CONTROLLERS),
+                              ("battery", tuple(BATTERY_MODELS))):
+            if getattr(self, name) not in allowed:
+                raise ParameterError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
+
+    @classmethod
+    def defaults(cls, path: str | Path | None = None, **overrides) -> "CorridorConfig":
+        """The defaults of ``study.yaml`` (section ``study``), with ``overrides`` applied."""
+        f = Path(path) if path else data_path(STUDY_FILE)
+        section = read_param_file(f).get("study")
+        names = [fl.name for fl in fields(cls)]
+        if not isinstance(section, dict) or set(section) != set(names):
+            raise ParameterError(f"{f}: section 'study' must hold exactly {', '.join(names)}")
+        unknown = set(overrides) - set(names)
+        if unknown:
+            raise ParameterError(f"unknown corridor setting(s) {sorted(unknown)}; known: {', '.join(names)}")
+        kw = {n: section[n]["value"] for n in names}
+        kw.update(overrides)
+        return cls(**kw)
+
+    def replace(self, **changes) -> "CorridorConfig":
+        """A copy with ``changes`` (validated)."""
+        return dataclasses.replace(self, **changes)
+
+    def sumo_seed(self, batch: int, attempt: int = 0) -> int:
+        """SUMO seed of batch ``batch`` at attempt ``attempt`` (0 first) [-]."""
+        return self.seed * 1000 + int(batch) + ATTEMPT_SEED_STRIDE * int(attempt)
+
+
+@dataclass(frozen=True)
+class ScoringParams(Validated):
+    """Stop detection on the 0.1-s trajectories (``study.yaml``, section ``scoring``).
+
+    A stop starts below ``stop_speed_mps`` and ends above ``go_speed_mps`` (hysteresis) [m/s].
+    """
+
+    SECTION = "scoring"
+    stop_speed_mps: float = param(0.0, 5.0, "m/s")
+    go_speed_mps: float = param(0.0, 10.0, "m/s")
+
+    def _check(self) -> None:
+        if not self.stop_speed_mps < self.go_speed_mps:
+            raise ParameterError("scoring.stop_speed_mps must be below scoring.go_speed_mps (hysteresis)")
+
+
+@dataclass(frozen=True)
+class CorridorSettings:
+    """Everything a corridor run needs besides its :class:`CorridorConfig`, built once from ``data/``.
+
+    Attributes
+    ----------
+    ecodrive : EcoDriveParams
+    queue : QueueModelParams
+    limits : DrivingLimits
+        Driving limits at the route's speed limit.
+    scenario : Scenario
+        Plant, ambient, initial state and controllers of the scoring (``scenario.plant`` is also
+        the plant of the planner's fuel objective).
+    twin_drivers : dict
+        ``{"ideal": DriverParams, "human": DriverParams}``.
+    scoring : ScoringParams
+    speed_limit_mps : float
+        Highest speed limit along the eco routes [m/s].
+    files : CorridorFiles
+        Network and routes (:func:`load_settings` builds or checks the network before any run).
+    """
+
+    ecodrive: EcoDriveParams
+    queue: QueueModelParams
+    limits: DrivingLimits
+    scenario: Scenario
+    twin_drivers: dict
+    scoring: ScoringParams
+    speed_limit_mps: float
+    files: CorridorFiles | None = field(default=None)  # None: the default corridor
+
+    def with_ecodrive(self, **changes) -> "CorridorSettings":
+        """These settings with controller options changed (``EcoDriveParams`` fields, validated)."""
+        return dataclasses.replace(self, ecodrive=self.ecodrive.replace(**changes)) if changes else self
+
+
+def _driver(section, where: str) -> DriverParams:
+    if not isinstance(section, dict) or set(section) != {"sigma", "action_step_s", "tau_s"}:
+        raise ParameterError(f"{where}: a twin driver needs exactly sigma, action_step_s and tau_s")
+    try:
+        return DriverParams(**{k: float(v["value"]) for k, v in section.items()})
+    except (TypeError, KeyError, ValueError) as exc:
+        raise ParameterError(f"{where}: {exc}") from None
+
+
+def load_settings(study_file: str | Path | None = None, plain_dir: Path | str = CORRIDOR_DIR,
+                  files: CorridorFiles | None = None, direction: str = "eb") -> CorridorSettings:
+    """Build :class:`CorridorSettings` from ``data/`` (or the files given)."""
+    f = Path(study_file) if study_file else data_path(STUDY_FILE)
+    doc = read_param_file(f)
+    v_lim = route_speed_limit_mps(direction, plain_dir)
+    lim = read_limit_defaults()
+    return CorridorSettings(
+        ecodrive=load_ecodrive_params(),
+        queue=load_queue_params(),
+        limits=DrivingLimits(v_lim, lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"]),
+        scenario=load_scenario(),
+        twin_drivers={name: _driver(doc.get(f"twin_{name}"), f"{f}: twin_{name}") for name in TWIN_DRIVERS},
+        scoring=build_section(ScoringParams, doc.get("scoring"), str(f)),
+        speed_limit_mps=v_lim,
+        files=files if files is not None else corridor_files(plain_dir),  # built (or checked) before any run
+    )
+
+
+def check_inputs(cfg: CorridorConfig, settings: CorridorSettings) -> None:
+    """Refuse a communication range shorter than the stopping distance at the speed limit.
+
+    Raises
+    ------
+    ParameterError
+        Names ``comm_range_m``, the stopping distance and how it follows from the limits.
+    """
+    lim = settings.limits
+    d_min = min_stopping_distance_m(settings.speed_limit_mps, lim.b_max_mps2, lim.j_max_mps3)
+    if cfg.comm_range_m < d_min:
+        raise ParameterError(
+            f"comm_range_m = {cfg.comm_range_m:g} m is shorter than the stopping distance at the speed limit, "
+            f"{d_min:.1f} m ({settings.speed_limit_mps:g} m/s within the deceleration limit {lim.b_max_mps2:g} m/s^2 "
+            f"and jerk limit {lim.j_max_mps3:g} m/s^3): a vehicle entering range could not stop at a red; use at "
+            f"least {math.ceil(d_min)} m")
+
+
+def release_schedule(cfg: CorridorConfig) -> pd.DataFrame:
+    """Release time and lane of every vehicle.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``vehicle_id`` (``veh_000`` ...), ``index``, ``batch``, ``slot``, ``sumo_seed`` (first
+        attempt), ``release_s`` (absolute time in its batch's runs) [s] and ``lane`` (0 right,
+        1 left).  The first ``k`` rows are the same for every ``n_vehicles >= k``.
+    """
+    rng = np.random.default_rng(cfg.seed)
+    rows = []
+    for i in range(cfg.n_vehicles):
+        b, j = divmod(i, cfg.batch_size)
+        rel = cfg.warmup_s + j * cfg.spacing_s + float(rng.uniform(0.0, cfg.jitter_s)) if cfg.jitter_s > 0 else \
+            cfg.warmup_s + j * cfg.spacing_s
+        lane = int(rng.integers(0, 2))
+        rows.append(dict(vehicle_id=f"veh_{i:03d}", index=i, batch=b, slot=j, sumo_seed=cfg.sumo_seed(b),
+                         release_s=round(rel, 1), lane=lane))
+    return pd.DataFrame(rows)
