@@ -119,31 +119,40 @@ def _load_traces(out: Path):
             io.read_json(out / "vehicle.json", "saved vehicle record"))
 
 
-def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine | None = None):
-    """The corridor vehicle's two traces, a unit of the run: reused when seed, release, lane, data
-    and code are unchanged (recomputed if the saved files are missing or corrupted).  Always
-    returned as read back from the files, so a fresh and a resumed run continue from the same
-    numbers."""
+def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine, quiet: bool = False):
+    """The corridor vehicle's two traces, a unit of the run (:func:`~hevptm.studies.engine.run_units`):
+    reused when seed, release, lane, data and code are unchanged (recomputed if the saved files are
+    missing, edited or corrupted), computed as one task (:func:`one_vehicle_traces`, both SUMO runs).
+    Always returned as read back from the files, so a fresh and a resumed run continue from the
+    same numbers."""
     out = rd.path
-    key = rd.unit_key("traces", seed, release_s, lane)
-    if rd.unit_done("traces", key):
+
+    def save(name, traces) -> list[Path]:
+        base, eco, info = traces
+        return [io.write_csv(out / "trace_baseline.csv", base, float_format=None),
+                io.write_csv(out / "trace_eco.csv", eco, float_format=None),
+                io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})]
+
+    def load(name):
         try:
-            traces = _load_traces(out)
-            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}",
-                  flush=True)
-            return traces
+            return _load_traces(out)
         except (FileNotFoundError, io.ResultFileError) as exc:
             print(f"  {getattr(exc, 'filename', None) or exc.args[0].split(';')[0]}: unreadable; recomputing the "
                   "traces", flush=True)
-    print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
-          flush=True)
-    rd.start_unit("traces")
-    base, eco, info = one_vehicle_traces(seed, release_s, lane, engine=eng)
-    files = [io.write_csv(out / "trace_baseline.csv", base, float_format=None),
-             io.write_csv(out / "trace_eco.csv", eco, float_format=None),
-             io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})]
-    rd.finish_unit("traces", key, files)
-    return _load_traces(out)
+            return None
+
+    def started(name, stale):
+        print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
+              flush=True)
+
+    def finished(name, traces, reused):
+        if reused:
+            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
+
+    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
+                        (seed, release_s, lane))
+    return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
+                             on_done=finished)["traces"]
 
 
 def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3",
@@ -153,7 +162,7 @@ def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, pilot
     rd.check_arguments(dict(seed=seed, release=release_s, lane=lane, piloting=piloting, battery=battery), refuse=False,
                        what="sequential study")
     with engines.from_args(args if args is not None else {}, default_workers=1) as eng:  # started when needed
-        base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng)
+        base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng, quiet)
         s = run_sequential(base, eco, rd.path, scenario_from_args({"battery": battery}), piloting=piloting, info=info,
                            progress=not quiet, engine=eng)
     print(f"sequential study -> {rd.path}")
