@@ -140,7 +140,7 @@ def main(argv=None):
     except ParameterError as exc:
         ap.exit(2, f"benchmarks/joint.py: error: --duration {a.duration}: {exc}\n")
     if not a.skip_corridor:
-        bench_case(corridor_case(1, 600.0, 0), a.battery, forms, not a.skip_coordinated)
+        bench_case(corridor_case(), a.battery, forms, not a.skip_coordinated)
     bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms, not a.skip_coordinated)
 
 

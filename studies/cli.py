@@ -39,14 +39,11 @@ from .corridor import CorridorRunFailed, add_corridor_arguments, one_vehicle_tra
 from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
-from .sequential import run_sequential
+from .sequential import main_vehicle, run_sequential
 from .options import add_battery_argument, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 from .sweep import add_sweep_arguments, check_spec, run_sweep
-
-DEMO_SEED = 1          # SUMO seed of the demo vehicle's corridor run
-DEMO_RELEASE_S = 600.0  # its release time [s], after the background traffic has built up
 
 # file extensions accepted for each export format
 EXPORT_SUFFIXES = {"nl": (".nl",), "lp": (".lp",), "gms": (".gms",), "mps": (".mps",), "latex": (".tex", ".latex"),
@@ -123,31 +120,40 @@ def _load_traces(out: Path):
             io.read_json(out / "vehicle.json", "saved vehicle record"))
 
 
-def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine | None = None):
-    """The corridor vehicle's two traces, a unit of the run: reused when seed, release, lane, data
-    and code are unchanged (recomputed if the saved files are missing or corrupted).  Always
-    returned as read back from the files, so a fresh and a resumed run continue from the same
-    numbers."""
+def _vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine, quiet: bool = False):
+    """The corridor vehicle's two traces, a unit of the run (:func:`~hevptm.studies.engine.run_units`):
+    reused when seed, release, lane, data and code are unchanged (recomputed if the saved files are
+    missing, edited or corrupted), computed as one task (:func:`one_vehicle_traces`, both SUMO runs).
+    Always returned as read back from the files, so a fresh and a resumed run continue from the
+    same numbers."""
     out = rd.path
-    key = rd.unit_key("traces", seed, release_s, lane)
-    if rd.unit_done("traces", key):
+
+    def save(name, traces) -> list[Path]:
+        base, eco, info = traces
+        return [io.write_csv(out / "trace_baseline.csv", base, float_format=None),
+                io.write_csv(out / "trace_eco.csv", eco, float_format=None),
+                io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})]
+
+    def load(name):
         try:
-            traces = _load_traces(out)
-            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}",
-                  flush=True)
-            return traces
+            return _load_traces(out)
         except (FileNotFoundError, io.ResultFileError) as exc:
             print(f"  {getattr(exc, 'filename', None) or exc.args[0].split(';')[0]}: unreadable; recomputing the "
                   "traces", flush=True)
-    print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
-          flush=True)
-    rd.start_unit("traces")
-    base, eco, info = one_vehicle_traces(seed, release_s, lane, engine=eng)
-    files = [io.write_csv(out / "trace_baseline.csv", base, float_format=None),
-             io.write_csv(out / "trace_eco.csv", eco, float_format=None),
-             io.write_json(out / "vehicle.json", {k: v for k, v in info.items() if not isinstance(v, list)})]
-    rd.finish_unit("traces", key, files)
-    return _load_traces(out)
+            return None
+
+    def started(name, stale):
+        print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
+              flush=True)
+
+    def finished(name, traces, reused):
+        if reused:
+            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
+
+    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
+                        (seed, release_s, lane))
+    return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
+                             on_done=finished)["traces"]
 
 
 def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, piloting: str, battery: str = "eq3",
@@ -157,7 +163,7 @@ def _sequential(rd: rundir.RunDir, seed: int, release_s: float, lane: int, pilot
     rd.check_arguments(dict(seed=seed, release=release_s, lane=lane, piloting=piloting, battery=battery), refuse=False,
                        what="sequential study")
     with engines.from_args(args if args is not None else {}, default_workers=1) as eng:  # started when needed
-        base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng)
+        base, eco, info = _vehicle_traces(rd, seed, release_s, lane, eng, quiet)
         s = run_sequential(base, eco, rd.path, scenario_from_args({"battery": battery}), piloting=piloting, info=info,
                            progress=not quiet, engine=eng)
     print(f"sequential study -> {rd.path}")
@@ -231,9 +237,10 @@ def _cmd_demo(args) -> int:
         s = run_simulate(argparse.Namespace(**vars(sim), out=rd.work))
     print(f"baseline on UDDS -> {rd.path}")
     _print_summary(s)
-    config = {"seed": DEMO_SEED, "release": DEMO_RELEASE_S, "lane": 0, "piloting": "nlp"}
+    mv = main_vehicle()
+    config = {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane, "piloting": "nlp"}
     with rundir.open_run(out / "sequential", "sequential", config=config) as rd:
-        return _sequential(rd, DEMO_SEED, DEMO_RELEASE_S, 0, "nlp", args=args)
+        return _sequential(rd, mv.seed, mv.release_s, mv.lane, "nlp", args=args)
 
 
 # --------------------------------------------------------------------------------------------
@@ -271,9 +278,11 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
 
 
 def _add_sequential_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seed", type=int, default=DEMO_SEED, help="SUMO seed (default %(default)s)")
-    p.add_argument("--release", type=float, default=DEMO_RELEASE_S, help="release time [s] (default %(default)s)")
-    p.add_argument("--lane", type=int, choices=(0, 1), default=0, help="entry lane (default 0)")
+    mv = main_vehicle()
+    p.add_argument("--seed", type=int, default=mv.seed, help="SUMO seed (default %(default)s, data/corridor/study.yaml)")
+    p.add_argument("--release", type=float, default=mv.release_s,
+                   help="release time [s] (default %(default)s, data/corridor/study.yaml)")
+    p.add_argument("--lane", type=int, choices=(0, 1), default=mv.lane, help="entry lane (default %(default)s)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
     add_battery_argument(p)
     engines.add_engine_arguments(p)
