@@ -122,7 +122,11 @@ def add_scheduling_block(b, horizon: Horizon, cabin: CabinParams, mp: ACMPCParam
     b.cost_power_j = pyo.Expression(expr=dt * sum(b.p_ac_w[i] for i in U), doc="A/C energy [J]")
     b.cost_ioch_j = pyo.Expression(expr=dt * sum(mp.b_ioch_wk * (eta[i] - 1.0) / (b.eps[i] + mp.d_ioch_k) for i in U),
                                    doc="IOCH term B (eta-1)/(eps+D) [J]")
-    b.mean_t_cab = pyo.Expression(expr=sum(b.t_cab[i] for i in K) / (n + 1), doc="mean cabin temperature [°C]")
+    # the mean as a variable of one linear row: the set-point term then has a single Hessian entry
+    # instead of a dense (N+1) x (N+1) block over the cabin temperatures (at 1-s steps, N = 180)
+    b.mean_t_cab = pyo.Var(initialize=float(x0["t_cab_c"]), doc="mean cabin temperature over the nodes [°C]")
+    b.mean_t_cab_def = pyo.Constraint(expr=(n + 1) * b.mean_t_cab == sum(b.t_cab[i] for i in K),
+                                      doc="(N+1) mean T_cab = sum of T_cab over the nodes [°C]")
     b.cost_sp_j = pyo.Expression(expr=H * mp.lambda_sp_w_per_k2 * (comfort.t_sp_c - b.mean_t_cab) ** 2,
                                  doc="set-point term lambda (T_sp - mean T_cab)^2 summed over the horizon [J]")
     b.cost_reg_j = pyo.Expression(expr=dt * sum(mp.rho_eps_w_per_k * b.eps[i]
@@ -270,7 +274,7 @@ $\mathtt{eps}$, $\mathtt{viol\_hi}$, $\mathtt{viol\_lo}$).
   + \underbrace{H_l\,\lambda\Big(T^{sp}_{cab} - \bar T_{cab}\Big)^2}_{\mathtt{cost\_sp\_j}}
   + \underbrace{\Delta\sum_{i\in\mathcal{K}}\big[\rho_\epsilon \epsilon_i + w_v(s_i+r_i)\big]}_{\mathtt{cost\_reg\_j}}\Big)
   \ [\mathrm{kJ}] && (\mathtt{obj},\ \text{Eq. 5})\\
-&\bar T_{cab} = \frac{1}{N+1}\sum_{i\in\mathcal{K}} T_{cab,i} && (\mathtt{mean\_t\_cab})
+&(N+1)\,\bar T_{cab} = \sum_{i\in\mathcal{K}} T_{cab,i}\ \ (\bar T_{cab}:\ \mathtt{mean\_t\_cab}) && (\mathtt{mean\_t\_cab\_def})
 \end{aligned}
 \]
 subject to

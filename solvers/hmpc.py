@@ -79,10 +79,15 @@ def _ipopt_options(mp: am.ACMPCParams, extra: dict | None) -> dict:
 
 
 class _PersistentLayer:
-    """Common code of the two NLP layers: persistent IPOPT, parameter updates, status check.
+    """Common code of the two NLP layers: persistent IPOPT on arrays, warm start, status.
 
     The model is built by :meth:`_build` at the first solve (from that solve's data) and compiled
-    once; later solves only update its parameter variables.
+    once (:class:`~hevptm.solvers.ipopt_bridge.PersistentIpopt`).  Later solves write the new
+    values of the parameter variables into the bound arrays at their solver positions and re-solve
+    (:meth:`~hevptm.solvers.ipopt_bridge.PersistentIpopt.solve_bounds`); the plan is read from the
+    solution vector (the Pyomo model keeps the values it was built with).  The warm start is the
+    previous optimal solution, primal and dual.  (Shifting it by the steps the horizon moved on was
+    tried: IPOPT then took more iterations, 12.6 against 10.2 on average at 1-s steps.)
     """
 
     def __init__(self, mp, ipopt_options=None, backend="casadi"):
@@ -94,53 +99,69 @@ class _PersistentLayer:
     def _compile(self, model) -> None:
         self.m = model
         self.opt = PersistentIpopt(model, backend=self.backend, options=self._options)
+        self._lb, self._ub = self.opt.compiled.variable_bounds()
+        self._pos = {}
         self._last = {}
+
+    def _positions(self, name) -> tuple[np.ndarray, np.ndarray]:
+        """Solver positions of the variables of component ``name`` that the NLP uses, and the mask
+        of those among its indices (in index order; e.g. the piloting reference at node 0 is unused)."""
+        if name not in self._pos:
+            if not self._pos:
+                self._where = {id(v): i for i, v in enumerate(self.opt.compiled.variables)}
+            comp = getattr(self.m, name)
+            ids = [id(comp[i]) for i in comp.index_set()]
+            used = np.array([i in self._where for i in ids])
+            self._pos[name] = (np.array([self._where[i] for i in ids if i in self._where], dtype=int), used)
+        return self._pos[name]
 
     def reset_warm_start(self):
         if self.opt is not None:
             self.opt.reset_warm_start()
 
-    def _set_vec(self, name, comp, values):
+    def _set_vec(self, name, values):
         values = np.asarray(values, dtype=float)
         last = self._last.get(name)
         if last is not None and last.shape == values.shape and np.array_equal(last, values):
             return
-        for i, val in zip(comp.index_set(), values.tolist()):
-            am.set_param(comp[i], val)
+        pos, used = self._positions(name)
+        self._lb[pos] = self._ub[pos] = values[used]
         self._last[name] = values
-
-    def _set_x0(self, x0):
-        m = self.m
-        for name, key in zip(("t_cab", "t_int", "t_shell", "t_evap"), STATE_KEYS):
-            am.set_param(getattr(m, name)[0], x0[key])
 
     def _set_preview(self, x0, eta, t_amb_c: float, q_solar_w: float) -> None:
         """Initial state and the η_AC, ambient and solar previews (equal-bound Vars)."""
-        m = self.m
-        self._set_x0(x0)
-        self._set_vec("eta", m.eta, eta)
-        self._set_vec("t_amb", m.t_amb, np.full(self.n, t_amb_c))
-        self._set_vec("q_sol", m.q_sol, np.full(self.n, q_solar_w))
+        for name, key in zip(("t_cab", "t_int", "t_shell", "t_evap"), STATE_KEYS):
+            i = self._positions(name)[0][0]
+            self._lb[i] = self._ub[i] = x0[key]
+        self._set_vec("eta", eta)
+        self._set_vec("t_amb", np.full(self.n, t_amb_c))
+        self._set_vec("q_sol", np.full(self.n, q_solar_w))
 
-    def _run(self) -> tuple[bool, str, int]:
+    def _run(self):
+        """``(ok, status, iterations, outcome)`` of one re-solve."""
         try:
-            res = self.opt.solve()
+            out = self.opt.solve_bounds(self._lb, self._ub)
         except Exception as exc:  # noqa: BLE001 - any solver error is a failed step
             self.opt.reset_warm_start()
-            return False, f"error: {type(exc).__name__}: {exc}", 0
-        tc = res.solver.termination_condition
-        ok = tc == TerminationCondition.optimal
+            return False, f"error: {type(exc).__name__}: {exc}", 0, None
+        ok = out.report.termination_condition == TerminationCondition.optimal
         if not ok:
             self.opt.reset_warm_start()
-        return ok, str(res.solver.return_status), int(res.solver.iterations or 0)
+        return ok, out.return_status, int(out.iterations), out
+
+    def _values(self, out, name) -> np.ndarray:
+        pos, used = self._positions(name)
+        if not used.all():
+            raise ValueError(f"{name}: not every index is a variable of the compiled NLP")
+        return out.x[pos]
 
 
 class SchedulingNLP(_PersistentLayer):
     """Scheduling layer, Eq. (5), compiled at its first solve and re-solved with new bounds.
 
     ``solve(x0, eta, t_amb_c, q_solar_w, t_ul)`` with ``eta`` per model step and ``t_ul`` per
-    node returns a :class:`LayerResult` whose plan has ``eps_c, t_cab_c`` (nodes) and
-    ``w_bl_kgps, t_evap_sp_c`` (steps).  ``comfort`` supplies ``T_sp`` and ``T_LL``.
+    node returns a :class:`LayerResult` whose plan has ``eps_c, t_cab_c`` (nodes), ``w_bl_kgps,
+    t_evap_sp_c`` (steps) and ``objective_kj``.  ``comfort`` supplies ``T_sp`` and ``T_LL``.
     """
 
     def __init__(self, cabin: CabinParams, mp: am.ACMPCParams, comfort: ComfortParams, ipopt_options=None,
@@ -154,24 +175,22 @@ class SchedulingNLP(_PersistentLayer):
             self._compile(am.build_scheduling_model(self.cabin, self.mp, self.comfort, x0=x0, t_amb_c=t_amb_c,
                                                     q_solar_w=q_solar_w, t_ul_c=t_ul, eta=eta))
         t0 = time.perf_counter()
-        m = self.m
         self._set_preview(x0, eta, t_amb_c, q_solar_w)
-        self._set_vec("t_ul", m.t_ul, t_ul)
-        ok, status, it = self._run()
+        self._set_vec("t_ul", t_ul)
+        ok, status, it, out = self._run()
         plan = None
         if ok:
-            plan = {"eps_c": np.array([m.eps[i].value for i in m.K]),
-                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K]),
-                    "w_bl_kgps": np.array([m.w_bl[i].value for i in m.U]),
-                    "t_evap_sp_c": np.array([m.t_evap_sp[i].value for i in m.U])}
+            plan = {"eps_c": self._values(out, "eps"), "t_cab_c": self._values(out, "t_cab"),
+                    "w_bl_kgps": self._values(out, "w_bl"), "t_evap_sp_c": self._values(out, "t_evap_sp"),
+                    "objective_kj": float(out.objective)}
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 
 class PilotingNLP(_PersistentLayer):
     """Piloting layer, Eq. (6), as an NLP (persistent IPOPT, compiled at its first solve).
 
-    ``solve(x0, eta, t_amb_c, q_solar_w, t_ref)`` (``eta`` per step, ``t_ref`` per node) returns
-    a :class:`LayerResult` whose plan has ``u`` (steps × [W_bl, T_evap^sp]) and ``t_cab_c``.
+    ``solve(x0, eta, t_amb_c, q_solar_w, t_ref)`` (``eta`` per step, ``t_ref`` per node) returns a :class:`LayerResult` whose plan has ``u`` (steps × [W_bl, T_evap^sp]),
+    ``t_cab_c`` and ``objective_kj``.
     """
 
     kind = "nlp"
@@ -186,14 +205,13 @@ class PilotingNLP(_PersistentLayer):
             self._compile(am.build_piloting_model(self.cabin, self.mp, x0=x0, t_amb_c=t_amb_c, q_solar_w=q_solar_w,
                                                   t_ref_c=t_ref, eta=eta))
         t0 = time.perf_counter()
-        m = self.m
         self._set_preview(x0, eta, t_amb_c, q_solar_w)
-        self._set_vec("t_ref", m.t_ref, t_ref)
-        ok, status, it = self._run()
+        self._set_vec("t_ref", t_ref)
+        ok, status, it, out = self._run()
         plan = None
         if ok:
-            plan = {"u": np.array([[m.w_bl[i].value, m.t_evap_sp[i].value] for i in m.U]),
-                    "t_cab_c": np.array([m.t_cab[i].value for i in m.K])}
+            plan = {"u": np.column_stack([self._values(out, "w_bl"), self._values(out, "t_evap_sp")]),
+                    "t_cab_c": self._values(out, "t_cab"), "objective_kj": float(out.objective)}
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 

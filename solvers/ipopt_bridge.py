@@ -534,29 +534,17 @@ class PersistentIpopt(PersistentSolver):
                                  f"{', '.join(sorted(kwds))}.")
             self._check_constants()
             name = check_backend(self.options["backend"] if backend is None else backend)
-            warm = self._warm if warmstart else None
-            if warm is not None:
-                x0, multipliers = warm.x, (warm.lam_g, warm.z_l, warm.z_u)
-            else:
-                x0, multipliers = nlp.initial_point(), None
-                if warmstart or str(self.options.get("warm_start_init_point", "")) == "yes":
-                    multipliers = suffix_multipliers(model, nlp)
             if logfile is None and keepfiles:
                 handle, logfile = tempfile.mkstemp(prefix="hevptm_ipopt_", suffix=".log")
                 os.close(handle)
-            options = _run_options(self, tee, warmstart and multipliers is not None, timelimit, logfile)
-            solver = self._backend(name)
             if keepfiles:
                 print(f"Solver log file: '{logfile}'")
             lbx, ubx = nlp.variable_bounds()
             t1 = time.perf_counter()
-            outcome = solver.solve(np.clip(x0, lbx, ubx), lbx, ubx, multipliers, options)
+            outcome = self._run_ipopt(name, lbx, ubx, tee, warmstart, timelimit, logfile)
             t2 = time.perf_counter()
         finally:
             self.options = orig_options
-        if outcome.report.termination_condition == TerminationCondition.optimal:
-            self._warm = outcome
-        self._last = outcome
         results = build_results(self.name, name, nlp, outcome, t1 - t0)
         self._deliver(results, outcome, patterns, load_solutions, save_results)
         results.solver.wallclock_time = time.perf_counter() - t0
@@ -565,6 +553,66 @@ class PersistentIpopt(PersistentSolver):
             print(f"      {t2 - t1:6.2f} seconds required for solver")
             print(f"      {time.perf_counter() - t2:6.2f} seconds required for postsolve")
         return results
+
+    def _run_ipopt(self, name, lbx, ubx, tee=False, warmstart=True, timelimit=None, logfile=None) -> IpoptOutcome:
+        """One IPOPT run of back-end ``name`` within the bounds ``lbx, ubx`` (solver order), started
+        from the previous optimal solution (``warmstart``) or the model's values; an optimal outcome
+        becomes the next warm start."""
+        nlp = self.compiled
+        warm = self._warm if warmstart else None
+        if warm is not None:
+            x0, multipliers = warm.x, (warm.lam_g, warm.z_l, warm.z_u)
+        else:
+            x0, multipliers = nlp.initial_point(), None
+            if warmstart or str(self.options.get("warm_start_init_point", "")) == "yes":
+                multipliers = suffix_multipliers(self._pyomo_model, nlp)
+        options = _run_options(self, tee, warmstart and multipliers is not None, timelimit, logfile)
+        outcome = self._backend(name).solve(np.clip(x0, lbx, ubx), lbx, ubx, multipliers, options)
+        if outcome.report.termination_condition == TerminationCondition.optimal:
+            self._warm = outcome
+        self._last = outcome
+        return outcome
+
+    # --- array-level re-solves (receding horizon) --------------------------------------------
+
+    def var_positions(self, variables) -> np.ndarray:
+        """Solver-order positions of free variables of the instance (``VarData``s, in the given order)."""
+        return self._positions(variables, self.compiled.variables, "variable")
+
+    def row_positions(self, constraints) -> np.ndarray:
+        """Solver-order positions of active constraints of the instance (``ConstraintData``s)."""
+        return self._positions(constraints, self.compiled.constraints, "constraint")
+
+    def _positions(self, components, in_order, kind) -> np.ndarray:
+        where = {id(c): i for i, c in enumerate(in_order)}
+        components = list(components)
+        missing = [c for c in components if id(c) not in where]
+        if missing:
+            raise ValueError(f"{self.name}: {component_names(missing)} not a {kind} of the compiled instance.")
+        return np.array([where[id(c)] for c in components], dtype=int)
+
+    def solve_bounds(self, lbx, ubx, *, warmstart: bool = True, timelimit: float | None = None,
+                     backend: str | None = None) -> IpoptOutcome:
+        """Re-solve the instance within the variable bounds ``lbx, ubx`` (arrays in solver order,
+        e.g. :meth:`~hevptm.solvers.ipopt_nlp.CompiledNlp.variable_bounds` with the parameter
+        variables' entries, found by :meth:`var_positions`, set to their new values).
+
+        The fast path of a receding horizon: the model is neither read nor loaded (its variable
+        values and bounds stay as they are; read the solution from the outcome's ``x`` at
+        :meth:`var_positions`).  Warm start and options as in :meth:`solve` (``tee`` off).
+
+        Returns
+        -------
+        IpoptOutcome
+            ``report.termination_condition`` is Pyomo's; ``objective`` the model objective.
+        """
+        lbx, ubx = np.asarray(lbx, dtype=float), np.asarray(ubx, dtype=float)
+        n = self.compiled.n
+        if lbx.shape != (n,) or ubx.shape != (n,):
+            raise ValueError(f"{self.name}.solve_bounds(): lbx and ubx need shape ({n},), got {lbx.shape} "
+                             f"and {ubx.shape}.")
+        name = check_backend(self.options["backend"] if backend is None else backend)
+        return self._run_ipopt(name, lbx, ubx, False, warmstart, timelimit, None)
 
     def _deliver(self, results, outcome, patterns, load_solutions, save_results) -> None:
         """Load a successful result into the model; keep any solution in ``results``.

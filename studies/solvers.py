@@ -416,8 +416,8 @@ def _layer_row(row: Row, r, model) -> None:
     row.status = ok_status.get(r.status, "optimal" if r.ok else r.status)
     if "time" in r.status.lower() and not r.ok:
         row.status = f"time_limit ({r.status})"
-    if r.ok and model is not None:
-        row.objective = float(pyo.value(model.obj)) / 1e3
+    if r.ok and model is not None:  # the NLP layers solve on arrays: the objective is in the plan
+        row.objective = float(r.plan["objective_kj"]) / 1e3
 
 
 # -------------------------------------------------------------------------------------- split
