@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 import pyomo.environ as pyo
+from pyomo.common.gc_manager import PauseGC
 from pyomo.opt import TerminationCondition
 
 from hevptm.solvers import ipopt_bridge  # noqa: F401  (registers SolverFactory("hevptm_ipopt"))
@@ -77,7 +78,8 @@ def _solve(m, options: dict | None, tee: bool) -> tuple[pyo.SolverResults, float
     opts = dict(IPOPT_OPTIONS)
     opts.update(options or {})
     t0 = time.perf_counter()
-    res = pyo.SolverFactory("hevptm_ipopt").solve(m, options=opts, tee=tee)
+    with PauseGC():  # the NL route and the results build Pyomo objects by the ten thousand
+        res = pyo.SolverFactory("hevptm_ipopt").solve(m, options=opts, tee=tee)
     return res, time.perf_counter() - t0
 
 
@@ -101,13 +103,14 @@ def solve_stage1(task: DrivingTask, plant: PlantParams, *, options: dict | None 
         IPOPT failed (status named).
     """
     t0 = time.perf_counter()
-    m = pyo.ConcreteModel(name="stage1_speed")
-    horizon = add_horizon(m, task.duration_s, 1.0)
-    m.speed = pyo.Block()
-    add_longitudinal_block(m.speed, horizon, plant, task)
-    m.obj = pyo.Objective(expr=m.speed.stage1_cost_j, doc="Stage I proxy [J]")
-    set_scaling(m, m.obj, 1e-3)
-    scale_in_place(m)
+    with PauseGC():
+        m = pyo.ConcreteModel(name="stage1_speed")
+        horizon = add_horizon(m, task.duration_s, 1.0)
+        m.speed = pyo.Block()
+        add_longitudinal_block(m.speed, horizon, plant, task)
+        m.obj = pyo.Objective(expr=m.speed.stage1_cost_j, doc="Stage I proxy [J]")
+        set_scaling(m, m.obj, 1e-3)
+        scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):
@@ -171,8 +174,9 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
 
 def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss) -> NlpOutcome:
     t0 = time.perf_counter()
-    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss)
-    scale_in_place(m)
+    with PauseGC():  # millions of Pyomo objects: the cyclic collector's passes cost ~1/3 of the build
+        m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss)
+        scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):

@@ -210,7 +210,8 @@ def add_longitudinal_block(b, horizon: Horizon, plant: PlantParams, task: Drivin
     b.kin_x = pyo.Constraint(K, rule=lambda m, k: m.x[k + 1] == m.x[k] + 0.5 * (m.v[k] + m.v[k + 1]) * dt,
                              doc="x[k+1] = x[k] + mean speed dt [m]")
     if v_fixed_mps is None:
-        jk = [k for k in K if k != K.last()]
+        k_last = K.last()  # (a RangeSet's last() walks the set: once, not per step)
+        jk = [k for k in K if k != k_last]
         jmax = task.j_max_mps3 * dt
         b.jerk = pyo.Constraint(jk, rule=lambda m, k: (-jmax, m.a[k + 1] - m.a[k], jmax),
                                 doc="jerk within +-j_max [m/s^2 per step]")

@@ -301,11 +301,12 @@ def add_powersplit_block(b, horizon: Horizon, plant: PlantParams, p_trac_w, p_ac
     if min_on_s > 1 or min_off_s > 1:
         b.y = pyo.Var(K, bounds=(0, 1), doc="engine start indicator [-]")
         b.z = pyo.Var(K, bounds=(0, 1), doc="engine stop indicator [-]")
-        b.startstop = pyo.Constraint(K, rule=lambda m, k: m.y[k] - m.z[k] == m.u[k] - (m.u[k - 1] if k > K.first() else 0))
+        k_first = K.first()
+        b.startstop = pyo.Constraint(K, rule=lambda m, k: m.y[k] - m.z[k] == m.u[k] - (m.u[k - 1] if k > k_first else 0))
         if min_on_s > 1:
-            b.min_on = pyo.Constraint(K, rule=lambda m, k: sum(m.y[t] for t in range(max(K.first(), k - min_on_s + 1), k + 1)) <= m.u[k])
+            b.min_on = pyo.Constraint(K, rule=lambda m, k: sum(m.y[t] for t in range(max(k_first, k - min_on_s + 1), k + 1)) <= m.u[k])
         if min_off_s > 1:
-            b.min_off = pyo.Constraint(K, rule=lambda m, k: sum(m.z[t] for t in range(max(K.first(), k - min_off_s + 1), k + 1)) <= 1 - m.u[k])
+            b.min_off = pyo.Constraint(K, rule=lambda m, k: sum(m.z[t] for t in range(max(k_first, k - min_off_s + 1), k + 1)) <= 1 - m.u[k])
 
     # ---- objective: fuel energy + Φ, the equivalent-energy charge of the SOC change (linear in SOC_N)
     phi = float(pt.equivalent_energy_j(0.0, soc_f, soc_f + 1.0, eng, model, plant.accounting))  # J per % (< 0)
