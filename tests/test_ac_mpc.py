@@ -84,6 +84,22 @@ def test_scheduling_model_uses_plant_physics_and_shapes_eps():
     assert eta[-1] > 1.2
 
 
+def test_scheduling_mean_is_one_linear_row_so_the_hessian_grows_linearly():
+    """The set-point term's mean is a variable of one linear row: the Lagrangian Hessian grows with
+    the horizon's steps, not with their square (the mean as an expression gave an (N+1)^2 block)."""
+    from hevptm.solvers.ipopt_nlp import CompiledNlp
+
+    x0 = {"t_cab_c": 26.5, "t_int_c": 28.0, "t_shell_c": 33.0, "t_evap_c": 8.0}
+    nnz = {}
+    for n in (36, 180):
+        m = am.build_scheduling_model(CAB, MP, COMFORT, x0=x0, **INPUTS, n_steps=n, dt_s=1.0)
+        nnz[n] = CompiledNlp(m).hess_lag.nnz()
+        if n == 36:
+            assert _solve(m).solver.termination_condition == TerminationCondition.optimal
+            assert m.mean_t_cab.value == pytest.approx(np.mean([m.t_cab[i].value for i in m.K]), abs=1e-8)
+    assert nnz[180] < 5.5 * nnz[36]  # linear: 5 x the steps (a dense block: ~24 x)
+
+
 def test_persistent_resolve_sees_new_initial_state():
     s = SchedulingNLP(CAB, MP, COMFORT)
     x0 = {"t_cab_c": 26.0, "t_int_c": 27.0, "t_shell_c": 32.0, "t_evap_c": 8.0}

@@ -426,6 +426,32 @@ def test_persistent_resolve_matches_fresh_solve(backend):
         assert warm.solver.setup_time < 0.01
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_solve_bounds_matches_the_model_level_resolve(backend):
+    """The array-level re-solve (new bounds written at the variables' solver positions) gives the
+    model-level re-solve's answer, reads nothing from the model and loads nothing into it."""
+    opts = {"tol": 1e-12}
+    m = mpc_model(3.0)
+    opt = PersistentIpopt(m, backend=backend, options=opts)
+    assert opt.solve().solver.termination_condition == TC.optimal
+    lbx, ubx = opt.compiled.variable_bounds()
+    x0_at = opt.var_positions([m.x[0]])
+    u_at = opt.var_positions([m.u[k] for k in m.k])
+    u_before = [m.u[k].value for k in m.k]
+    lbx[x0_at] = ubx[x0_at] = -2.0
+    out = opt.solve_bounds(lbx, ubx)
+    assert out.report.termination_condition == TC.optimal
+    assert [m.u[k].value for k in m.k] == u_before and m.x[0].lb == 3.0  # the model is untouched
+    ref = mpc_model(-2.0)
+    pyo.SolverFactory("hevptm_ipopt", backend=backend).solve(ref, options=opts)
+    assert out.objective == pytest.approx(pyo.value(ref.obj), rel=1e-7)
+    assert out.x[u_at] == pytest.approx([ref.u[k].value for k in ref.k], abs=1e-7)
+    with pytest.raises(ValueError, match="not a variable of the compiled instance"):
+        opt.var_positions([pyo.Var()])  # a component that is not in the instance
+    with pytest.raises(ValueError, match=r"lbx and ubx need shape"):
+        opt.solve_bounds(lbx[:-1], ubx)
+
+
 def test_persistent_fix_counts_as_bounds_and_rejects_other_models():
     m = mpc_model(1.0)
     opt = PersistentIpopt(m, options={"tol": 1e-10})
