@@ -42,9 +42,9 @@ import pandas as pd
 import hevptm.solvers  # noqa: F401
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import RuleBasedSplit
-from hevptm.solvers.hmpc import HMPCController
-from hevptm.solvers.simulate import simulate
+from hevptm.control.baseline import RuleBasedSplit
+from hevptm.control.hmpc import HMPCController
+from hevptm.sim.simulate import simulate
 from hevptm.studies.cabin import comfort_metrics
 
 #: The code before the 1-s work (dense set-point Hessian, model read and loaded at every solve).
