@@ -21,7 +21,7 @@ excursion [K], IPOPT iterations and failed solves, with the machine's load.
 Usage::
 
     .venv/bin/python benchmarks/mpc.py [--sched-step 1] [--sched-period 1 5] [--piloting nlp]
-        [--cycle udds] [--trace DIR/trace_eco.csv] [--duration N] [--reference-rev REV | --no-reference]
+        [--cycle udds] [--trace DIR/trace_eco.csv] [--duration N] [--reference-rev REV | --no-reference] [--no-5s]
 """
 
 from __future__ import annotations
@@ -130,8 +130,8 @@ def bench_trace(name, trace, args, ref_cls) -> list[dict]:
     if ref_cls is not None:
         plan += [("reference " + args.reference_rev, ref_cls, 5.0, 1), ("reference " + args.reference_rev, ref_cls,
                                                                          args.sched_step, 1)]
-    plan += [("current", HMPCController, 5.0, 1)] + [("current", HMPCController, args.sched_step, p)
-                                                     for p in args.sched_period]
+    plan += [] if args.no_5s else [("current", HMPCController, 5.0, 1)]
+    plan += [("current", HMPCController, args.sched_step, p) for p in args.sched_period]
     seen = set()
     for label, cls, step, period in plan:
         if (label, step, period) in seen:
@@ -162,6 +162,7 @@ def main(argv=None):
     p.add_argument("--duration", type=int, default=0, help="first N seconds of each trace only (0 = whole)")
     p.add_argument("--reference-rev", default=REFERENCE_REV, help="git revision of the reference H-MPC")
     p.add_argument("--no-reference", action="store_true", help="skip the reference runs")
+    p.add_argument("--no-5s", action="store_true", help="skip the current implementation's 5-s run")
     a = p.parse_args(argv)
     mp = load_scenario().updated(dt_sched_s=a.sched_step).controllers.ac_mpc
     print(f"A/C H-MPC benchmark: H_l = {mp.h_long_s:g} s, H_s = {mp.h_short_s:g} s, piloting {a.piloting}; "
