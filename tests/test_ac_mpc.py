@@ -14,6 +14,7 @@ from hevptm.formulations import cabin as cab
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
+from hevptm.solvers.ipopt_nlp import CompiledNlp
 from hevptm.control.baseline import RuleBasedSplit
 from hevptm.control.hmpc import HMPCController, PilotingNLP, PilotingQP, SchedulingNLP, check_mpc_comfort
 from hevptm.sim.simulate import simulate
@@ -87,8 +88,6 @@ def test_scheduling_model_uses_plant_physics_and_shapes_eps():
 def test_scheduling_mean_is_one_linear_row_so_the_hessian_grows_linearly():
     """The set-point term's mean is a variable of one linear row: the Lagrangian Hessian grows with
     the horizon's steps, not with their square (the mean as an expression gave an (N+1)^2 block)."""
-    from hevptm.solvers.ipopt_nlp import CompiledNlp
-
     x0 = {"t_cab_c": 26.5, "t_int_c": 28.0, "t_shell_c": 33.0, "t_evap_c": 8.0}
     nnz = {}
     for n in (36, 180):
