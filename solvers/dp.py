@@ -25,8 +25,8 @@ friction brakes taking the rest, as the simulator does) and ``n_pmg`` engine-**o
 ``P_M/G`` uniform in ``[max(lo, P_trac - p_max), min(hi, P_trac - p_min_on)]`` and
 ``P_eng = P_trac - P_M/G``.
 
-Speed: the transition is a pure shift
--------------------------------------
+Speed: the transition is a pure shift, the pass is compiled
+-----------------------------------------------------------
 Eq. (3)'s SOC increment depends on ``P_M/G`` and ``P_A/C`` only, never on SOC.  On a uniform SOC
 grid of spacing ``h`` every control ``j`` therefore moves *every* grid point by the same
 ``Δ_j = (o_j + w_j) h`` (``o_j`` integer, ``0 ≤ w_j < 1``): the linear interpolation of the
@@ -34,17 +34,27 @@ cost-to-go at all next states is ``J[i + o_j] + w_j (J[i + o_j + 1] - J[i + o_j]
 row-gathers from a sliding-window view of the padded cost-to-go plus one fused multiply-add per
 control, with no search and no index arithmetic per state (:func:`_backward_step_fast`).
 :func:`_backward_step_reference` is the straightforward vectorized NumPy DP (``np.interp`` on the
-full state × control matrix) kept for the benchmark and as a cross-check.
+full state × control matrix) kept for the benchmark and as a cross-check.  The default kernel
+(``kernel="compiled"``, :mod:`hevptm.solvers.dp_kernels`) runs the whole backward pass in one
+compiled function with the same arithmetic (``benchmarks/dp.py`` times it against the reference).
 
 A SOC-dependent battery (the equivalent-circuit pack)
 -----------------------------------------------------
-With ``plant.battery_model = "physical"`` the increment ``Δ(x, u)`` depends (weakly) on the SOC
-``x`` through the open-circuit voltage and the resistance, so the transition is no longer a
-shift.  The DP then uses the reference kernel with a per-state increment matrix
-(``Δ(x_i, u_j)`` for every grid state; :func:`_backward_step_reference`), a control grid uniform
-in ``P_M/G`` (the lattice inverts Eq. 3), and boundary lines found by a fixed-point iteration of
-``b = b_next - max_j Δ(b, u_j)`` (a contraction: ``|∂Δ/∂x| ≪ 1``).  This is exact on the grid,
-not an approximation of the SOC dependence.
+With ``plant.battery_model = "physical"`` the increment ``Δ(x, u)`` of a given ``P_M/G`` depends
+(weakly) on the SOC ``x`` through the open-circuit voltage and the resistance, so a control grid in
+``P_M/G`` is no longer a shift.  But the increment of a given *pack current* does not depend on SOC
+(``ΔSOC = -100 I Δt / 3600 Q``): the default control grid on this pack (``"lattice"``) is the
+lattice of pack currents whose increments are ``t h / n_sub``, so their next states are the same
+fine grid points as on Eq. (3); what depends on SOC is the power that current takes
+(``V_oc I - R I²``) and hence the fuel.  The compiled kernel (:mod:`hevptm.solvers.dp_kernels`)
+expands that fuel cost to second order in the SOC offset from the centre of blocks of 2.5 % of
+SOC, and interpolates the increments of the other columns (engine off, the ends of the
+engine-on range, and the engine alone with the M/G idle — the M/G loss has a no-load knee at
+``P_M/G = 0``) linearly between anchor SOCs 1 % apart; the boundary lines follow by a fixed-point
+iteration of ``b = b_next - max_j Δ(b, u_j)`` (a contraction: ``|∂Δ/∂x| ≪ 1``).  The stated error
+of these two approximations and of the different control set against the reference kernel (which
+keeps ``control_grid="pmg"``: a grid uniform in ``P_M/G`` with exact per-state increments, the
+pack's DP before) is tested in ``tests/test_dp.py``.
 
 Infeasible states and the terminal set: boundary-line method
 ------------------------------------------------------------
@@ -89,6 +99,7 @@ from hevptm.formulations import powertrain as pt
 from hevptm.formulations.battery import battery_model
 from hevptm.formulations.params import PlantParams, check_range
 from hevptm.formulations.powertrain import InfeasibleDemandError, demand_exceeds_message, split_limits
+from hevptm.solvers.dp_kernels import run_backward
 
 BIG = 1e30          # value of padding nodes outside the extended reachable interval (never feasible)
 EPS_CELLS = 1e-9    # feasibility tolerance at the boundary lines, in grid cells
@@ -121,7 +132,8 @@ def _pmg_for_dsoc(d, beta, alpha, gamma):
 
 
 def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, check: bool = True,
-                grid: str = "pmg", h_pct: float | None = None, n_sub: int = 4, soc_pct=None) -> dict:
+                grid: str = "pmg", h_pct: float | None = None, n_sub: int = 4, soc_pct=None,
+                levels: bool = True) -> dict:
     """Candidate controls of every step (engine off + ``n_pmg`` engine-on levels).
 
     Parameters
@@ -139,8 +151,9 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     grid : {"pmg", "lattice"}
         ``"pmg"``: ``n_pmg`` engine-on levels uniform in ``P_M/G``.  ``"lattice"``: the two ends
         of the engine-on range plus every ``P_M/G`` whose SOC increment is a multiple of
-        ``h_pct / n_sub`` (Eq. 3 inverted), so the transitions land on a fixed sub-grid of the
-        SOC grid and the DP needs no per-control interpolation weights (see :class:`_FastKernel`).
+        ``h_pct / n_sub`` (Eq. 3 inverted; on a SOC-dependent battery the pack current of that
+        increment at ``soc_pct``, plus the M/G idle), so the transitions land on a fixed sub-grid
+        of the SOC grid and the DP needs no per-control interpolation weights.
     h_pct : float
         SOC grid spacing [%] (``grid="lattice"``).
     n_sub : int
@@ -154,8 +167,9 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     dict of arrays (n, n_c), column 0 = engine off: ``p_eng_w``, ``p_mg_w``, ``fuel_j``
     (inf where the control is inadmissible), ``dsoc_pct`` (0 where inadmissible), ``valid``;
     with ``grid="lattice"`` also ``t_lo`` (first lattice index, ΔSOC = t h / n_sub), ``n_lat``
-    (lattice levels per step), ``n_gen`` = 3 (columns 0-2: off and the on-range ends;
-    lattice levels follow).  The admissible set is :func:`hevptm.formulations.powertrain.split_limits`.
+    (lattice levels per step), ``n_gen`` = 3 (columns 0-2: off and the on-range ends; on a
+    SOC-dependent battery 4, the M/G idle added; lattice levels follow).  ``levels=False`` leaves
+    the lattice levels out (their columns only).  The admissible set is :func:`hevptm.formulations.powertrain.split_limits`.
     """
     p_trac = np.atleast_1d(np.asarray(p_trac_w, float))
     p_ac = np.atleast_1d(np.asarray(p_ac_w, float))
@@ -182,24 +196,38 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     elif grid == "lattice":
         if h_pct is None or n_sub < 1:
             raise ValueError("grid='lattice' needs h_pct > 0 and n_sub >= 1")
-        if bat.state_dependent:
-            raise ValueError(f"grid='lattice' inverts Eq. (3); the {bat.name!r} battery needs grid='pmg'")
-        beta, alpha, gamma = _dsoc_coeffs(p_ac, bat)
         dl = h_pct / n_sub
-        d_a = beta + alpha * on_hi + gamma * on_hi**2           # least charging end (decreasing in P)
-        d_b = beta + alpha * on_lo + gamma * on_lo**2
+        if bat.state_dependent:
+            if soc_pct is None:
+                raise ValueError(f"grid='lattice' with the {bat.name!r} battery needs soc_pct (its lattice depends on SOC)")
+            d_a = bat.soc_increment_pct(on_hi, p_ac, soc_pct)        # least charging end
+            d_b = bat.soc_increment_pct(on_lo, p_ac, soc_pct)
+        else:
+            beta, alpha, gamma = _dsoc_coeffs(p_ac, bat)
+            d_a = beta + alpha * on_hi + gamma * on_hi**2           # least charging end (decreasing in P)
+            d_b = beta + alpha * on_lo + gamma * on_lo**2
         t_lo = np.ceil(d_a / dl - 1e-9).astype(np.int64)
         t_hi = np.floor(d_b / dl + 1e-9).astype(np.int64)
-        n_lat = np.where(on_ok, np.maximum(t_hi - t_lo + 1, 0), 0)
+        n_lat = np.where(on_ok, np.maximum(t_hi - t_lo + 1, 0), 0) if levels else np.zeros(n, np.int64)
         n_max = int(n_lat.max()) if n_lat.size else 0
         t = t_lo[:, None] + np.arange(n_max)[None, :]
         lat_ok = np.arange(n_max)[None, :] < n_lat[:, None]
         d_lat = t * dl
-        p_lat = _pmg_for_dsoc(d_lat, beta[:, None], alpha[:, None], gamma[:, None])
+        if bat.state_dependent:
+            # the lattice is one of pack currents: P_M/G from the terminal power V_oc I - R I² at soc_pct
+            p_b = bat.terminal_power_from_current_w(bat.current_for_increment_a(d_lat), soc_pct)
+            p_lat = bat.mg_power_for_terminal_w(p_b, p_ac[:, None])
+        else:
+            p_lat = _pmg_for_dsoc(d_lat, beta[:, None], alpha[:, None], gamma[:, None])
         p_lat = np.where(lat_ok, np.clip(p_lat, on_lo[:, None], on_hi[:, None]), on_hi[:, None])
-        p_mg_on = np.concatenate([on_hi[:, None], on_lo[:, None], p_lat], axis=1)
+        ends = [on_hi[:, None], on_lo[:, None]]
+        if bat.state_dependent:
+            # the pack's M/G loss has a no-load knee at P_M/G = 0: the engine alone (M/G idle) is a control
+            ends.append(np.clip(0.0, on_lo, on_hi)[:, None])
+            idle_ok = (on_lo <= 0.0) & (on_hi >= 0.0)
+        p_mg_on = np.concatenate([*ends, p_lat], axis=1)
         n_pmg = p_mg_on.shape[1]
-        extra = {"t_lo": t_lo, "n_lat": n_lat, "n_gen": 3, "lat_ok": lat_ok, "d_lat": d_lat}
+        extra = {"t_lo": t_lo, "n_lat": n_lat, "n_gen": 1 + len(ends), "lat_ok": lat_ok, "d_lat": d_lat}
     else:
         raise ValueError(f"grid must be 'pmg' or 'lattice', got {grid!r}")
     p_mg = np.concatenate([p_mg_off[:, None], p_mg_on], axis=1)
@@ -209,14 +237,19 @@ def control_set(p_trac_w, p_ac_w, plant: PlantParams, n_pmg: int, t_s=None, chec
     p_eng = np.where(valid, p_eng, 0.0)
     fuel = np.concatenate([np.zeros((n, 1)), pt.engine_fuel_power_w(p_eng[:, 1:], eng) * plant.battery.dt_s], axis=1)
     fuel = np.where(valid, fuel, np.inf)
-    p_ac_cols = np.repeat(p_ac[:, None], n_pmg + 1, axis=1)
-    dsoc = bat.soc_increment_pct(p_mg, p_ac_cols, soc_pct)
+    # SOC increments: every column, or (lattice) the generic columns; the lattice levels' are t h / n_sub
+    g = extra["n_gen"] if grid == "lattice" else n_pmg + 1
+    p_ac_cols = np.repeat(p_ac[:, None], g, axis=1)
+    dsoc = np.empty_like(p_mg)
+    dsoc[:, :g] = bat.soc_increment_pct(p_mg[:, :g], p_ac_cols, soc_pct)
     if bat.state_dependent:
-        extra["p_bat_w"] = bat.terminal_power_w(p_mg, p_ac_cols)
+        extra["p_bat_w"] = bat.terminal_power_w(p_mg, np.repeat(p_ac[:, None], n_pmg + 1, axis=1))
     if grid == "lattice":
         lat_ok = extra.pop("lat_ok")
-        valid[:, 3:] &= lat_ok
-        dsoc[:, 3:] = extra.pop("d_lat")                       # exactly on the lattice
+        valid[:, g:] &= lat_ok
+        if bat.state_dependent:
+            valid[:, 3] &= idle_ok
+        dsoc[:, g:] = extra.pop("d_lat")                       # exactly on the lattice
         fuel = np.where(valid, fuel, np.inf)
     dsoc = np.where(valid, dsoc, 0.0)
     return {"p_eng_w": p_eng, "p_mg_w": p_mg, "fuel_j": fuel, "dsoc_pct": dsoc, "valid": valid, **extra}
@@ -232,6 +265,21 @@ class CostToGo:
     b_hi: float
     J_lo: float
     J_hi: float
+
+
+class _CostToGoRows:
+    """The compiled kernel's cost-to-go as a sequence of :class:`CostToGo` (made on access)."""
+
+    def __init__(self, J, b_lo, b_hi, J_lo, J_hi):
+        self.J, self.b_lo, self.b_hi, self.J_lo, self.J_hi = J, b_lo, b_hi, J_lo, J_hi
+
+    def __len__(self) -> int:
+        return self.J.shape[0]
+
+    def __getitem__(self, k: int) -> CostToGo:
+        if not -len(self) <= k < len(self):
+            raise IndexError(k)
+        return CostToGo(self.J[k], float(self.b_lo[k]), float(self.b_hi[k]), float(self.J_lo[k]), float(self.J_hi[k]))
 
 
 def _inside(x0: float, h: float, n_s: int, b_lo: float, b_hi: float):
@@ -442,11 +490,14 @@ class DPSolution:
     def h(self) -> float:
         return float(self.soc_grid_pct[1] - self.soc_grid_pct[0])
 
-    def step_controls(self, k: int, p_trac_w: float | None = None, p_ac_w: float | None = None) -> dict:
+    def step_controls(self, k: int, p_trac_w: float | None = None, p_ac_w: float | None = None,
+                      soc_pct: float | None = None) -> dict:
+        """The control set of step ``k`` (at ``soc_pct`` [%] for a SOC-dependent battery; default SOC(0))."""
         pt_ = self.p_trac_w[k] if p_trac_w is None else p_trac_w
         pa_ = self.p_ac_w[k] if p_ac_w is None else p_ac_w
+        soc = self.soc0_pct if soc_pct is None else soc_pct
         c = control_set([pt_], [pa_], self.plant, self.n_pmg, check=False, grid=self.control_grid, h_pct=self.h,
-                        n_sub=self.n_sub, soc_pct=self.soc0_pct)  # a SOC-dependent dsoc is re-evaluated in _dsoc_at
+                        n_sub=self.n_sub, soc_pct=soc)  # a SOC-dependent dsoc is re-evaluated in _dsoc_at
         return {key: (v[0] if isinstance(v, np.ndarray) else v) for key, v in c.items()}
 
     @property
@@ -456,8 +507,8 @@ class DPSolution:
 
     def _dsoc_at(self, c: dict, soc_pct: float) -> np.ndarray:
         """SOC increments of a step's controls at ``soc_pct`` (per-state for a SOC-dependent battery)."""
-        if not self.battery.state_dependent:
-            return c["dsoc_pct"]
+        if not self.battery.state_dependent or self.control_grid == "lattice":
+            return c["dsoc_pct"]           # SOC-independent, or a lattice built at soc_pct (step_controls)
         d = self.battery.soc_increment_from_terminal_pct(c["p_bat_w"], soc_pct)
         return np.where(c["valid"], d, 0.0)
 
@@ -467,7 +518,7 @@ class DPSolution:
         When no control is feasible (the state has left the reachable set), the control that moves
         SOC towards it is returned and ``value_j`` is inf.
         """
-        c = self.step_controls(k, p_trac_w, p_ac_w)
+        c = self.step_controls(k, p_trac_w, p_ac_w, soc_pct)
         c["dsoc_pct"] = self._dsoc_at(c, soc_pct)
         V = evaluate([soc_pct], c["dsoc_pct"], c["fuel_j"], self.ctg[k + 1], self.soc_grid_pct[0], self.h)[0]
         j = int(np.argmin(V))
@@ -574,7 +625,8 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     n_pmg : int
         Engine-on ``P_M/G`` levels per step for ``control_grid="pmg"`` (≥ 2; default 201).
     control_grid : {"auto", "lattice", "pmg"}
-        ``"auto"`` (default): ``"lattice"`` for Eq. (3), ``"pmg"`` for a SOC-dependent battery.
+        ``"auto"`` (default): ``"lattice"`` (on the physical pack a lattice of pack currents, see
+        the module notes).
         ``"lattice"``: engine-on levels whose SOC increments are the multiples of
         ``h / n_sub`` in the admissible range plus the two range ends (≈ ``n_sub ×`` range / h
         levels, e.g. ≈ 190 at h = 0.05 %, n_sub = 4); ``"pmg"``: ``n_pmg`` levels uniform in
@@ -589,10 +641,12 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         Terminal target [%]; default ``soc0_pct``.
     phi_quad_j_per_pct2 : float
         Optional quadratic terminal penalty [J/%²].
-    kernel : {"auto", "fast", "reference"}
-        Shift-structured kernel or the straightforward ``np.interp`` one (same result); ``"auto"``
-        (default) takes the fast one for Eq. (3) and the reference one (per-state increments) for
-        a SOC-dependent battery, which the fast kernel cannot represent.
+    kernel : {"auto", "compiled", "fast", "reference"}
+        ``"compiled"``: the compiled backward pass (:mod:`hevptm.solvers.dp_kernels`; Eq. (3) on
+        either control grid, the physical pack on its lattice); ``"fast"``: the NumPy shift kernel
+        (Eq. 3); ``"reference"``: the straightforward ``np.interp`` one (Eq. 3 on either grid, the
+        physical pack on ``"pmg"`` with per-state increments).  ``"auto"`` (default): compiled,
+        except the physical pack on ``"pmg"``, which takes the reference.
     t_s : array (n,), optional
         Step times [s] for messages; default ``0..n-1``.
 
@@ -623,15 +677,24 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     check_range("soc0_pct", soc0, bat.soc_min_pct, bat.soc_max_pct, "%")
     if terminal not in ("equal", "cost"):
         raise ValueError(f"terminal must be 'equal' or 'cost', got {terminal!r}")
-    if kernel not in ("auto", "fast", "reference"):
-        raise ValueError(f"kernel must be 'auto', 'fast' or 'reference', got {kernel!r}")
+    if kernel not in ("auto", "compiled", "fast", "reference"):
+        raise ValueError(f"kernel must be 'auto', 'compiled', 'fast' or 'reference', got {kernel!r}")
+    if control_grid == "auto":
+        control_grid = "lattice"
+    if control_grid not in ("lattice", "pmg"):
+        raise ValueError(f"control_grid must be 'lattice' or 'pmg', got {control_grid!r}")
+    phys_lattice = model.state_dependent and control_grid == "lattice"
     if kernel == "auto":
-        kernel = "reference" if model.state_dependent else "fast"
+        kernel = "reference" if model.state_dependent and control_grid == "pmg" else "compiled"
     if kernel == "fast" and model.state_dependent:
         raise ValueError(f"kernel='fast' needs a SOC-independent increment; the {model.name!r} battery "
-                         "depends on SOC: use kernel='reference' (or 'auto')")
-    if control_grid == "auto":
-        control_grid = "pmg" if model.state_dependent else "lattice"
+                         "depends on SOC: use kernel='compiled' or 'reference' (or 'auto')")
+    if kernel == "compiled" and model.state_dependent and control_grid == "pmg":
+        raise ValueError(f"kernel='compiled' takes the {model.name!r} battery on control_grid='lattice'; "
+                         "control_grid='pmg' needs kernel='reference' (or 'auto')")
+    if kernel == "reference" and phys_lattice:
+        raise ValueError(f"the {model.name!r} battery's lattice controls depend on SOC, which the reference kernel "
+                         "cannot represent: use control_grid='pmg' with kernel='reference', or kernel='compiled'")
     if int(n_pmg) < 2:
         raise ValueError(f"n_pmg must be >= 2, got {n_pmg}")
     n_pmg = int(n_pmg)
@@ -649,23 +712,43 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
     soc_f = soc0 if soc_final_pct is None else float(soc_final_pct)
     check_range("soc_tol_pct", soc_tol_pct, 0.0, 100.0, "%")
 
-    if control_grid not in ("lattice", "pmg"):
-        raise ValueError(f"control_grid must be 'lattice' or 'pmg', got {control_grid!r}")
-    ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid=control_grid, h_pct=h, n_sub=int(n_sub),
-                      soc_pct=soc0)
+    if phys_lattice:
+        # the three SOC-independent columns (off and the engine-on range ends); the lattice levels
+        # between them are the pack currents of SOC increments t h / n_sub (see dp_kernels)
+        ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid="lattice", h_pct=h, n_sub=int(n_sub),
+                          soc_pct=soc0, levels=False)
+    else:
+        ctl = control_set(p_trac, p_ac, plant, n_pmg, t_s=t_s, check=True, grid=control_grid, h_pct=h,
+                          n_sub=int(n_sub), soc_pct=soc0)
     n_cols = ctl["dsoc_pct"].shape[1]
-    if terminal == "equal":
+    if terminal == "equal" and phys_lattice:
+        if 2.0 * soc_tol_pct < h / int(n_sub) - 1e-12:
+            raise ValueError(f"soc_tol_pct = {soc_tol_pct} % is below half the lattice spacing h / n_sub = "
+                             f"{h / int(n_sub):.4f} %: the terminal window would fall between controls. Use "
+                             f"soc_tol_pct >= {h / int(n_sub) / 2:.4f} % or a larger n_sub")
+    elif terminal == "equal":
         # the union of the terminal window shifted by the discrete controls must have no gaps
         # (otherwise the boundary lines would enclose unreachable states): window >= control spacing
-        on = np.where(valid_cols := ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
-        srt = np.sort(on, axis=1)
-        spacing = float(np.nanmax(np.diff(srt, axis=1))) if srt.shape[1] > 1 and np.isfinite(srt).sum() > 1 else 0.0
+        if control_grid == "lattice":
+            # sorted by construction: range end, lattice levels t h / n_sub (spacing dl), range end
+            dl = h / int(n_sub)
+            d_a, d_b, n_l = ctl["dsoc_pct"][:, 1], ctl["dsoc_pct"][:, 2], ctl["n_lat"]
+            t_a = ctl["t_lo"] * dl
+            gap = np.where(n_l >= 2, dl, np.where(n_l == 1, np.maximum(t_a - d_a, d_b - t_a), d_b - d_a))
+            spacing = float(gap[ctl["valid"][:, 1]].max()) if ctl["valid"][:, 1].any() else 0.0
+        else:
+            on = np.where(ctl["valid"][:, 1:], ctl["dsoc_pct"][:, 1:], np.nan)
+            srt = np.sort(on, axis=1)
+            spacing = float(np.nanmax(np.diff(srt, axis=1))) if srt.shape[1] > 1 and np.isfinite(srt).sum() > 1 else 0.0
         if 2.0 * soc_tol_pct < spacing - 1e-12:
             raise ValueError(
                 f"soc_tol_pct = {soc_tol_pct} % is below half the engine-on SOC-increment spacing of the control grid "
                 f"({spacing:.4f} %): the terminal window would fall between controls. Use soc_tol_pct >= "
                 f"{spacing / 2:.4f} % or a finer control grid (n_sub / n_pmg)")
-    if control_grid == "lattice":
+    if phys_lattice:
+        d_on = ctl["dsoc_pct"][:, 1:3] / (h / int(n_sub))
+        ncol_k = ctl["n_gen"] + np.where(ctl["valid"][:, 1], np.floor(d_on[:, 1] + 1e-9) - np.ceil(d_on[:, 0] - 1e-9) + 1, 0).astype(int)
+    elif control_grid == "lattice":
         ncol_k = ctl["n_gen"] + ctl["n_lat"]
     else:
         ncol_k = np.full(n, n_cols)
@@ -730,7 +813,15 @@ def solve_dp(p_trac_w, p_ac_w, plant: PlantParams, soc0_pct: float, *,
         if kernel == "fast" else None
     n_ref_steps = 0
     last = time.perf_counter()
-    for k in range(n - 1, -1, -1):
+    if kernel == "compiled":
+        c_n = ctg[n]
+        J, b_lo, b_hi, J_lo, J_hi, status = run_backward(xg, hi_r, EPS_CELLS * h, (c_n.J, c_n.b_lo, c_n.b_hi, c_n.J_lo,
+                                                         c_n.J_hi), ctl, control_grid, int(n_sub), plant, p_trac, p_ac)
+        if status >= 0:
+            raise TerminalInfeasibleError(status, float(t_s[status]), "no SOC in the grid range can reach the terminal "
+                                          f"set [{t_lo:.3f}, {t_hi:.3f}] % from this second")
+        ctg = _CostToGoRows(J, b_lo, b_hi, J_lo, J_hi)
+    for k in range(n - 1, -1, -1) if kernel != "compiled" else ():
         nxt = ctg[k + 1]
         if model.state_dependent:
             b_lo = max(x0, boundary(nxt.b_lo, k, np.nanmax))

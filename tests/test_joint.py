@@ -17,6 +17,7 @@ from hevptm.formulations.params import ParameterError
 from hevptm.formulations.scenario import load_scenario
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.vehicle import step_kinematics
+from hevptm.sim.replay import repair_and_replay
 from hevptm.studies.cli import main
 from hevptm.studies.joint import DRIVEN_NOTE, PLANNED_NOTE, corridor_case, cycle_case, drive, scenario_for
 
@@ -66,16 +67,79 @@ def test_joint_replay_is_feasible_comfortable_and_charge_sustaining(study):
         # comfort is matched: the joint's mean cabin temperature after the cool-down is not higher
         assert r["joint"]["mean_cabin_after_cooldown_c"] <= r["sequential"]["mean_cabin_after_cooldown_c"] + 0.01
         assert r["joint_replay_ok"]
-    # on the physical battery the joint is not worse, or the reason is given
-    phys = s["batteries"]["physical"]
-    assert phys["joint_energy_mj"] <= phys["sequential_energy_mj"] * (1 + 1e-3) or phys["joint_not_better_reason"]
+    for b, r in s["batteries"].items():
+        _assert_dominates(r)
     # the plan that was scored is the one written
     plan = pd.read_csv(out / "plan.csv")
     ts = pd.read_csv(out / "cases" / "physical" / "joint" / "timeseries.csv")
     np.testing.assert_allclose(ts["v_mps"], plan["v_joint_physical_mps"], atol=1e-5)
 
 
-def test_decomposition_freezes_each_coupling(tmp_path):
+def _assert_dominates(r):
+    """The returned joint plan is never beaten by the sequential chain, a decomposition or the coupled
+    NLP's plan, all scored by the same plant replay; the refinement's accepted replays never rise."""
+    rel = 1 + 1e-6
+    assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * rel
+    assert r["joint_energy_mj"] <= r["coupled_energy_mj"] * rel
+    if r["decomposition"]:
+        assert r["joint_energy_mj"] <= r["decomposition_best_energy_mj"] * rel
+        assert r["decomposition_best_energy_mj"] == min(d["energy_mj"] for d in r["decomposition"].values()
+                                                        if d["admissible"])
+    path = r["refinement"]["energy_path_mj"]
+    assert len(path) >= 1 and all(b <= a for a, b in zip(path, path[1:]))
+    assert r["planned"]["joint_energy_mj"] <= min(path) * rel
+    assert r["planned"]["joint_energy_mj"] <= r["planned"]["sequential_energy_mj"] * rel
+    assert r["joint_replay_ok"]
+    co = r["coordinated"]
+    if co is not None:
+        # the coordinated plan is one of the joint procedure's candidates; as planned it never loses to the
+        # sequential plan it starts from (the best replay seen is kept)
+        assert r["joint_energy_mj"] <= co["energy_mj"] * rel and co["energy_mj"] == r["coordinated_energy_mj"]
+        assert co["planned_energy_mj"] <= r["planned"]["sequential_energy_mj"] * rel
+        assert co["rounds"] >= 1 and all(v > 0 for v in co["value_path_j_per_pct"] if v is not None)
+        stages = [x["stage"] for x in co["stages"]]
+        assert stages[0] == "sequential" and stages[1:3] == ["speed", "ac"]
+
+
+def test_a_failed_refinement_round_ends_the_refinement_and_keeps_the_start(monkeypatch):
+    """A fixed-mode NLP that does not converge is recorded as the last round; the start plan stays the result."""
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="eq3")
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
+    v = case.reference["v_mps"].to_numpy()
+    pol = {"v_mps": v, "w_bl_kgps": np.full(40, 0.08), "t_evap_sp_c": np.full(40, 8.0)}
+    res, _ = repair_and_replay(v, pol["w_bl_kgps"], pol["t_evap_sp_c"], scn)
+
+    def fail(*args, **kwargs):
+        raise sj.JointSolveError("joint model (engine modes fixed): IPOPT returned Infeasible_Problem_Detected",
+                                 status="Infeasible_Problem_Detected", iterations=7, build_s=0.1, solve_s=0.2)
+
+    monkeypatch.setattr(sj, "solve_joint", fail)
+    ref = sj.refine_fixed_modes(sc, scn.plant, pol, res, lambda p: pytest.fail("no plan to score"))
+    assert ref.policy is pol and ref.replay is res and not ref.improved and ref.rounds == 1
+    assert ref.energy_path_mj == [res.summary["energy_equiv_mj"]]
+    assert "Infeasible_Problem_Detected" in ref.steps[-1]["status"] and not ref.steps[-1]["accepted"]
+    assert ref.solve_s == pytest.approx(0.3)
+
+
+def test_the_refinement_fixes_the_engine_modes_of_the_repair():
+    """With the modes fixed the joint model's fuel is the exact fuel line: zero where the engine is off."""
+    case = cycle_case("udds", 0, 40, SC.plant)
+    scn = SC.updated(battery="physical")
+    sc, _, _ = scenario_for(case, scn, 0.1, None)
+    modes = np.zeros(40)
+    modes[10:20] = 1.0
+    m = build_joint_model(sc, scn.plant, mg_loss="exact", engine_modes=modes)
+    assert all(m.split.u[k].fixed and m.split.u[k].value == modes[i] for i, k in enumerate(m.steps))
+    k_on = list(m.steps)[12]
+    m.split.p_eng[k_on].set_value(2e4)
+    eng = scn.plant.engine
+    assert pyo.value(m.split.fuel_w[k_on]) == pytest.approx(pt.engine_fuel_power_w(2e4, eng), rel=1e-12)
+    with pytest.raises(ParameterError, match="engine_modes needs 40 values of 0 or 1"):
+        build_joint_model(sc, scn.plant, engine_modes=np.full(40, 0.5))
+
+
+def test_decomposition_freezes_each_coupling_and_the_joint_plan_dominates_it(tmp_path):
     rc = main(["joint", "--duration", "100", "--battery", "eq3", "--no-plot", "--out", str(tmp_path)])
     assert rc == 0
     r = json.loads((tmp_path / "summary.json").read_text())["batteries"]["eq3"]
@@ -83,6 +147,17 @@ def test_decomposition_freezes_each_coupling(tmp_path):
     for cpl, d in r["decomposition"].items():
         assert d["feasible"] and d["terminal_soc_ok"]
         assert d["gap_lost_pct_points"] == pytest.approx(r["sequential_gap_pct"] - d["gap_pct"])
+    _assert_dominates(r)
+    # the refinement starts from the best of the candidates and, with the exact fuel line and battery and
+    # the engine modes fixed, its NLP objective is close to its replay (the relaxation's is not)
+    rf = r["refinement"]
+    cands = {"sequential": r["sequential_energy_mj"], "coupled": r["coupled_energy_mj"],
+             **{f"{c} frozen": d["energy_mj"] for c, d in r["decomposition"].items()}}
+    assert rf["start"] in cands and cands[rf["start"]] == pytest.approx(min(cands.values()), rel=1e-12)
+    assert rf["steps"][0]["energy_mj"] == pytest.approx(min(cands.values()), rel=1e-12)
+    if rf["improved"]:
+        assert r["joint_plan"] == "refined"
+        assert abs(rf["final_mismatch_mj"]) < 0.25 * abs(r["joint_relaxation_mismatch_mj"])
 
 
 def _synthetic_corridor():
@@ -129,7 +204,7 @@ def test_a_cycle_window_is_scored_as_planned():
 def corridor_study(tmp_path_factory):
     out = tmp_path_factory.mktemp("joint_corridor")
     rc = main(["joint", "--source", "corridor", "--release", "120", "--duration", "120", "--no-decomposition",
-               "--no-plot", "--out", str(out)])
+               "--no-coordinated", "--no-plot", "--out", str(out)])
     return rc, out, json.loads((out / "summary.json").read_text())
 
 
@@ -137,7 +212,8 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
     """Both sides' plans go through SUMO in the same traffic; the scored traces are the as-driven ones."""
     rc, out, s = corridor_study
     assert rc == 0 and s["driven"] == DRIVEN_NOTE
-    assert s["drive"]["sumo_runs"] == 4   # sequential, joint on each battery, the follower check
+    # sequential, the follower check, and per battery the coupled NLP's plan and the refined one
+    assert s["drive"]["sumo_runs"] == 2 + sum(1 + r["refinement"]["improved"] for r in s["batteries"].values())
     # the follower alone departs little from a plan the traffic allowed (the eco controller's own drive)
     chk = s["drive"]["follower_check"]
     assert chk["rms_speed_diff_mps"] < 0.2 and chk["max_abs_arrival_delay_s"] < 0.5 and chk["start_offset_s"] == 0
@@ -159,7 +235,7 @@ def test_corridor_plans_are_driven_through_sumo_and_the_as_driven_traces_scored(
             assert f["comfort_max_excess_c"] <= 0.05
         assert r["sequential_gap_pct"] == pytest.approx(
             100 * (r["sequential_energy_mj"] - r["joint_energy_mj"]) / r["sequential_energy_mj"])
-        assert r["joint_energy_mj"] <= r["sequential_energy_mj"] * (1 + 1e-3) or r["joint_not_better_reason"]
+        _assert_dominates(r)
     md = (out / "comparison.md").read_text()
     assert "How far the as-driven traces depart from the plans" in md and "as planned" in md
 
