@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 import pyomo.environ as pyo
+from pyomo.common.gc_manager import PauseGC
 
 from hevptm.formulations.battery import SocWindowError
 from hevptm.formulations.blocks import add_horizon, set_scaling
@@ -77,7 +78,8 @@ class NlpOutcome:
 
 def _solve(m, options: dict | None, tee: bool) -> tuple[pyo.SolverResults, float]:
     """IPOPT on a planning problem (:func:`hevptm.solvers.nlp.solve_nlp`)."""
-    res, _, solve_s = solve_nlp(m, "planning", options, tee=tee)
+    with PauseGC():  # the NL route and the results build Pyomo objects by the ten thousand
+        res, _, solve_s = solve_nlp(m, "planning", options, tee=tee)
     return res, solve_s
 
 
@@ -101,13 +103,14 @@ def solve_stage1(task: DrivingTask, plant: PlantParams, *, options: dict | None 
         IPOPT failed (status named).
     """
     t0 = time.perf_counter()
-    m = pyo.ConcreteModel(name="stage1_speed")
-    horizon = add_horizon(m, task.duration_s, 1.0)
-    m.speed = pyo.Block()
-    add_longitudinal_block(m.speed, horizon, plant, task)
-    m.obj = pyo.Objective(expr=m.speed.stage1_cost_j, doc="Stage I proxy [J]")
-    set_scaling(m, m.obj, 1e-3)
-    scale_in_place(m)
+    with PauseGC():
+        m = pyo.ConcreteModel(name="stage1_speed")
+        horizon = add_horizon(m, task.duration_s, 1.0)
+        m.speed = pyo.Block()
+        add_longitudinal_block(m.speed, horizon, plant, task)
+        m.obj = pyo.Objective(expr=m.speed.stage1_cost_j, doc="Stage I proxy [J]")
+        set_scaling(m, m.obj, 1e-3)
+        scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):
@@ -175,7 +178,8 @@ def solve_joint(scenario: JointScenario, plant: PlantParams, *, frozen: dict | N
 
 def _solve_joint(scenario, plant, frozen, warm, options, tee, mg_loss, engine_modes=None) -> NlpOutcome:
     t0 = time.perf_counter()
-    m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss, engine_modes=engine_modes)
+    with PauseGC():  # millions of Pyomo objects: the cyclic collector's passes cost ~1/3 of the build
+        m = build_joint_model(scenario, plant, frozen=frozen, warm=warm, mg_loss=mg_loss, engine_modes=engine_modes)
     what = (" (frozen: " + ", ".join(sorted(frozen)) + ")" if frozen else "") + (
         " (engine modes fixed)" if engine_modes is not None else "")
     return solve_joint_model(m, f"joint model{what}", options=options, tee=tee, t0=t0)
@@ -203,7 +207,8 @@ def solve_joint_model(m, label: str, *, objective=None, options: dict | None = N
     """
     t0 = time.perf_counter() if t0 is None else t0
     obj = m.obj if objective is None else objective
-    scale_in_place(m)
+    with PauseGC():
+        scale_in_place(m)
     build_s = time.perf_counter() - t0
     res, solve_s = _solve(m, options, tee)
     if not _ok(res):
