@@ -252,11 +252,13 @@ def test_latex_escapes_everything_and_compiles(tmp_path, name):
     tex = path.read_text()
     check_latex(tex)
     assert r"\begin{aligned}" in tex and "Parameters (data files)" in tex
-    if shutil.which("pdflatex"):
-        run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", path.name], cwd=tmp_path,
-                             capture_output=True, text=True, timeout=120)
-        assert run.returncode == 0, run.stdout[-2000:]
-        assert (tmp_path / f"{name}.pdf").stat().st_size > 10_000
+    if not shutil.which("pdflatex"):
+        pytest.skip("pdflatex not found: the LaTeX export was checked but not compiled (`make test` installs "
+                    "texlive-latex-base and texlive-latex-recommended when run as root on Debian)")
+    run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", path.name], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stdout[-2000:]
+    assert (tmp_path / f"{name}.pdf").stat().st_size > 10_000
 
 
 def _tagged_names(latex: str) -> set[str]:

@@ -163,11 +163,23 @@ def test_corrupted_unit_index_recomputes(tmp_path, capsys):
 BASE = dict(n_stops=1, stop_s=8, cruise_s=10)
 ECO = dict(n_stops=1, stop_s=6, cruise_s=12, accel_mps2=0.8, decel_mps2=0.8)
 
+# The study killed with kill -9 holds still once two of its cases are saved and recorded (it announces
+# it in a file and sleeps), so the kill always finds the same state, whatever the machine's load.
 STUDY = f"""
-import sys
+import sys, time
+from pathlib import Path
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.scenario import load_scenario
+from hevptm.studies import rundir
 from hevptm.studies.sequential import run_sequential
+finish, finished = rundir.RunDir.finish_unit, []
+def finish_then_hold(self, name, key):
+    finish(self, name, key)
+    finished.append(name)
+    if len(finished) == 2:
+        Path(sys.argv[2]).write_text(" ".join(finished))
+        time.sleep(3600)
+rundir.RunDir.finish_unit = finish_then_hold
 run_sequential(stop_and_go_trace(**{BASE!r}), stop_and_go_trace(**{ECO!r}), sys.argv[1], load_scenario(), progress=False)
 """
 
@@ -188,18 +200,18 @@ def _units(out: Path) -> dict:
 
 def test_kill_9_then_rerun_gives_the_same_files(uninterrupted, tmp_path):
     a, _ = uninterrupted
-    b = tmp_path / "b"
-    proc = subprocess.Popen([sys.executable, "-c", STUDY, str(b)])
+    b, holding = tmp_path / "b", tmp_path / "holding"
+    proc = subprocess.Popen([sys.executable, "-c", STUDY, str(b), str(holding)])
     try:
-        deadline = time.monotonic() + 600
-        while len(_units(b)) < 2 and proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.02)
-        finished_first = proc.poll() is not None
+        while not holding.exists() and proc.poll() is None:
+            time.sleep(0.05)
+        ended_first = proc.poll()
         os.kill(proc.pid, signal.SIGKILL)
     finally:
         proc.wait()
-    assert not finished_first, "the study ended before it could be killed"
-    assert not (b / "summary.json").exists() and 2 <= len(_units(b)) < len(CASES)
+    assert ended_first is None, f"the study ended (exit code {ended_first}) before it held still"
+    saved = holding.read_text().split()
+    assert not (b / "summary.json").exists() and sorted(_units(b)) == sorted(saved) and len(saved) == 2
     run_sequential(stop_and_go_trace(**BASE), stop_and_go_trace(**ECO), b, SC, progress=False)
     ta, tb = _tree(a), _tree(b)
     assert sorted(ta) == sorted(tb)

@@ -1,7 +1,7 @@
 """The SUMO corridor: network build and cache, the libsumo interface, the stop-bar crossing log."""
 
+import re
 import shutil
-import time
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -175,12 +175,15 @@ def test_time_cap_is_hard(files):
 
 
 def test_gridlock_is_detected_quickly(files):
-    start = time.perf_counter()
-    with tr.CorridorSimulation(seed=0, max_time_s=3600.0, demand_scale=8.0, files=files) as sim:
-        with pytest.raises(tr.GridlockError, match="wait for insertion"):
+    """Quickly in simulated time: at a periodic check, within the first 600 of the 3600 s asked for."""
+    crit = tr.GridlockCriteria()
+    with tr.CorridorSimulation(seed=0, max_time_s=3600.0, demand_scale=8.0, files=files, gridlock=crit) as sim:
+        with pytest.raises(tr.GridlockError, match="wait for insertion") as err:
             sim.run_until(3600.0)
-        assert sim.time_s < 600.0
-    assert time.perf_counter() - start < 30.0
+        t_detect_s = sim.time_s
+    pending, at_s = re.search(r"(\d+) vehicles wait for insertion at ([\d.]+) s", str(err.value)).groups()
+    assert int(pending) > crit.max_pending and float(at_s) == pytest.approx(t_detect_s)
+    assert t_detect_s < 600.0 and t_detect_s % crit.check_every_s == pytest.approx(0.0, abs=1e-6)
 
 
 # -- bad corridor files and the cache -----------------------------------------------------------
