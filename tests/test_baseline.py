@@ -16,11 +16,19 @@ def _controllers(sc=SC):
     return ConstantSetpointAC.from_scenario(sc), RuleBasedSplit.from_scenario(sc)
 
 
+# README "Baselines and fuel economy" (35 °C, 800 W solar, SOC start 60 %): fuel [g], SOC end [%],
+# equivalent energy [MJ], SOC-corrected fuel economy [mpg], A/C energy [MJ], as printed
+BASELINES = {"udds": ("353.0", "59.87", "15.05", "59.5", "2.09"),
+             "hwfet": ("437.8", "59.97", "18.65", "66.1", "1.16")}
+
+
 @pytest.mark.parametrize("cycle", ["udds", "hwfet"])
-def test_rule_based_split_is_charge_sustaining(cycle):
+def test_rule_based_split_is_charge_sustaining_with_the_printed_figures(cycle):
     s = simulate(load_trace(cycle), *_controllers(), SC).summary
     assert abs(s["soc_end_pct"] - s["soc_start_pct"]) <= 1.0
-    assert 30.0 < s["fuel_economy_mpg"] < 90.0
+    got = (f"{s['fuel_g']:.1f}", f"{s['soc_end_pct']:.2f}", f"{s['energy_equiv_mj']:.2f}",
+           f"{s['fuel_economy_mpg']:.1f}", f"{s['ac_energy_mj']:.2f}")
+    assert got == BASELINES[cycle]
 
 
 def test_constant_setpoint_tracks_26c_after_cooldown():

@@ -81,7 +81,7 @@ def test_eq3_and_physical_agree_over_the_operating_range():
     # at low A/C power the two agree over the whole propulsion range: within 11 % of |P_M/G| + P_A/C
     low = pac == pac.min()
     big = low & (np.abs(pmg) >= 5e3)
-    assert np.max(rel[big]) < 0.11
+    assert np.max(rel[big]) < 0.11 and f"{100 * np.max(rel[big]):.0f}" == "11"
     # A/C off (Eq. 3's other branch, xi7..xi9) against the pack without A/C: within 13 % (largest at full
     # regeneration, where Eq. (3) recovers ~72 % and the pack ~85 % of the M/G power)
     e3, ph = battery_model(PLANT), battery_model(PHYS)
@@ -90,24 +90,61 @@ def test_eq3_and_physical_agree_over_the_operating_range():
     off_e3 = -e3.soc_increment_pct(p, 0.0) * e3.params.energy_per_pct_j
     off_ph = -ph.soc_increment_pct(p, 0.0, 60.0) * (ph.energy_drawn_j(61.0, 59.0) / 2.0)
     assert np.max(np.abs(off_e3 - off_ph) / np.abs(p)) < 0.13
+    assert f"{100 * np.max(np.abs(off_e3 - off_ph) / np.abs(p)):.0f}" == "13"
+    # at full regeneration Eq. (3) recovers ~72 % of the M/G power, the pack ~85 %
+    assert (f"{100 * off_e3[0] / p[0]:.0f}", f"{100 * off_ph[0] / p[0]:.0f}") == ("72", "85")
     # with the A/C on, Eq. (3)'s positive cross term xi3 P_M/G P_A/C makes propulsion *cheaper* the
     # more A/C power is drawn: at 2.2 kW A/C and 20 kW it draws >= 15 % less than the pack — the
     # artefact an optimizer that chooses the A/C power would exploit, hence the cross-check
     i = np.argmin(np.abs(pmg[0] - 20e3))
-    assert p_e3[-1, i] < 0.85 * p_ph[-1, i]
+    assert p_e3[-1, i] < 0.85 * p_ph[-1, i] and f"{100 * (1 - p_e3[-1, i] / p_ph[-1, i]):.0f}" == "23"
     assert p_e3[-1, i] < p_e3[0, i] and p_ph[-1, i] > p_ph[0, i]
     # beyond its trusted A/C range, more A/C power raises Eq. (3)'s SOC; never the pack's
     assert e3.soc_increment_pct(0.0, 4400.0) > e3.soc_increment_pct(0.0, 2200.0)
     assert ph.soc_increment_pct(0.0, 4400.0, 60.0) < ph.soc_increment_pct(0.0, 2200.0, 60.0)
 
 
-def test_simulate_physical_udds_within_10pct_of_eq3():
-    tr = load_trace("udds")
-    a = simulate(tr, AC, RuleBasedSplit.from_scenario(SC), SC).summary
-    b = simulate(tr, AC, RuleBasedSplit.from_scenario(SC), SC_PHYS).summary
-    assert b["battery"] == "physical" and b["feasible"]
-    assert abs(b["energy_equiv_mj"] / a["energy_equiv_mj"] - 1) < 0.10
-    assert abs(b["soc_end_pct"] - b["soc_start_pct"]) < 1.5
+# README "Two battery models": battery power drawn [kW] at 60 % SOC, Eq. (3) / pack, as printed.
+# (The README prints 6.3 for Eq. (3) at P_M/G = 5 kW, P_A/C = 0.5 kW; the model gives 6.249 kW.)
+AGREEMENT_TABLE = {  # P_M/G [kW]: {P_A/C [kW]: (Eq. (3), pack)}
+    -20: {0.5: ("-15.1", "-16.7"), 1.5: ("-11.9", "-15.9"), 2.2: ("-9.9", "-15.2")},
+    -5: {0.5: ("-3.7", "-3.7"), 1.5: ("-2.5", "-2.7"), 2.2: ("-2.0", "-2.0")},
+    0: {0.5: ("1.05", "0.80"), 1.5: ("1.52", "1.81"), 2.2: ("1.61", "2.53")},
+    5: {0.5: ("6.2", "6.4"), 1.5: ("6.0", "7.5"), 2.2: ("5.6", "8.2")},
+    20: {0.5: ("24.6", "24.6"), 1.5: ("22.3", "25.8"), 2.2: ("20.5", "26.7")},
+}
+
+
+def test_agreement_table_as_printed():
+    e3, ph = battery_model(PLANT), battery_model(PHYS)
+    for pmg_kw, row in AGREEMENT_TABLE.items():
+        for pac_kw, printed in row.items():
+            pmg, pac = pmg_kw * 1e3, pac_kw * 1e3
+            p_e3 = -e3.soc_increment_pct(pmg, pac) * e3.params.energy_per_pct_j / 1e3
+            p_ph = -ph.soc_increment_pct(pmg, pac, 60.0) * (ph.energy_drawn_j(61.0, 59.0) / 2.0) / 1e3
+            decimals = len(printed[0].split(".")[1])
+            assert (f"{p_e3:.{decimals}f}", f"{p_ph:.{decimals}f}") == printed, (pmg_kw, pac_kw)
+    # over the whole grid: 14 % of |P_M/G| + P_A/C on average, 50 % at most
+    pmg, pac, p_e3, p_ph = agreement_grid()
+    rel = np.abs(p_e3 - p_ph) / (np.abs(pmg) + pac)
+    assert (f"{100 * rel.mean():.0f}", f"{100 * rel.max():.0f}") == ("14", "50")
+
+
+def test_simulate_physical_against_eq3_as_printed():
+    """README: UDDS 15.51 MJ (363.5 g, SOC end 59.71 %) on the pack against 15.05 MJ (353.0 g, 59.87 %)
+    with Eq. (3), +3.1 %; HWFET 19.11 against 18.65 MJ, +2.5 %."""
+    printed = {"udds": (("15.51", "363.5", "59.71"), ("15.05", "353.0", "59.87"), "3.1"),
+               "hwfet": (("19.11", None, None), ("18.65", None, None), "2.5")}
+    for cycle, (phys, eq3, diff) in printed.items():
+        tr = load_trace(cycle)
+        a = simulate(tr, AC, RuleBasedSplit.from_scenario(SC), SC).summary
+        b = simulate(tr, AC, RuleBasedSplit.from_scenario(SC_PHYS), SC_PHYS).summary
+        assert b["battery"] == "physical" and b["feasible"]
+        for s, fig in ((b, phys), (a, eq3)):
+            got = (f"{s['energy_equiv_mj']:.2f}", f"{s['fuel_g']:.1f}", f"{s['soc_end_pct']:.2f}")
+            assert tuple(g if f is not None else None for g, f in zip(got, fig)) == fig, cycle
+        assert f"{100 * (b['energy_equiv_mj'] / a['energy_equiv_mj'] - 1):.1f}" == diff
+        assert abs(b["soc_end_pct"] - b["soc_start_pct"]) < 1.5
 
 
 @pytest.fixture(scope="module")

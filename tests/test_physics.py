@@ -105,18 +105,21 @@ def _cool_down(c, t_amb=35.0, w=0.15, sp=3.0, n=600):
     return math.inf
 
 
-def test_cool_down_time_in_calibration_range():
+def test_cool_down_time_is_the_calibrated_66_s():
+    """README "The plant": at 35 °C ambient a 30 °C cabin reaches 26 °C in 66 s at full blower."""
     c = PLANT.cabin
     assert SC.initial.t_cab_c == 30.0 and SC.ambient.t_amb_c == 35.0
-    assert 60 <= _cool_down(c) <= 120
+    assert _cool_down(c) == 66
 
 
-def test_steady_ac_power_in_calibration_range():
-    trace = pd.DataFrame({"t_s": np.arange(900.0), "v_mps": np.zeros(900)})
+def test_steady_ac_power_is_the_calibrated_1p4_kw():
+    """README "The plant": steady standstill A/C power ≈ 1.4 kW (the last 5 min of an hour at standstill,
+    when the interior mass has settled too; after 15 min it is still 1.59 kW)."""
+    trace = pd.DataFrame({"t_s": np.arange(3600.0), "v_mps": np.zeros(3600)})
     ts = _baseline(trace).timeseries
     tail = ts.iloc[-300:]
     assert abs(tail["t_cab_c"].mean() - 26.0) < 0.1
-    assert 1000.0 <= tail["p_ac_w"].mean() <= 2500.0
+    assert f"{tail['p_ac_w'].mean() / 1e3:.1f}" == "1.4"
     # driving: same cabin, lower A/C power (eta_AC > 1)
     ts2 = _baseline(stop_and_go_trace(n_stops=8)).timeseries
     moving = ts2.iloc[300:][ts2["v_mps"].iloc[300:] > 10]

@@ -132,6 +132,8 @@ def test_two_hour_idle_with_ac_keeps_soc_in_window(battery):
     assert res.timeseries["p_mg_w"].min() < -1000.0
     # and still leaves the short urban stops electric (the band is wide)
     assert s["soc_min_pct"] > 40.0
+    if battery == "eq3":  # README "The plant": within 50.9-61.0 % SOC, 922 g of fuel
+        assert (f"{s['soc_min_pct']:.1f}", f"{s['soc_max_pct']:.1f}", f"{s['fuel_g']:.0f}") == ("50.9", "61.0", "922")
 
 
 def _always_off():
