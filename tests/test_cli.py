@@ -105,3 +105,48 @@ def test_export_every_model(tmp_path, name, fmt):
         assert "| name | size | lower bound | upper bound |" in text and "source" in text
         for v in model.component_objects(__import__("pyomo.environ").environ.Var, descend_into=True):
             assert f"`{v.name}`" in text
+
+
+# --------------------------------------------------------------------------------------------
+# the stage commands end to end on a short cycle (the first 90 s of UDDS)
+
+
+@pytest.fixture(scope="module")
+def short_udds(tmp_path_factory):
+    path = tmp_path_factory.mktemp("cycle") / "udds90.csv"
+    load_trace("udds").iloc[:90].to_csv(path, index=False)
+    return str(path)
+
+
+def test_models_lists_every_registered_model(capsys):
+    assert main(["models"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [ln.split()[0] for ln in lines] == registry.names()
+
+
+@pytest.mark.parametrize("controller", ["constant", "hmpc"])
+def test_cabin_runs_end_to_end(tmp_path, short_udds, controller, capsys):
+    out = tmp_path / controller
+    assert main(["cabin", "--cycle", short_udds, "--controller", controller, "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert len(ts) == 90 and (out / "cabin_fig9.png").stat().st_size > 1000
+    assert s["failed_solves"] == 0 and s["ac_energy_mj"] > 0
+    if controller == "hmpc":
+        # the H-MPC's run sits beside the constant set-point's on the same cycle, and draws less A/C energy
+        const = pd.read_csv(out / "timeseries_constant.csv")
+        assert len(const) == 90 and ts["p_ac_w"].sum() < const["p_ac_w"].sum()
+    assert f"cabin study ({controller})" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("method", ["dp", "mip"])
+def test_powersplit_runs_end_to_end(tmp_path, short_udds, method):
+    out = tmp_path / method
+    assert main(["powersplit", "--cycle", short_udds, "--method", method, "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["method"] == method and s["feasible"] and s["duration_s"] == 90
+    assert abs(s["soc_end_pct"] - s["soc_start_pct"]) <= 0.1 + 1e-9  # the terminal window of both methods
+    assert s["saving_vs_rule_pct"] > 0  # both beat the rule on the same loads, scored on the plant
+    if method == "mip":
+        assert s["status"].startswith("optimal (gap") and s["gap_reached"]
+    assert len(pd.read_csv(out / "timeseries.csv")) == 90
