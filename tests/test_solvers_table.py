@@ -10,6 +10,7 @@ import pytest
 
 from hevptm.formulations.cycles import load_trace, stop_and_go_trace
 from hevptm.formulations.params import ParameterError
+from hevptm.formulations.powertrain import fuel_per_battery_energy
 from hevptm.formulations.scenario import load_scenario
 from hevptm.solvers import convex
 from hevptm.solvers.mip import MIPResult, baseline_loads
@@ -42,8 +43,12 @@ def short_cycle(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def run(short_cycle, tmp_path_factory):
-    out = tmp_path_factory.mktemp("solvers")
-    summary = sv.run_solvers("all", short_cycle, out, time_limit_s=15.0, mip_gap=0.05, progress=False)
+    """`hevptm solvers --stage all` end to end (the command line, in this process)."""
+    out = tmp_path_factory.mktemp("solvers") / "all"
+    assert main(["solvers", "--stage", "all", "--cycle", short_cycle, "--time-limit", "15", "--mip-gap", "0.05",
+                 "--quiet", "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert json.loads((out / ".hevptm" / "run.json").read_text())["command"] == "solvers"
     return out, summary, pd.read_csv(out / "table.csv")
 
 
@@ -102,6 +107,40 @@ def test_qp_rows_agree_and_split_checks_hold(run):
     nlp = split.loc["NLP on the block, relaxed mode, rounded + fixed-mode re-solve"]
     assert nlp["status"].startswith("optimal") and abs(nlp["soc_end_pct"] - 60.0) <= 0.1
     assert nlp["replay_energy_mj"] >= split.loc["DP, SOC grid 0.05 %", "replay_energy_mj"] * (1 - 1e-3)
+
+
+OTHER_SPLITS = ["rule-based (load leveling)", "ECMS, constant s (bisection)",
+                "adaptive ECMS, SOC feedback (bisection on s_0)", "MILP, perspective cuts", "MILP, big-M",
+                "NLP on the block, relaxed mode, rounded + fixed-mode re-solve", "convex, on/off from DP (SOCP)",
+                "convex, on/off from rule (SOCP)"]
+
+
+def test_dp_is_not_beaten_by_any_other_split(run):
+    """The finest DP against every other split on the same baseline loads, each replayed on the plant and
+    scored by its equivalent energy (which charges a SOC difference at the fixed factor). Every optimizer
+    ends in the DP's terminal window, 60 +- 0.1 %; the rule is charge-sustaining and charged the same way.
+    No split may beat the DP by more than the DP's grid error, one SOC grid step (0.05 %) of battery energy
+    at the fixed factor (3.5 kJ); measured: the perspective MILP 0.44 kJ, the convex split from the DP's
+    modes 0.14 kJ below it, everything else above."""
+    _, _, df = run
+    split = df[df["stage"] == "split"].set_index("formulation")
+    assert set(OTHER_SPLITS) | {"DP, SOC grid 0.2 %", "DP, SOC grid 0.1 %", "DP, SOC grid 0.05 %",
+                                "LP relaxation (perspective)"} == set(split.index)
+    dp = split.loc["DP, SOC grid 0.05 %"]
+    plant = load_scenario().plant
+    grid_error_mj = 0.05 * plant.battery.energy_per_pct_j * fuel_per_battery_energy(plant.accounting) / 1e6
+    compared = [f for f in OTHER_SPLITS if f != "MILP, big-M" or not split.loc[f, "status"].endswith("found)")]
+    assert len(compared) >= len(OTHER_SPLITS) - 1  # big-M alone may find no point within its time limit
+    for f in compared:
+        row = split.loc[f]
+        assert row["replay_energy_mj"] >= dp["replay_energy_mj"] - grid_error_mj, f
+        if f != "rule-based (load leveling)":
+            assert abs(row["soc_end_pct"] - 60.0) <= 0.1 + 1e-6, f
+    assert abs(dp["soc_end_pct"] - 60.0) <= 0.1
+    # the heuristics and the local solver lose to it outright
+    for f in ("rule-based (load leveling)", "adaptive ECMS, SOC feedback (bisection on s_0)",
+              "NLP on the block, relaxed mode, rounded + fixed-mode re-solve", "convex, on/off from rule (SOCP)"):
+        assert split.loc[f, "replay_energy_mj"] > dp["replay_energy_mj"], f
 
 
 def test_a_failing_solver_is_a_row_and_the_table_is_still_written(short_cycle, tmp_path, monkeypatch):
