@@ -36,10 +36,10 @@ import pandas as pd
 
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import trace_traction
-from hevptm.solvers.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
+from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
-from hevptm.solvers.hmpc import HMPCController
-from hevptm.solvers.simulate import SimResult, simulate
+from hevptm.control.hmpc import HMPCController
+from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
@@ -120,9 +120,9 @@ def run_sequential(baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, out_di
             return _run_cases(rd, eng, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info, progress)
 
 
-def _save_case(out: Path, name: str, res: SimResult) -> None:
+def _save_case(out: Path, name: str, res: SimResult) -> list[Path]:
     summary = dict(res.summary)
-    io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
+    return io.write_result(out / name, summary, res.timeseries, timings=io.pop_timings(summary), exact=True)
 
 
 def _run_cases(rd: rundir.RunDir, eng: engines.Engine, baseline_trace, eco_trace, scenario, piloting, dp_kwargs, info,

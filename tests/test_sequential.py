@@ -13,9 +13,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from hevptm.control.baseline import ConstantSetpointAC, RuleBasedSplit
 from hevptm.formulations.scenario import load_scenario
-from hevptm.solvers.baseline import ConstantSetpointAC, RuleBasedSplit
-from hevptm.solvers.simulate import simulate
+from hevptm.sim.simulate import simulate
 from hevptm.studies import io
 from hevptm.studies.sequential import CASES, run_sequential
 
