@@ -185,6 +185,17 @@ def test_no_eco_crossing_on_red(study):
     assert (pd.read_csv(study["out"] / "vehicles.csv")["eco_red_crossings"] == 0).all()
 
 
+def test_eco_driving_saves_energy_against_its_twin_in_sumo(study):
+    """Real SUMO, the study's defaults (isolated design, 500 m, ideal twins): every eco vehicle needs less
+    energy than its twin and the mean saving exceeds 7 %, the smallest single-vehicle saving of the
+    README's 50-vehicle study (7.2 %, none worse). Here (seed 4, 2 vehicles) it is 32.5 % (24.1 and 40.9)."""
+    s = study["summary"]
+    veh = pd.read_csv(study["out"] / "vehicles.csv")
+    assert (veh["eco_energy_mj"] < veh["baseline_energy_mj"]).all() and s["n_negative"] == 0
+    assert s["mean_saving_pct"] > 7.0 and s["min_saving_pct"] > 0.0
+    assert (veh["eco_red_crossings"] == 0).all()
+
+
 def test_scoring_is_the_simulator_on_the_saved_trace(study):
     out = study["out"]
     veh = pd.read_csv(out / "vehicles.csv")
