@@ -40,7 +40,7 @@ from hevptm.solvers.simulate import simulate
 
 from . import io, plots
 from .options import (add_ambient_arguments, add_battery_argument, add_comfort_arguments, add_cycle_argument,
-                      add_set_point_argument, add_soc0_argument, scenario_from_args)
+                      add_set_point_argument, add_soc0_argument, integer, scenario_from_args)
 
 __all__ = ["add_cabin_arguments", "run_cabin", "run_controller", "comfort_metrics", "signatures",
            "compare_piloting", "plot_fig9", "cabin_scenario"]
@@ -57,9 +57,9 @@ def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     """Add the ``hevptm cabin`` options to an argparse (sub)parser (``--out`` is the CLI's)."""
     add_cycle_argument(parser)
     parser.add_argument("--controller", choices=CONTROLLERS, default="hmpc", help="A/C controller")
-    parser.add_argument("--piloting", choices=("nlp", "qp"), default="nlp",
-                        help="H-MPC piloting layer: Eq. (6) NLP (IPOPT) or linearized QP (OSQP)")
-    parser.add_argument("--sched-period", type=int, default=1, help="scheduling update period [s]")
+    parser.add_argument("--piloting", choices=("nlp", "qp"), default=None,
+                        help="H-MPC piloting layer: Eq. (6) NLP (IPOPT) or linearized QP (OSQP) (default nlp)")
+    parser.add_argument("--sched-period", type=integer, default=None, help="scheduling update period [s] (default 1)")
     add_set_point_argument(parser)
     add_comfort_arguments(parser)
     parser.add_argument("--h-long", type=float, default=None, help="scheduling horizon H_l [s] (default 180)")
@@ -75,9 +75,21 @@ def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     return parser
 
 
+#: options of the H-MPC alone: refused with ``--controller constant`` rather than ignored
+HMPC_ONLY = {"piloting": "--piloting", "sched_period": "--sched-period", "h_long": "--h-long",
+             "h_short": "--h-short", "dt_sched": "--dt-sched", "params": "--params",
+             "compare_piloting": "--compare-piloting"}
+
+
 def _args(args) -> argparse.Namespace:
+    given = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
     d = dict(_DEFAULTS)
-    d.update(vars(args) if isinstance(args, argparse.Namespace) else dict(args or {}))
+    d.update({k: v for k, v in given.items() if not (v is None and k in _DEFAULTS)})
+    if d["controller"] == "constant":
+        ignored = [opt for k, opt in HMPC_ONLY.items() if given.get(k) not in (None, False)]
+        if ignored:
+            raise ParameterError(f"{', '.join(ignored)}: option(s) of the H-MPC, which --controller constant does not "
+                                 "run; drop them or use --controller hmpc")
     return argparse.Namespace(**d)
 
 

@@ -39,7 +39,7 @@ from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
 from .sequential import run_sequential
-from .options import add_battery_argument, scenario_from_args
+from .options import add_battery_argument, integer, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 from .sweep import add_sweep_arguments, check_spec, run_sweep
@@ -253,9 +253,9 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
 
 
 def _add_sequential_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seed", type=int, default=DEMO_SEED, help="SUMO seed (default %(default)s)")
+    p.add_argument("--seed", type=integer, default=DEMO_SEED, help="SUMO seed (default %(default)s)")
     p.add_argument("--release", type=float, default=DEMO_RELEASE_S, help="release time [s] (default %(default)s)")
-    p.add_argument("--lane", type=int, choices=(0, 1), default=0, help="entry lane (default 0)")
+    p.add_argument("--lane", type=integer, choices=(0, 1), default=0, help="entry lane (default 0)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
     add_battery_argument(p)
     engines.add_engine_arguments(p)
@@ -354,6 +354,8 @@ def _input_files(config: dict) -> list[Path]:
 
 
 def _run(args) -> int:
+    if "workers" in vars(args):  # before anything is computed (demo runs its baseline first)
+        engines.check_engine_options(args.workers, args.scheduler)
     if args.check is not None:
         args.check(args)
     if args.output == "file":

@@ -134,7 +134,7 @@ from hevptm.solvers.sumo import CorridorSimulation, DriverParams, GridlockError,
 from . import engine as engines
 from . import io, progress, rundir
 from .corridor_plots import plot_example, plot_ranges, plot_savings
-from .options import add_battery_argument
+from .options import add_battery_argument, integer
 from .uncertainty import bootstrap_mean_ci
 
 __all__ = [
@@ -1345,9 +1345,9 @@ def fleet_timings(fleet: FleetResult, wall_s: float) -> dict:
 def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add the ``hevptm corridor`` options (``--out`` is added by the CLI)."""
     d = CorridorConfig.defaults()
-    parser.add_argument("--vehicles", type=int, default=d.n_vehicles,
+    parser.add_argument("--vehicles", type=integer, default=d.n_vehicles,
                         help=f"study vehicles, 1-200 (default {d.n_vehicles})")
-    parser.add_argument("--seed", type=int, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
+    parser.add_argument("--seed", type=integer, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
     parser.add_argument("--design", choices=DESIGNS, default=d.design,
                         help=f"isolated: each vehicle's eco run differs from its baseline run only in its own "
                              f"controller; batched: one eco run per batch (cheaper, the eco vehicles interact) "
@@ -1355,7 +1355,7 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
     parser.add_argument("--controller", choices=CONTROLLERS, default=d.controller,
                         help=f"ecodrive: the eco-driving controller; sumo: the null controller (SUMO's own driver, "
                              f"every isolated saving is 0) (default {d.controller})")
-    parser.add_argument("--batch-size", type=int, default=d.batch_size,
+    parser.add_argument("--batch-size", type=integer, default=d.batch_size,
                         help=f"vehicles per batch (one SUMO seed and one baseline run) (default {d.batch_size})")
     parser.add_argument("--spacing", type=float, default=d.spacing_s,
                         help=f"release spacing within a batch [s] (default {d.spacing_s:g})")

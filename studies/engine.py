@@ -56,8 +56,10 @@ from __future__ import annotations
 
 import argparse
 import collections
+import json
 import logging
 import os
+import re
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -68,9 +70,10 @@ import distributed
 import pandas as pd
 
 from . import progress, rundir
+from .options import integer
 
 __all__ = ["EngineError", "Engine", "DaskEngine", "LazyEngine", "Task", "Unit", "open_engine", "from_args",
-           "add_engine_arguments", "default_workers", "run_units"]
+           "add_engine_arguments", "check_engine_options", "default_workers", "run_units"]
 
 #: Upper bound of ``--workers`` on one machine.
 MAX_LOCAL_WORKERS = 256
@@ -410,6 +413,47 @@ def _check_workers(n) -> int:
     return n
 
 
+_ADDRESS = re.compile(r"(?:[a-z]+://)?(\[[0-9a-fA-F:]+\]|[^\s:/\[\]]+):(\d{1,5})/?")
+
+
+def check_engine_options(workers=None, scheduler=None) -> None:
+    """Refuse a bad ``--workers`` / ``--scheduler`` before anything is computed.
+
+    ``scheduler`` must be an existing Dask scheduler file (JSON with an ``address``, as
+    ``dask scheduler --scheduler-file FILE`` writes it) or an address ``[PROTOCOL://]HOST:PORT``.
+
+    Raises
+    ------
+    EngineError
+        Naming the option and what it expects.
+    """
+    if scheduler is None:
+        if workers is not None:
+            _check_workers(workers)
+        return
+    s = str(scheduler).strip()
+    if not s:
+        raise EngineError("--scheduler is empty; give a scheduler address tcp://HOST:PORT or a scheduler file, or "
+                          "leave --scheduler out to run on this machine (--workers N)")
+    p = Path(s).expanduser()
+    if p.is_dir():
+        raise EngineError(f"--scheduler {s} is a directory; give a scheduler file (written by `dask scheduler "
+                          "--scheduler-file FILE`) or an address tcp://HOST:PORT")
+    if p.is_file():
+        try:
+            doc = json.loads(p.read_text(encoding="utf-8"))
+            ok = isinstance(doc, dict) and isinstance(doc.get("address"), str)
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+            ok = False
+        if not ok:
+            raise EngineError(f"--scheduler {s}: not a Dask scheduler file (JSON with an \"address\", written by "
+                              "`dask scheduler --scheduler-file FILE`)")
+        return
+    if not _ADDRESS.fullmatch(s):
+        raise EngineError(f"--scheduler {s}: no such scheduler file, and not a scheduler address "
+                          "[PROTOCOL://]HOST:PORT (e.g. tcp://127.0.0.1:8786)")
+
+
 def _connect(address: str) -> "distributed.Client":
     p = Path(address).expanduser()
     try:
@@ -456,8 +500,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
     EngineError
         ``workers`` out of range, or the cluster cannot be reached or runs other code.
     """
-    if workers is not None and not scheduler:
-        _check_workers(workers)
+    check_engine_options(workers, scheduler)
     if lazy:
         eng = LazyEngine(lambda: open_engine(workers, scheduler))
         try:
@@ -465,8 +508,8 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
         finally:
             eng.close()
         return
-    if scheduler:
-        client = _connect(str(scheduler))
+    if scheduler is not None:
+        client = _connect(str(scheduler).strip())
         eng: Engine = DaskEngine(client, None, f"Dask scheduler {client.scheduler.address}")
     else:
         n = default_workers() if workers is None else _check_workers(workers)
@@ -485,7 +528,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
 def add_engine_arguments(parser: argparse.ArgumentParser, quiet: bool = True) -> argparse.ArgumentParser:
     """Add ``--workers N``, ``--scheduler ADDRESS`` (and ``--quiet``) to a command."""
     g = parser.add_argument_group("engine (Dask)")
-    g.add_argument("--workers", type=int, default=None, metavar="N",
+    g.add_argument("--workers", type=integer, default=None, metavar="N",
                    help=f"worker processes on this machine (default: all cores, here {default_workers()}); "
                         "1 runs every task in this process")
     g.add_argument("--scheduler", default=None, metavar="ADDRESS",

@@ -82,7 +82,8 @@ from hevptm.solvers.simulate import SimResult, simulate
 
 from . import io, plots
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
-from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, scenario_from_args
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
+                      scenario_from_args)
 from .progress import Steps
 from .ranking import SOC_TOL_PCT, marginal_figures, rank_runs
 
@@ -116,13 +117,13 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--source", choices=SOURCES, default="cycle",
                         help="a drive-cycle window (default) or the main study's corridor vehicle")
     add_cycle_argument(parser)
-    parser.add_argument("--start", type=int, default=0, help="first second of the cycle window (default 0)")
-    parser.add_argument("--duration", type=int, default=None,
+    parser.add_argument("--start", type=integer, default=0, help="first second of the cycle window (default 0)")
+    parser.add_argument("--duration", type=integer, default=None,
                         help="length of the window [s]: of the cycle (default 300; 0 = to the end of the cycle) or "
                              "of the corridor trip (default the whole trip)")
-    parser.add_argument("--seed", type=int, default=1, help="corridor: SUMO seed of the main study's vehicle (default 1)")
+    parser.add_argument("--seed", type=integer, default=1, help="corridor: SUMO seed of the main study's vehicle (default 1)")
     parser.add_argument("--release", type=float, default=600.0, help="corridor: release time [s] (default 600)")
-    parser.add_argument("--lane", type=int, choices=(0, 1), default=0, help="corridor: entry lane (default 0)")
+    parser.add_argument("--lane", type=integer, choices=(0, 1), default=0, help="corridor: entry lane (default 0)")
     parser.add_argument("--windows", default=None,
                         help="cycle source: a CSV of green windows (columns position_m, t_open_s, t_close_s[, name]; "
                              "metres from the window's start, seconds from its start) that both sides must meet")

@@ -15,12 +15,12 @@ import re
 import sys
 
 from hevptm.formulations.cycles import CYCLE_HELP
-from hevptm.formulations.params import BATTERY_MODELS, ParameterError
+from hevptm.formulations.params import BATTERY_MODELS, ParameterError, check_range
 from hevptm.formulations.scenario import Scenario, load_scenario
 
 __all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
            "add_comfort_arguments",
-           "add_battery_argument", "batteries_of", "int_at_least", "scenario_from_args"]
+           "add_battery_argument", "batteries_of", "int_at_least", "integer", "scenario_from_args"]
 
 
 class _DeprecatedAlias(argparse.Action):
@@ -103,6 +103,12 @@ def scenario_from_args(args, ac_mpc_file=None) -> Scenario:
     battery = a.get("battery") or "eq3"
     sc = load_scenario("eq3" if battery == "both" else battery, ac_mpc_file=ac_mpc_file)
     given = {field: a.get(key) for field, (key, _) in SCENARIO_OPTIONS.items()}
+    if given["soc_pct"] is not None:  # against the battery's window (the plant's), not only [0, 100] %
+        bat = sc.plant.battery
+        try:
+            check_range("initial_state.soc_pct", given["soc_pct"], bat.soc_min_pct, bat.soc_max_pct, "%")
+        except ParameterError as exc:
+            raise ParameterError(f"--soc0 {_plain(a['soc0'])}: {exc} (the battery's SOC window)") from None
     try:
         return sc.updated(**given)
     except ParameterError as exc:
@@ -118,17 +124,42 @@ def _plain(value) -> str:
     return f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
 
 
-def int_at_least(lo: int):
-    """An argparse ``type``: an integer ``>= lo`` (the message names the allowed range)."""
+def _integral(text: str) -> int | None:
+    """``text`` as an integer, also written as a number such as ``1e3`` or ``20.0``; None if it is none."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        x = float(text)
+    except ValueError:
+        return None
+    return int(x) if x == x and abs(x) != float("inf") and x == int(x) else None
+
+
+def integer(text: str) -> int:
+    """An argparse ``type``: an integer, also written like ``1e3`` (README: such numbers are read)."""
+    value = _integral(text)
+    if value is None:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+    return value
+
+
+integer.__name__ = "integer"
+
+
+def int_at_least(lo: int, hi: int | None = None, why: str = ""):
+    """An argparse ``type``: an integer ``>= lo`` (and ``<= hi``; ``why`` says why the bound), also
+    written like ``1e3``; the message names the allowed range."""
+    allowed = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
 
     def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer >= {lo}, got {text!r}") from None
-        if value < lo:
-            raise argparse.ArgumentTypeError(f"must be an integer >= {lo}, got {value}")
+        value = _integral(text)
+        if value is None:
+            raise argparse.ArgumentTypeError(f"expected an integer {allowed}, got {text!r}")
+        if value < lo or (hi is not None and value > hi):
+            raise argparse.ArgumentTypeError(f"must be an integer {allowed}, got {value}" + (f" ({why})" if why else ""))
         return value
 
-    parse.__name__ = f"integer >= {lo}"
+    parse.__name__ = f"integer {allowed}"
     return parse

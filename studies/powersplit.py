@@ -24,6 +24,7 @@ from pathlib import Path
 import pandas as pd
 
 from hevptm.formulations.cycles import load_trace
+from hevptm.formulations.params import ParameterError, check_range
 from hevptm.formulations.scenario import Scenario
 from hevptm.solvers.baseline import ConstantSetpointAC
 from hevptm.solvers.dp import solve_dp
@@ -32,6 +33,11 @@ from hevptm.solvers.simulate import simulate
 
 from . import io, plots
 from .options import add_battery_argument, add_cycle_argument, add_soc0_argument, int_at_least, scenario_from_args
+
+# Bounds of the DP's grid options: memory and time grow in proportion (measured here: --n-sub 64 on
+# UDDS took 0.74 GB and 99 s; --n-sub 100000 was killed by the kernel at 24 GB).
+MAX_N_SUB = 256
+MAX_N_PMG = 10001
 from .progress import MIPProgress
 from .ranking import marginal_figures, rank_runs
 
@@ -49,14 +55,31 @@ def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.Argume
     parser.add_argument("--soc-tol", type=float, default=0.1, help="terminal SOC tolerance [%%] (default 0.1)")
     parser.add_argument("--soc-step", type=float, default=0.05, help="DP SOC grid spacing [%%] (default 0.05)")
     parser.add_argument("--control-grid", choices=("lattice", "pmg"), default="lattice", help="DP control grid")
-    parser.add_argument("--n-sub", type=int_at_least(1), default=4, help="DP lattice sub-divisions per SOC cell (default 4)")
-    parser.add_argument("--n-pmg", type=int, default=201, help="DP engine-on P_M/G levels for --control-grid pmg")
+    parser.add_argument("--n-sub", type=int_at_least(1, MAX_N_SUB, _SIZE), default=4,
+                        help=f"DP lattice sub-divisions per SOC cell, 1-{MAX_N_SUB} (default 4)")
+    parser.add_argument("--n-pmg", type=int_at_least(2, MAX_N_PMG, _SIZE), default=201,
+                        help=f"DP engine-on P_M/G levels for --control-grid pmg, 2-{MAX_N_PMG} (default 201)")
     parser.add_argument("--mip-gap", type=float, default=0.005, help="MILP relative gap (default 0.005)")
     parser.add_argument("--mip-time-limit", type=float, default=60.0, help="MILP time limit [s] (default 60)")
     parser.add_argument("--mip-fuel", choices=("perspective", "bigm"), default="perspective", help="MILP fuel-map formulation")
     add_battery_argument(parser)
     parser.add_argument("--quiet", action="store_true", help="no progress bar (the MILP's bar: elapsed time, gap)")
     return parser
+
+
+_SIZE = "memory and time grow in proportion; --n-sub 64 on UDDS took 0.74 GB and 99 s here"
+
+
+def check_options(o: dict) -> None:
+    """Refuse out-of-range options by their command-line names (a dict from Python included)."""
+    checks = (("--n-sub", o["n_sub"], 1, MAX_N_SUB), ("--n-pmg", o["n_pmg"], 2, MAX_N_PMG),
+              ("--mip-gap", o["mip_gap"], 0.0, 1.0), ("--mip-time-limit", o["mip_time_limit"], 1e-3, 86400.0),
+              ("--soc-tol", o["soc_tol"], 0.0, 70.0), ("--soc-step", o["soc_step"], 1e-3, 5.0))
+    for opt, value, lo, hi in checks:
+        try:
+            check_range(opt, value, lo, hi)
+        except ParameterError as exc:
+            raise ParameterError(str(exc).replace(f"{opt} = ", f"{opt} ")) from None
 
 
 def _opts(args) -> dict:
@@ -124,6 +147,7 @@ def _write(out: Path, name: str, r: dict) -> None:
 def run_powersplit(args, out_dir) -> dict:
     """Entry of ``hevptm powersplit``; returns the summary (or the comparison table as records)."""
     o = _opts(args)
+    check_options(o)
     out = Path(out_dir)
     sc = scenario_from_args(o)
     plant, soc0 = sc.plant, sc.initial.soc_pct

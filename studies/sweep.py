@@ -59,6 +59,8 @@ import time
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
+import math
+
 import pandas as pd
 import yaml
 
@@ -76,6 +78,26 @@ __all__ = ["SweepSpec", "Scenario", "load_spec", "add_sweep_arguments", "run_swe
 SPEC_EXAMPLE = "sweeps/comm_range.yaml"
 STUDIES = ("corridor",)
 ECODRIVE_PREFIX = "ecodrive."
+#: Most vehicles a sweep may simulate.  Each costs about 11 s of CPU (README, the fleet benchmark:
+#: an eco run 9.1 s and a fifth of its batch's baseline run 8.5 s), so this bound is about 610
+#: CPU-hours: 9.5 h on a 64-worker cluster, 13 days on this 2-core machine.
+MAX_SWEEP_VEHICLES = 200_000
+CPU_S_PER_VEHICLE = 9.14 + 8.52 / 5
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """YAML's safe loader refusing a key repeated in one mapping (plain YAML keeps the last one)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"the key {key!r} appears twice (lines {seen[key] + 1} and "
+                    f"{key_node.start_mark.line + 1}); give each key once", key_node.start_mark)
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
 SUMMARY_COLUMNS = ["scenario", "vehicles", "seeds", "mean_saving_pct", "mean_saving_ci95_lo_pct",
                    "mean_saving_ci95_hi_pct", "median_saving_pct", "min_saving_pct", "max_saving_pct", "n_negative",
                    "mean_stops_baseline", "mean_stops_eco", "vehicles_more_stops", "mean_travel_time_change_pct",
@@ -150,11 +172,24 @@ def load_spec(path) -> SweepSpec:
         allowed); every scenario's settings are validated as the study validates them.
     """
     p = Path(path).expanduser()
+    if p.is_dir():
+        raise ParameterError(f"--spec {p} is a directory; give a sweep spec file (YAML), e.g. data/{SPEC_EXAMPLE}")
     if not p.is_file():
         raise ParameterError(f"--spec {p}: no such file; give a sweep spec (YAML), e.g. data/{SPEC_EXAMPLE}")
-    text = p.read_text(encoding="utf-8")
+    raw = p.read_bytes()
     try:
-        doc = yaml.safe_load(text)
+        if b"\0" in raw:
+            raise UnicodeDecodeError("utf-8", raw, raw.index(b"\0"), raw.index(b"\0") + 1, "NUL byte")
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ParameterError(f"--spec {p} is a binary file, not a text (YAML) sweep spec (byte {exc.start} is not "
+                             f"text); give a spec such as data/{SPEC_EXAMPLE}") from None
+    try:
+        doc = yaml.load(text, Loader=_UniqueKeyLoader)
+    except yaml.constructor.ConstructorError as exc:
+        if "appears twice" not in str(exc.problem):
+            raise ParameterError(f"--spec {p}: not valid YAML ({' '.join(str(exc).split())})") from None
+        raise ParameterError(f"--spec {p}: {exc.problem}") from None
     except yaml.YAMLError as exc:
         raise ParameterError(f"--spec {p}: not valid YAML ({' '.join(str(exc).split())})") from None
     if not isinstance(doc, dict):
@@ -186,6 +221,13 @@ def load_spec(path) -> SweepSpec:
             raise ParameterError(f"--spec {p}: grid.{k} must be a non-empty list of values, got {vals!r}")
         if len({repr(v) for v in vals}) != len(vals):
             raise ParameterError(f"--spec {p}: grid.{k} repeats a value: {vals}")
+    for section, items in (("fixed", [(k, [v]) for k, v in fixed.items()]), ("grid", list(grid.items()))):
+        for k, vals in items:
+            bad = [v for v in vals if isinstance(v, (list, dict))]
+            if bad:
+                raise ParameterError(f"--spec {p}: {section}.{k}: each value must be a single number or word, got "
+                                     f"{bad[0]!r}" + (" (a nested list)" if isinstance(bad[0], list) else ""))
+    _check_size(p, fixed, grid)
     spec = SweepSpec(study, str(doc.get("description", "")), dict(fixed), {k: list(v) for k, v in grid.items()}, text)
     for point in _points(spec):  # every scenario's settings, validated now
         cfg, eco = _split(point)
@@ -196,6 +238,24 @@ def load_spec(path) -> SweepSpec:
         except ParameterError as exc:
             raise ParameterError(f"--spec {p}: {exc}") from None
     return spec
+
+
+def _check_size(p: Path, fixed: dict, grid: dict) -> None:
+    """Refuse a grid that cannot finish: more than :data:`MAX_SWEEP_VEHICLES` vehicles (with the estimate)."""
+    default_n = cs.CorridorConfig.defaults().n_vehicles
+    per_scenario = grid["n_vehicles"] if "n_vehicles" in grid else [fixed.get("n_vehicles", default_n)]
+    try:
+        n_veh = math.prod(len(v) for k, v in grid.items() if k != "n_vehicles") * sum(int(n) for n in per_scenario)
+    except (TypeError, ValueError):
+        return  # a non-integer n_vehicles is named by the study's validation
+    if n_veh > MAX_SWEEP_VEHICLES:
+        n_scen = math.prod(len(v) for v in grid.values())
+        hours = n_veh * CPU_S_PER_VEHICLE / 3600.0
+        raise ParameterError(
+            f"--spec {p}: the grid makes {n_scen:,} scenario(s), {n_veh:,} vehicles to simulate; at about "
+            f"{CPU_S_PER_VEHICLE:.0f} s of CPU each that is {hours:,.0f} CPU-hours ({hours / engines.default_workers() / 24:,.0f}"
+            f" days on this machine's {engines.default_workers()} core(s)); the limit is {MAX_SWEEP_VEHICLES:,} "
+            "vehicles: use fewer values or split the sweep")
 
 
 def _points(spec: SweepSpec):

@@ -20,7 +20,7 @@ import pytest
 from hevptm.formulations.params import ParameterError
 from hevptm.solvers.sumo import GridlockError
 from hevptm.studies import corridor as cs
-from hevptm.studies import io
+from hevptm.studies import io, rundir
 
 SMALL = dict(vehicles=2, seed=4, batch_size=2, spacing=100.0, jitter=30.0, warmup=150.0)
 
@@ -210,20 +210,42 @@ def test_resume_runs_no_new_simulation(study):
     assert (study["out"] / "vehicles.csv").read_text() == before
 
 
-def test_another_configuration_recomputes_its_vehicles_only(study, tmp_path):
-    """Units are keyed by configuration: a changed setting recomputes the vehicles it concerns, and the
-    directory ends with exactly the files of the new study."""
+def test_another_configuration_is_refused_and_no_plot_removes_the_figures(study, tmp_path):
+    """A directory made with other arguments is refused (README), its files untouched; a re-run with
+    --no-plot ends with exactly the files of that run (the old figures go, nothing is recomputed)."""
     out = tmp_path / "copy"
     shutil.copytree(study["out"], out)
+    before = _tree(out)
     n0 = len(cs.RUN_COUNTER)
-    s = cs.run_corridor(dict(SMALL, vehicles=1, batch_size=1, no_plot=True), out)  # another batch: recomputed
-    assert s["runs_simulated"] == 2 and s["vehicles_resumed"] == 0 and len(cs.RUN_COUNTER) == n0 + 2
-    assert sorted(p.name for p in (out / "vehicles").iterdir()) == ["veh_000.json"]
-    assert sorted(p.name for p in (out / "traces").iterdir()) == ["veh_000_baseline.csv", "veh_000_eco.csv"]
-    assert not (out / "fig6_savings.png").exists()  # --no-plot: the old figures are gone
-    assert list(pd.read_csv(out / "vehicles.csv")["vehicle_id"]) == ["veh_000"]
+    with pytest.raises(rundir.RunDirError, match=r"other arguments \(batch_size: 2 there, 1 here; n_vehicles: 2 there, "
+                                                 r"1 here\); re-run with those arguments"):
+        cs.run_corridor(dict(SMALL, vehicles=1, batch_size=1, no_plot=True), out)
+    assert _tree(out) == before and len(cs.RUN_COUNTER) == n0
+    s = cs.run_corridor(dict(SMALL, no_plot=True), out)
+    assert s["runs_simulated"] == 0 and s["vehicles_resumed"] == 2 and len(cs.RUN_COUNTER) == n0
+    assert not (out / "fig6_savings.png").exists() and not (out / "fig7_example.png").exists()
+    assert sorted(p.name for p in (out / "traces").iterdir()) == [f"veh_00{i}_{m}.csv" for i in (0, 1)
+                                                                    for m in ("baseline", "eco")]
     units = json.loads((out / ".hevptm" / "units.json").read_text())
-    assert list(units) == ["vehicles/veh_000"]
+    assert list(units) == ["vehicles/veh_000", "vehicles/veh_001"]
+
+
+@pytest.mark.parametrize("tamper", ["truncated trace", "edited record"])
+def test_a_tampered_vehicle_is_named_and_recomputed(study, tmp_path, capsys, tamper):
+    out = tmp_path / "copy"
+    shutil.copytree(study["out"], out)
+    f = out / "traces" / "veh_001_eco.csv" if tamper == "truncated trace" else out / "vehicles" / "veh_001.json"
+    if tamper == "truncated trace":
+        f.write_text("".join(f.read_text().splitlines(keepends=True)[:100]))
+    else:
+        rec = json.loads(f.read_text())
+        rec["row"]["saving_pct"] = 99.0
+        f.write_text(json.dumps(rec))
+    n0 = len(cs.RUN_COUNTER)
+    s = cs.run_corridor(SMALL, out)
+    assert f"vehicles/veh_001: saved file {f} differs from what was saved" in capsys.readouterr().out
+    assert s["vehicles_resumed"] == 1 and s["runs_simulated"] == 2 and len(cs.RUN_COUNTER) == n0 + 2
+    assert _tree(out) == _tree(study["out"])
 
 
 def test_override_and_stop_counts_consistent(study):
