@@ -141,14 +141,34 @@ def _check_signals(roots: dict[str, ET.Element], inputs: dict[str, Path]) -> Non
         raise CorridorFileError(tll, f"no signal plan (<tlLogic>) for the signal(s) {missing} of {nodes.name}")
 
 
-def _cached_network_ok(path: Path) -> bool:
-    """A complete netconvert output ends with ``</net>`` (a cheap check for a truncated file)."""
+def _digest_file(path: Path) -> Path:
+    """The sidecar holding the SHA-256 of a built network, written when netconvert built it."""
+    return path.with_name(path.name + ".sha256")
+
+
+def _network_damage(path: Path) -> str:
+    """Why the cached network ``path`` cannot be given to SUMO ('' if it can): its content differs from
+    the hash recorded when it was built, or (no hash recorded) it is truncated, not XML, or holds no
+    edge, junction or signal plan (SUMO crashes on a valid but empty ``<net></net>``)."""
     try:
-        with open(path, "rb") as fh:
-            fh.seek(max(path.stat().st_size - 64, 0))
-            return b"</net>" in fh.read()
-    except OSError:
-        return False
+        data = path.read_bytes()
+    except OSError as exc:
+        return f"unreadable ({exc.strerror})"
+    side = _digest_file(path)
+    if side.is_file():
+        if side.read_text(encoding="utf-8", errors="replace").strip() != hashlib.sha256(data).hexdigest():
+            return "its content differs from the network that was built: truncated or edited"
+        return ""
+    if b"</net>" not in data[-64:]:
+        return "truncated"
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError as exc:
+        return f"malformed XML ({exc})"
+    missing = [tag for tag in ("edge", "junction", "tlLogic") if root.find(tag) is None]
+    if root.tag != "net" or missing:
+        return f"no <{'>, <'.join(missing) or 'net'}> in it (an empty or foreign network)"
+    return ""
 
 
 def build_network(
@@ -196,8 +216,9 @@ def build_network(
                                         "to a writable folder") from exc
     out = folder / f"corridor-{digest.hexdigest()[:16]}.net.xml"
     if out.exists() and not rebuild:
-        if not _cached_network_ok(out):
-            raise CorridorFileError(out, f"the cached network is damaged (truncated); delete it or the cache folder "
+        damage = _network_damage(out)
+        if damage:
+            raise CorridorFileError(out, f"the cached network is damaged ({damage}); delete it or the cache folder "
                                          f"{folder} (set HEVPTM_CACHE_DIR to move it) and run again: it is rebuilt "
                                          "from data/corridor")
         return out
@@ -216,6 +237,10 @@ def build_network(
         raise CorridorFileError(
             named[0] if named else plain_dir, f"netconvert rejected the plain inputs ({files}): {message}"
         )
+    sha = hashlib.sha256(Path(tmp).read_bytes()).hexdigest()
+    side_tmp = _digest_file(Path(tmp))
+    side_tmp.write_text(sha + "\n", encoding="utf-8")
+    os.replace(side_tmp, _digest_file(out))  # the hash first: a network without its hash is checked by content
     os.replace(tmp, out)
     return out
 

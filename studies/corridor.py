@@ -587,14 +587,36 @@ def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode:
 # tasks (module-level functions, so they can run on a Dask worker)
 
 
+@dataclass(frozen=True)
+class RunFailed:
+    """The result of a SUMO run that ended in an expected failure (:data:`RUN_ERRORS`: gridlock, time
+    limit): returned by the run tasks rather than raised, so a Dask worker does not log an expected
+    condition as a crashed task with its traceback."""
+
+    error: str  # the exception's class name, e.g. "GridlockError"
+    message: str
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _run_or_failure(sumo_seed, releases, eco_ids, cfg, settings):
+    try:
+        return simulate_run(sumo_seed, releases, eco_ids, cfg, settings)
+    except RUN_ERRORS as exc:
+        return RunFailed(type(exc).__name__, str(exc))
+
+
 def baseline_run(sumo_seed: int, releases, cfg: CorridorConfig, settings: CorridorSettings):
-    """Task: the baseline run of a batch (every vehicle SUMO-driven); see :func:`simulate_run`."""
-    return simulate_run(sumo_seed, releases, (), cfg, settings)
+    """Task: the baseline run of a batch (every vehicle SUMO-driven); see :func:`simulate_run`.  An
+    expected failure comes back as a :class:`RunFailed` record."""
+    return _run_or_failure(sumo_seed, releases, (), cfg, settings)
 
 
 def eco_run(sumo_seed: int, releases, eco_ids, cfg: CorridorConfig, settings: CorridorSettings):
-    """Task: an eco run of a batch (``eco_ids`` under the controller); see :func:`simulate_run`."""
-    return simulate_run(sumo_seed, releases, eco_ids, cfg, settings)
+    """Task: an eco run of a batch (``eco_ids`` under the controller); see :func:`simulate_run`.  An
+    expected failure comes back as a :class:`RunFailed` record."""
+    return _run_or_failure(sumo_seed, releases, eco_ids, cfg, settings)
 
 
 def score_vehicle(meta: dict, eco_result, base_result, scoring: ScoringParams, scenario: Scenario) -> dict:
@@ -1054,6 +1076,8 @@ class _Fleet:
         exc = task.exception()
         if exc is not None and not isinstance(exc, RUN_ERRORS):
             raise exc
+        if exc is None and isinstance(task.result(), RunFailed):
+            exc = task.result()
         self._status[id(task)] = exc
         self.result.runs[kind] += 1
         if exc is None:
@@ -1076,7 +1100,8 @@ class _Fleet:
             self.pb.total += 1
             self.pb.refresh()
             return
-        text = "; ".join(f"{name} run: {type(e).__name__}: {e}" for name, e in errors)
+        text = "; ".join(f"{name} run: {e.error if isinstance(e, RunFailed) else type(e).__name__}: {e}"
+                         for name, e in errors)
         v.errors.append(dict(sumo_seed=v.seed, attempt=v.attempt, error=text))
         self._unref(v.eco)
         self._unref(v.base)

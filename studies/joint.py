@@ -422,12 +422,17 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
+    if case.task.distance_m < 1.0:
+        raise ParameterError(f"the window of {case.name} is a standstill ({case.task.distance_m:.1f} m driven in "
+                             f"{case.task.duration_s:g} s): the joint model optimizes a drive; choose --start/--duration "
+                             "where the vehicle moves")
     soc0 = base.initial.soc_pct
     sc0, t_ul, k_cool = scenario_for(case, base, a["soc_tol"], None)
     check_comfort_reachable(sc0, base_plant)
     if k_cool >= case.task.duration_s - 1:
-        raise ParameterError(f"the task ({case.task.duration_s} s) ends before the cabin cool-down ({k_cool} s): choose a "
-                             "longer window so that comfort after the cool-down can be matched")
+        raise ParameterError(f"--duration {case.task.duration_s:g} s leaves no time after the cabin cool-down, which ends "
+                             f"at {k_cool} s (the last step is at {case.task.duration_s - 1:g} s): choose --duration "
+                             f"{k_cool + 2} s or more so that comfort after the cool-down can be matched")
 
     # ---- sequential I and II (battery-independent); Stage II plans on Stage I's plan (its preview)
     _print(f"{case.name}: Stage I speed on the blocks ({case.task.duration_s} s, {case.task.distance_m:.0f} m, "

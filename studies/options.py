@@ -38,9 +38,19 @@ class _DeprecatedAlias(argparse.Action):
 def add_cycle_argument(parser: argparse.ArgumentParser, default: str | None = "udds") -> None:
     """``--cycle``: a built-in cycle name or a CSV file (the same choices for every command)."""
     if default is None:
-        parser.add_argument("--cycle", required=True, help=f"speed trace: {CYCLE_HELP}")
+        parser.add_argument("--cycle", required=True, type=_cycle, help=f"speed trace: {CYCLE_HELP}")
     else:
-        parser.add_argument("--cycle", default=default, help=f"speed trace: {CYCLE_HELP} (default {default})")
+        parser.add_argument("--cycle", default=default, type=_cycle, help=f"speed trace: {CYCLE_HELP} (default {default})")
+
+
+def _cycle(text: str) -> str:
+    """``--cycle``: refuses an empty value (once read as the current directory)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError(f"is empty; give a cycle: {CYCLE_HELP}")
+    return text
+
+
+_cycle.__name__ = "cycle"
 
 
 def add_ambient_arguments(parser: argparse.ArgumentParser) -> None:

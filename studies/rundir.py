@@ -70,6 +70,7 @@ import json
 import math
 import os
 import shutil
+import tempfile
 from contextlib import contextmanager
 from importlib import metadata, resources
 from pathlib import Path
@@ -175,6 +176,13 @@ def check_output_file(path, suffixes: Iterable[str] = (), option: str = "--out",
     if p.exists() and not os.access(p, os.W_OK):
         raise RunDirError(f"{option} {_unwritable(p)}; choose a writable {option}")
     _check_parents(p, option)
+    parent = _nearest_existing(p.parent)
+    if parent == p.parent:  # the file is written through a temporary file beside it: try one now
+        try:
+            tempfile.TemporaryFile(dir=parent).close()
+        except OSError as exc:
+            raise RunDirError(f"{option} {p}: cannot write a file in {parent} ({exc.strerror}); choose another "
+                              f"{option}") from None
     return p
 
 
