@@ -580,6 +580,7 @@ class RunDir:
         if old is not None and old != new:
             diff = "; ".join(_differences(old, new)) or "other arguments"
             if refuse:
+                io.write_json(self.meta / "run.json", self._marker)  # the directory stays as it was
                 raise RunDirError(f"{self.option} {self.path} holds a {what} run made with other arguments ({diff}); "
                                   f"re-run with those arguments to resume it, or choose another {self.option} "
                                   f"(or delete {self.path}) for this one")
