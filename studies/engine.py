@@ -407,7 +407,7 @@ class LazyEngine(Engine):
 # opening
 
 
-def _check_workers(n) -> int:
+def check_workers(n) -> int:
     if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_LOCAL_WORKERS:
         raise EngineError(f"--workers: expected an integer in the allowed range [1, {MAX_LOCAL_WORKERS}], got {n!r}")
     return n
@@ -429,7 +429,7 @@ def check_engine_options(workers=None, scheduler=None) -> None:
     """
     if scheduler is None:
         if workers is not None:
-            _check_workers(workers)
+            check_workers(workers)
         return
     s = str(scheduler).strip()
     if not s:
@@ -512,7 +512,7 @@ def open_engine(workers: int | None = None, scheduler: str | None = None, lazy: 
         client = _connect(str(scheduler).strip())
         eng: Engine = DaskEngine(client, None, f"Dask scheduler {client.scheduler.address}")
     else:
-        n = default_workers() if workers is None else _check_workers(workers)
+        n = default_workers() if workers is None else check_workers(workers)
         if n == 1:
             eng = Engine()
         else:

@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
-from hevptm.solvers import corridor_network as net
+from hevptm.sim import corridor_network as net
 from hevptm.studies import cli, io
 from hevptm.studies import corridor as cs
 from hevptm.studies.cli import main
