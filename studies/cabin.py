@@ -77,7 +77,7 @@ def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
 
 #: options of the H-MPC alone: refused with ``--controller constant`` rather than ignored
 HMPC_ONLY = {"piloting": "--piloting", "sched_period": "--sched-period", "h_long": "--h-long",
-             "h_short": "--h-short", "dt_sched": "--dt-sched", "params": "--params",
+             "h_short": "--h-short", "dt_sched": "--dt-sched",
              "compare_piloting": "--compare-piloting"}
 
 
