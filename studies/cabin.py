@@ -85,12 +85,17 @@ def _args(args) -> argparse.Namespace:
     given = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
     d = dict(_DEFAULTS)
     d.update({k: v for k, v in given.items() if not (v is None and k in _DEFAULTS)})
-    if d["controller"] == "constant":
+    return argparse.Namespace(**d)
+
+
+def _refuse_ignored(args) -> None:
+    """The H-MPC's options given with ``--controller constant`` are refused, not ignored."""
+    given = vars(args) if isinstance(args, argparse.Namespace) else dict(args or {})
+    if given.get("controller", _DEFAULTS["controller"]) == "constant":
         ignored = [opt for k, opt in HMPC_ONLY.items() if given.get(k) not in (None, False)]
         if ignored:
             raise ParameterError(f"{', '.join(ignored)}: option(s) of the H-MPC, which --controller constant does not "
                                  "run; drop them or use --controller hmpc")
-    return argparse.Namespace(**d)
 
 
 def cabin_scenario(args) -> Scenario:
@@ -262,6 +267,7 @@ def run_cabin(args, out_dir) -> dict:
     """Run the Stage II study (see the module docstring); returns the summary written to
     ``summary.json``.  ``args`` is an argparse namespace from :func:`add_cabin_arguments` or a
     dict of the same keys (``cycle, controller, piloting, sched_period, ...``)."""
+    _refuse_ignored(args)
     a = _args(args)
     out = Path(out_dir)
     sc = cabin_scenario(a)

@@ -428,7 +428,7 @@ def test_n_sub_zero_names_the_option(tmp_path, capsys):
         main(["powersplit", "--cycle", "udds", "--n-sub", "0", "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err
     assert e.value.code == 2
-    assert "argument --n-sub: must be an integer >= 1, got 0" in err
+    assert "argument --n-sub: must be an integer in [1, 256], got 0" in err
     assert "n_sub" not in err and "h_pct" not in err and "Traceback" not in err
 
 
@@ -487,7 +487,7 @@ def test_corrupted_corridor_files_are_named(tmp_path, capsys, monkeypatch):
     veh.write_text('{"row": {"vehicle_id": "veh_0')
     # a corrupted saved vehicle is named and computed again (it is a unit of the run directory)
     code, out_text, err = run(capsys, "corridor", *CORRIDOR, "--out", out)
-    assert code == 0 and f"saved vehicle {veh} is corrupted" in out_text + err
+    assert code == 0 and f"vehicles/{veh.stem}: saved file {veh} differs from what was saved" in out_text + err
     assert json.loads(veh.read_text())["row"]["vehicle_id"] == veh.stem
     # the run's configuration lives in the run marker: a corrupted one is refused, named
     (out / rundir.META_DIR / "run.json").write_bytes(b"\xff\xfe\x00garbage")
