@@ -32,7 +32,7 @@ Rules
   files and the code version) **and** its files still have the content recorded with it (a
   truncated or edited file is named and the unit recomputed); otherwise it is recomputed.
 * A study records its arguments (:meth:`RunDir.check_arguments`): a re-run with other arguments
-  is refused (``corridor``, ``sweep``) or told that the results are replaced (``sequential``).
+  is refused (``corridor``) or told that the results are replaced (``sequential``, ``sweep``).
 * A run removes only files it can prove an earlier run wrote: those listed in ``run.json`` and
   those recorded with a unit in ``units.json``, every path resolved against ``DIR`` (so a
   relative ``--out`` is handled like an absolute one); anything else in ``DIR`` is left alone.

@@ -394,7 +394,8 @@ def run_sweep(args, out_dir, engine: engines.Engine | None = None) -> dict:
         raise ParameterError("--spec: direction must be the same in every scenario (sweep it in separate specs)")
     out = Path(out_dir)
     with rundir.open_run(out, "sweep", config={"spec": spec.text}) as rd:
-        rd.check_arguments(dict(study=spec.study, fixed=spec.fixed, grid=spec.grid), what="sweep")
+        # a narrower spec reuses the scenarios it keeps (README); the replacement is announced
+        rd.check_arguments(dict(study=spec.study, fixed=spec.fixed, grid=spec.grid), refuse=False, what="sweep")
         progress.say(f"sweep: {len(scens)} scenario(s) x {len(scens[0].studies)} seed(s), {len(studies)} corridor "
                      f"stud(ies) -> {out}", quiet=quiet)
         fleet = cs.run_studies(rd, studies, make, retry_failed=bool(a.get("retry_failed", False)), quiet=quiet)

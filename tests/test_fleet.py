@@ -116,7 +116,7 @@ def test_run_units_reuses_by_key_and_feeds_dependencies_the_saved_results(tmp_pa
     saved = {}
 
     def save(name, res):
-        io.write_json(out / f"{name}.json", res)
+        return [io.write_json(out / f"{name}.json", res)]
 
     def load(name):
         p = out / f"{name}.json"

@@ -126,7 +126,7 @@ def test_corridor_refuses_a_directory_of_other_arguments(stand_ins, capsys):
     assert {f: (out / f).read_bytes() for f in _files(out) if f != ".hevptm/lock"} == before
 
 
-def test_sweep_refuses_another_spec_and_recomputes_a_tampered_point(stand_ins, capsys):
+def test_sweep_announces_another_spec_and_recomputes_a_tampered_point(stand_ins, capsys):
     out, spec = stand_ins / "o", stand_ins / "spec.yaml"
     argv = ("sweep", "--spec", spec, "--workers", "1", "--no-plot", "--out", out)
     assert _run(capsys, *argv)[0] == 0
@@ -139,7 +139,7 @@ def test_sweep_refuses_another_spec_and_recomputes_a_tampered_point(stand_ins, c
     other = stand_ins / "other.yaml"
     other.write_text(SPEC.replace("[0, 1]", "[0, 2]"))
     code, text = _run(capsys, "sweep", "--spec", other, "--workers", "1", "--no-plot", "--out", out)
-    assert code == 2 and "made with other arguments (grid.seed[1]: 1 there, 2 here)" in text
+    assert code == 0 and "made with other arguments (grid.seed[1]: 1 there, 2 here); its results are replaced" in text
 
 
 @pytest.fixture(scope="module")
