@@ -21,6 +21,16 @@ Joint
     repaired by DP on the joint's loads and the result replayed on the plant.  The model is
     nonconvex: it is solved from the sequential solution and (with the decomposition) from the
     solution with every coupling frozen, and the better replay is kept (both are reported).
+    Then the best of every plan the procedure has — the sequential plan, the coupled NLP's, each
+    frozen-coupling solution, the all-frozen one, the coordinated chain's — is refined with the
+    engine modes of its DP repair fixed (the exact fuel line and battery, no relaxation;
+    :func:`hevptm.solvers.joint.refine_fixed_modes`), the DP re-run on the new loads, while the
+    replay improves.  The returned joint plan is the best of all of them by the score of the study
+    (as driven on the corridor), so no decomposition and not the sequential chain beats it.
+Coordinated
+    the three stages as separate problems exchanging prices (:mod:`hevptm.solvers.coordinated`):
+    Stage I and II charge the SOC they draw at the DP's marginal value of SOC, with its engine
+    modes, the DP re-run after each stage, iterated to a fixed point.
 
 Every figure is the plant's (both battery models, ``--battery``), never an optimizer's objective.
 The gap is decomposed by freezing one coupling at a time (speed↔A/C through η_AC, A/C↔power split
@@ -76,13 +86,14 @@ from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.control.baseline import RuleBasedSplit
 from hevptm.control.hmpc import HMPCController, check_mpc_comfort
-from hevptm.solvers.joint import solve_joint, solve_stage1
 from hevptm.sim.plan_follow import PlanDrive, drive_plan, plan_departure
 from hevptm.sim.replay import repair_and_replay
 from hevptm.sim.simulate import SimResult, simulate
+from hevptm.solvers.coordinated import coordinate
+from hevptm.solvers.joint import refine_fixed_modes, solve_joint, solve_stage1, warm_start_of
 
-from . import io, plots
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
+from .joint_report import write_run
 from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
                       scenario_from_args)
 from .progress import Steps
@@ -97,6 +108,15 @@ DRIVEN_NOTE = ("as-driven traces scored on the plant: each side's speed plan was
                "SUMO's safety checks on, overrides logged), its planned A/C commands replayed and the power split "
                "repaired by DP on the as-driven loads")
 PLANNED_NOTE = "planned traces scored on the plant (a drive-cycle window has no traffic to drive through)"
+COORDINATED_NOTE = ("the stages stay separate problems: the DP on the speed and A/C plans gives the split's engine modes "
+                    "and the trip's marginal value of SOC; Stage I (speed, the A/C commands held) and Stage II (A/C, "
+                    "the speed held, the same comfort band and mean-cabin cap) charge the SOC they draw at that "
+                    "value, the DP is re-run after each; iterated until the replay and the price settle; the best "
+                    "replay seen is the chain's plan, scored like every other plan")
+JOINT_PLAN_NOTE = ("the returned joint plan is the best, by the plant replay the study scores (as driven on the corridor), "
+                   "of every plan the joint procedure produced: the sequential plan, the coupled NLP's, each "
+                   "frozen-coupling solution, the all-frozen one, the coordinated chain's and the fixed-mode refinement of the best "
+                   "of them")
 RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel model; on the physical battery the M/G loss "
                    "by default its convex envelope, an under-estimate, while the repair and the replay use the exact loss) "
                    "is a nonconvex NLP (cubic road load, bilinear cabin dynamics, the battery model), so its local "
@@ -137,6 +157,8 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="physical battery: the M/G loss the joint model sees, its convex envelope (default) or "
                              "exact; the repair and every replay use the exact loss")
     parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
+    parser.add_argument("--no-coordinated", action="store_true",
+                        help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
     add_battery_argument(parser, allow_both=True)
@@ -291,6 +313,19 @@ def _gap(seq: float, joint: float) -> float:
     return 100.0 * (seq - joint) / seq
 
 
+def _admissible(fig: dict) -> bool:
+    """A replay that meets the task: SOC window held, terminal SOC within its tolerance, comfort band
+    held (0.05 K)."""
+    return bool(fig["feasible"] and fig["terminal_soc_ok"] and fig["comfort_max_excess_c"] <= 0.05)
+
+
+def _best_candidate(cands: dict) -> str:
+    """The name of the plan with the lowest planned replay energy among the admissible ones (the
+    sequential plan, the reference, always counts)."""
+    ok = [n for n, (_, _, fig) in cands.items() if n == "sequential" or _admissible(fig)]
+    return min(ok, key=lambda n: cands[n][2]["energy_equiv_mj"])
+
+
 # ------------------------------------------------------------------------------------ helpers
 def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value_j_per_pct: float, k_cool: int) -> dict:
     s, ts = res.summary, res.timeseries
@@ -323,9 +358,9 @@ def _print(msg: str, progress) -> None:
 def _estimated_steps(a: dict, corridor: bool) -> int:
     """The number of progress lines a run prints (the bar's total): Stage I and II, then per battery the
     DP, the joint solve(s) and the frozen-coupling solves; on the corridor the SUMO drives too."""
-    per_battery = 3 if a["no_decomposition"] else 8
+    per_battery = (4 if a["no_decomposition"] else 9) + (0 if a["no_coordinated"] else 1)
     if corridor:
-        per_battery += 1 if a["no_decomposition"] else 5
+        per_battery += (2 if a["no_decomposition"] else 6) + (0 if a["no_coordinated"] else 1)
     return 2 + (4 if corridor else 0) + per_battery * len(batteries_of(a["battery"]))
 
 
@@ -487,23 +522,19 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         seq_res, seq_fig = score_driven(seq_drv, ac_cmds, (seq_plan_res, seq_plan_fig))
         sc, _, _ = scenario_for(case, scn, a["soc_tol"], seq_plan_fig["mean_cabin_after_cooldown_c"],
                                 seq_plan_res.timeseries["p_ac_w"].to_numpy())
-        sts = seq_plan_res.timeseries
-        warm = {"v_mps": v1, **ac_cmds, "p_eng_w": sts["p_eng_w"].to_numpy(),
-                "soc_pct": np.append(sts["soc_pct"].to_numpy(), seq_plan_res.summary["soc_end_pct"])}
+        seq_policy = {"v_mps": v1, **ac_cmds}
+        warm = warm_start_of(seq_policy, seq_plan_res)
 
         def planned(outcome):
             """Repair by DP and replay a joint-model solution's plan on the plant."""
             return score(outcome.policy["v_mps"], outcome.policy)
 
-        def as_driven(outcome, label, planned_run):
-            drv_ = drive(outcome.policy["v_mps"], case, memo=memo, label=label, progress=progress)
-            return drv_, score_driven(drv_, outcome.policy, planned_run)
+        def as_driven(policy, label, planned_run):
+            drv_ = drive(policy["v_mps"], case, memo=memo, label=label, progress=progress)
+            return drv_, score_driven(drv_, policy, planned_run)
 
         def warm_of(outcome, res_):
-            ts_ = res_.timeseries
-            return {"v_mps": outcome.policy["v_mps"], "w_bl_kgps": outcome.policy["w_bl_kgps"],
-                    "t_evap_sp_c": outcome.policy["t_evap_sp_c"], "p_eng_w": ts_["p_eng_w"].to_numpy(),
-                    "soc_pct": np.append(ts_["soc_pct"].to_numpy(), res_.summary["soc_end_pct"])}
+            return warm_start_of(outcome.policy, res_)
 
         frozen_data = {"speed_ac": eta_seq, "ac_split": p_ac_seq, "speed_split": p_trac_seq}
         frozen_runs = {}
@@ -526,14 +557,57 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
             tried.append({"start": start_name, "planned_energy_mj": fig_["energy_equiv_mj"], "iterations": jo_.iterations,
                           "solve_s": jo_.build_s + jo_.solve_s, "status": jo_.status,
                           "relaxed_objective_mj": jo_.objective_j / 1e6})
-            ok_ = fig_["feasible"] and fig_["terminal_soc_ok"]
-            # the plan is chosen as a planner would, by its planned replay (not by how the traffic treats it)
-            if best is None or (ok_ and fig_["energy_equiv_mj"] < best[2]["energy_equiv_mj"]):
+            # the start is chosen as a planner would, by its planned replay
+            if best is None or (_admissible(fig_) and fig_["energy_equiv_mj"] < best[2]["energy_equiv_mj"]):
                 best = (jo_, res_, fig_, dp_s, start_name)
-        jo, j_plan_res, j_plan_fig, j_dp_s, j_start = best
-        j_drv, (j_res, j_fig) = as_driven(jo, f"joint_{bname}", (j_plan_res, j_plan_fig))
+        jo, jo_plan_res, jo_plan_fig, j_dp_s, j_start = best
+        if not a["no_decomposition"]:
+            for cpl in COUPLINGS:
+                _print(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
+                fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen={cpl: frozen_data[cpl]},
+                                 warm=warm_of(jo, jo_plan_res))
+                frozen_runs[cpl] = (fo, planned(fo))
+
+        # ---- every plan the procedure produced, on the same plant; the best one is refined with the
+        # engine modes of its DP repair fixed (exact fuel line and battery), and the best replay seen is returned
+        cands = {"sequential": (seq_policy, seq_plan_res, seq_plan_fig), "coupled": (jo.policy, jo_plan_res, jo_plan_fig)}
+        for cpl in COUPLINGS + ("all",):
+            if cpl in frozen_runs:
+                fo, (fp_res, fp_fig) = frozen_runs[cpl]
+                cands[f"{cpl} frozen"] = (fo.policy, fp_res, fp_fig)
+        figs_seen = {id(seq_plan_res): seq_plan_fig}
+
+        def score_policy(policy):
+            res_, fig_ = score(policy["v_mps"], policy)
+            figs_seen[id(res_)] = fig_
+            return res_, fig_["energy_equiv_mj"], _admissible(fig_), fig_["soc_value_j_per_pct"]
+
+        co = None
+        if not a["no_coordinated"]:
+            _print(f"[{bname}] coordinated chain (Stage I and II at the DP's marginal value of SOC) ...", progress)
+            co = coordinate(sc, plant, seq_policy, seq_plan_res, seq_plan_fig["soc_value_j_per_pct"], score_policy)
+            cands["coordinated"] = (co.policy, co.replay, figs_seen[id(co.replay)])
+        ref_start = _best_candidate(cands)
+
+        _print(f"[{bname}] refining the {ref_start} plan with the engine modes fixed ...", progress)
+        ref = refine_fixed_modes(sc, plant, cands[ref_start][0], cands[ref_start][1], lambda p_: score_policy(p_)[:3])
+        if ref.improved:
+            cands["refined"] = (ref.policy, ref.replay, figs_seen[id(ref.replay)])
+        j_plan_name = _best_candidate(cands)
+        _, j_plan_res, j_plan_fig = cands[j_plan_name]
+        # each plan scored as the study scores it (driven through the traffic on the corridor); the returned
+        # plan is the best of them by that score, so no decomposition and not the sequential plan beats it
+        scored = {"sequential": (seq_drv, (seq_res, seq_fig))}
+        for name, (pol, p_res, p_fig) in cands.items():
+            if name != "sequential":
+                scored[name] = as_driven(pol, f"joint_{bname}_{name.replace(' ', '_')}", (p_res, p_fig))
+        j_name = min((nm for nm in scored if nm == "sequential" or _admissible(scored[nm][1][1])),
+                     key=lambda nm: scored[nm][1][1]["energy_equiv_mj"])
+        j_drv, (j_res, j_fig) = scored[j_name]
+        j_policy = cands[j_name][0]
         driven[f"joint_{bname}"] = j_drv
-        _print(f"[{bname}] joint solved ({jo.iterations} iterations, {jo.build_s + jo.solve_s:.1f} s, start: {j_start}): "
+        _print(f"[{bname}] joint: coupled NLP {jo.iterations} iterations ({jo.build_s + jo.solve_s:.1f} s, start: "
+               f"{j_start}), refinement from the {ref_start} plan {ref.rounds} round(s), returned: the {j_name} plan; "
                f"planned: sequential {seq_plan_fig['energy_equiv_mj']:.4f} MJ, joint {j_plan_fig['energy_equiv_mj']:.4f} MJ"
                + ("" if j_drv.drive is None else f"; as driven: sequential {seq_fig['energy_equiv_mj']:.4f} MJ, joint "
                                                  f"{j_fig['energy_equiv_mj']:.4f} MJ"), progress)
@@ -541,53 +615,71 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         gap_m = _gap(seq_fig["energy_marginal_mj"], j_fig["energy_marginal_mj"])
         gap_plan = _gap(seq_plan_fig["energy_equiv_mj"], j_plan_fig["energy_equiv_mj"])
         decomposition = {}
-        if not a["no_decomposition"]:
-            for cpl in COUPLINGS:
-                _print(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
-                fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen={cpl: frozen_data[cpl]},
-                                 warm=warm_of(jo, j_plan_res))
-                frozen_runs[cpl] = (fo, planned(fo))
-            for cpl in COUPLINGS + ("all",):
-                fo, (fp_res, fp_fig) = frozen_runs[cpl]
-                f_drv, (f_res, f_fig) = as_driven(fo, f"joint_{bname}_{cpl}_frozen", (fp_res, fp_fig))
-                gap_c = _gap(seq_fig["energy_equiv_mj"], f_fig["energy_equiv_mj"])
-                gap_cp = _gap(seq_plan_fig["energy_equiv_mj"], fp_fig["energy_equiv_mj"])
-                decomposition[cpl] = {
-                    "energy_mj": f_fig["energy_equiv_mj"], "energy_marginal_mj": f_fig["energy_marginal_mj"],
-                    "gap_pct": gap_c, "gap_lost_pct_points": gap - gap_c,
-                    "planned_energy_mj": fp_fig["energy_equiv_mj"], "planned_gap_pct": gap_cp,
-                    "planned_gap_lost_pct_points": gap_plan - gap_cp,
-                    "feasible": f_fig["feasible"], "terminal_soc_ok": f_fig["terminal_soc_ok"],
-                    "mean_cabin_c": f_fig["mean_cabin_c"], "iterations": fo.iterations,
-                    "solve_s": fo.build_s + fo.solve_s,
-                    "rms_speed_diff_mps": f_drv.departure.get("rms_speed_diff_mps")}
-                runs[(bname, f"joint, {cpl} frozen")] = f_res
+        for cpl in COUPLINGS + ("all",):
+            if cpl not in frozen_runs:
+                continue
+            fo, (fp_res, fp_fig) = frozen_runs[cpl]
+            f_drv, (f_res, f_fig) = scored[f"{cpl} frozen"]
+            gap_c = _gap(seq_fig["energy_equiv_mj"], f_fig["energy_equiv_mj"])
+            gap_cp = _gap(seq_plan_fig["energy_equiv_mj"], fp_fig["energy_equiv_mj"])
+            decomposition[cpl] = {
+                "energy_mj": f_fig["energy_equiv_mj"], "energy_marginal_mj": f_fig["energy_marginal_mj"],
+                "gap_pct": gap_c, "gap_lost_pct_points": gap - gap_c,
+                "planned_energy_mj": fp_fig["energy_equiv_mj"], "planned_gap_pct": gap_cp,
+                "planned_gap_lost_pct_points": gap_plan - gap_cp,
+                "feasible": f_fig["feasible"], "terminal_soc_ok": f_fig["terminal_soc_ok"],
+                "admissible": _admissible(f_fig), "mean_cabin_c": f_fig["mean_cabin_c"], "iterations": fo.iterations,
+                "solve_s": fo.build_s + fo.solve_s,
+                "rms_speed_diff_mps": f_drv.departure.get("rms_speed_diff_mps")}
+            runs[(bname, f"joint, {cpl} frozen")] = f_res
+        adm = [d for d in decomposition.values() if d["admissible"]]
         table = rank_runs(pd.DataFrame([dict(case="sequential", **seq_fig), dict(case="joint", **j_fig)]))
-        ok = bool(j_fig["feasible"] and j_fig["terminal_soc_ok"] and j_fig["comfort_max_excess_c"] <= 0.05)
-        reason = None
-        if j_fig["energy_equiv_mj"] > seq_fig["energy_equiv_mj"] * (1 + 1e-4):
-            if j_plan_fig["energy_equiv_mj"] <= seq_plan_fig["energy_equiv_mj"] * (1 + 1e-4):
-                reason = (f"the joint plan is better as planned ({j_plan_fig['energy_equiv_mj']:.4f} against "
-                          f"{seq_plan_fig['energy_equiv_mj']:.4f} MJ) but not as driven: the traffic departs from it "
-                          f"by {j_drv.departure['rms_speed_diff_mps']:.2f} m/s RMS against "
-                          f"{seq_drv.departure['rms_speed_diff_mps']:.2f} m/s for the sequential plan")
-            else:
-                reason = ("the joint NLP converged to a local optimum whose repaired replay uses more energy than the "
-                          "sequential one (the relaxation's fuel model is not the DP's)")
+        last = [s_ for s_ in ref.steps if s_["accepted"]][-1]
+        joint_nlp_s = sum(t_["solve_s"] for t_ in tried) + ref.solve_s
+        coordinated = None
+        if co is not None:
+            c_fig = scored["coordinated"][1][1]
+            c_gap = seq_fig["energy_equiv_mj"] - j_fig["energy_equiv_mj"]
+            coordinated = {
+                "energy_mj": c_fig["energy_equiv_mj"], "planned_energy_mj": cands["coordinated"][2]["energy_equiv_mj"],
+                "gap_recovered_pct": (None if c_gap <= 1e-12 else
+                                      100.0 * (seq_fig["energy_equiv_mj"] - c_fig["energy_equiv_mj"]) / c_gap),
+                "admissible": _admissible(c_fig), "rounds": co.n_rounds, "converged": co.converged, "stop": co.stop,
+                "value_path_j_per_pct": co.value_path_j_per_pct, "stages": co.rounds,
+                "nlp_s": co.solve_s, "wall_s": co.wall_s, "joint_nlp_s": joint_nlp_s,
+                "nlp_time_ratio_to_joint": co.solve_s / joint_nlp_s if joint_nlp_s > 0 else None,
+                "note": COORDINATED_NOTE}
         results[bname] = {
             "sequential_energy_mj": seq_fig["energy_equiv_mj"],
+            "coordinated_energy_mj": None if coordinated is None else coordinated["energy_mj"],
+            "coordinated_gap_recovered_pct": None if coordinated is None else coordinated["gap_recovered_pct"],
+            "coordinated": coordinated,
             "joint_energy_mj": j_fig["energy_equiv_mj"],
+            "joint_plan": j_name,
+            "joint_plan_note": JOINT_PLAN_NOTE,
+            "coupled_energy_mj": scored["coupled"][1][1]["energy_equiv_mj"],
+            "decomposition_best_energy_mj": min((d["energy_mj"] for d in adm), default=None),
+            "decomposition_best": min(((c, d["energy_mj"]) for c, d in decomposition.items() if d["admissible"]),
+                                      key=lambda x: x[1], default=(None,))[0],
             "joint_relaxed_objective_mj": jo.objective_j / 1e6,
+            "joint_relaxation_mismatch_mj": jo_plan_fig["energy_equiv_mj"] - jo.objective_j / 1e6,
             "joint_relaxation_is_bound": False,
             "joint_mg_loss": jo.info["mg_loss"],
             "sequential_gap_pct": gap,
             "sequential_gap_marginal_pct": gap_m,
-            "joint_not_better_reason": reason,
-            "joint_replay_ok": ok,
+            "joint_replay_ok": bool(j_fig["feasible"] and j_fig["terminal_soc_ok"] and j_fig["comfort_max_excess_c"] <= 0.05),
             "sequential": seq_fig, "joint": j_fig,
+            "refinement": {"start": ref_start, "rounds": ref.rounds, "improved": ref.improved,
+                           "energy_path_mj": ref.energy_path_mj, "steps": ref.steps, "solve_s": ref.solve_s,
+                           "final_mismatch_mj": last["mismatch_mj"],
+                           "note": ("planned replays; each round fixes the engine modes of the best plan's DP repair and "
+                                    "solves the joint NLP with the exact fuel line and battery equations; mismatch = "
+                                    "replay - NLP objective of the last accepted round")},
             "planned": {"sequential_energy_mj": seq_plan_fig["energy_equiv_mj"],
-                        "joint_energy_mj": j_plan_fig["energy_equiv_mj"], "sequential_gap_pct": gap_plan,
-                        "sequential": seq_plan_fig, "joint": j_plan_fig},
+                        "joint_energy_mj": j_plan_fig["energy_equiv_mj"], "joint_plan": j_plan_name,
+                        "decomposition_best_energy_mj": min((d["planned_energy_mj"] for c_, d in decomposition.items()
+                                                             if _admissible(cands[f"{c_} frozen"][2])), default=None),
+                        "sequential_gap_pct": gap_plan, "sequential": seq_plan_fig, "joint": j_plan_fig},
             "departure": {"sequential": seq_drv.departure, "joint": j_drv.departure},
             "ranking": table[["case", "rank_fixed", "rank_marginal", "rank_flip", "same_soc"]].to_dict(orient="records"),
             "decomposition": decomposition,
@@ -597,16 +689,16 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
             "solve": {"stage1_iterations": s1.iterations, "stage1_s": s1.build_s + s1.solve_s, "stage2_s": stage2_s,
                       "stage2_failed_solves": ac_failed, "sequential_dp_s": seq_dp_s, "joint_iterations": jo.iterations,
                       "joint_build_s": jo.build_s, "joint_solve_s": jo.solve_s, "joint_dp_s": j_dp_s,
-                      "joint_vars": jo.n_vars, "joint_cons": jo.n_cons},
+                      "joint_vars": jo.n_vars, "joint_cons": jo.n_cons, "refine_s": ref.solve_s},
         }
         runs[(bname, "sequential")] = seq_res
         runs[(bname, "joint")] = j_res
         if seq_drv.drive is not None:
             runs[(bname, "sequential, planned")] = seq_plan_res
             runs[(bname, "joint, planned")] = j_plan_res
-        plans[f"v_joint_{bname}_mps"] = jo.policy["v_mps"]
-        plans[f"w_bl_joint_{bname}_kgps"] = jo.policy["w_bl_kgps"]
-        plans[f"t_evap_sp_joint_{bname}_c"] = jo.policy["t_evap_sp_c"]
+        plans[f"v_joint_{bname}_mps"] = j_policy["v_mps"]
+        plans[f"w_bl_joint_{bname}_kgps"] = j_policy["w_bl_kgps"]
+        plans[f"t_evap_sp_joint_{bname}_c"] = j_policy["t_evap_sp_c"]
         plans[f"u_relaxed_{bname}"] = jo.policy["u"]
 
     is_driven = seq_drv.drive is not None
@@ -639,135 +731,5 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         summary["stage1_controller_note"] = (
             "stage1_controller_energy_mj: the chain (H-MPC, DP) on the eco controller's own as-driven SUMO trace, as the "
             "main study (hevptm sequential) scores it; that controller re-plans in the traffic, the plans here do not")
-    _write(out, summary, runs, plans, case, driven, no_plot=a["no_plot"])
+    write_run(out, summary, runs, plans, case, driven, no_plot=a["no_plot"])
     return summary
-
-
-# ------------------------------------------------------------------------------------ output
-def _departure_lines(deps: dict) -> list:
-    """Plan against as-driven: one row per driven plan, then the arrival delays at the stop bars."""
-    lines = ["| plan | RMS speed difference [m/s] | largest [m/s] | SUMO override [s] | capped behind a leader [s] | "
-             "largest lag [m] | duration planned / driven [s] | red crossings |", "|---|---|---|---|---|---|---|---|"]
-    for name, d in deps.items():
-        lines.append(f"| {name} | {d['rms_speed_diff_mps']:.2f} | {d['max_abs_speed_diff_mps']:.2f} | {d['override_s']:.1f} | "
-                     f"{d['capped_s']:.1f} | {d['lag_max_m']:.1f} | {d['duration_planned_s']:.0f} / "
-                     f"{d['duration_driven_s']:.1f} | {d['red_crossings']} |")
-    bars = [b["tls_id"] for b in next(iter(deps.values()))["stop_bars"]]
-    if bars:
-        lines += ["", "Arrival at each stop bar, as driven minus as planned [s]:", "",
-                  "| plan | " + " | ".join(bars) + " |", "|---|" + "---|" * len(bars)]
-        for name, d in deps.items():
-            lines.append(f"| {name} | " + " | ".join(f"{b['delay_s']:+.1f}" for b in d["stop_bars"]) + " |")
-    return lines
-
-
-def comparison_markdown(summary: dict) -> str:
-    lines = [f"# Joint vs sequential: {summary['case']}", "",
-             f"Task: {summary['task']['duration_s']} s, {summary['task']['distance_m']:.1f} m, "
-             f"{len(summary['task']['windows'])} green windows; SOC start {summary['soc_start_pct']:g} %, terminal "
-             f"within {summary['soc_tol_pct']:g} %; comfort band T_LL {summary['comfort']['t_ll_c']:g} °C, T_UL "
-             f"{summary['comfort']['t_ul_c']:g} °C (cool-down ramp {summary['comfort']['cooldown_rate_c_per_s']:g} K/s).",
-             "", f"Scoring: {summary['driven']}.", ""]
-    for bname, r in summary["batteries"].items():
-        driven = bool(r["departure"]["sequential"])
-        lines += [f"## Battery: {bname}", "",
-                  "| case | energy, fixed factor [MJ] | energy, trip's SOC value [MJ] | fuel [g] | SOC start [%] | "
-                  "SOC end [%] | A/C [MJ] | mean cabin [°C] | feasible | rank (fixed / marginal) |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
-        ranks = {x["case"]: x for x in r["ranking"]}
-        for name in ("sequential", "joint"):
-            f = r[name]
-            rk = ranks[name]
-            flip = " **flip**" if rk["rank_flip"] else ""
-            lines.append(f"| {name}{', as driven' if driven else ''} | {f['energy_equiv_mj']:.4f} | "
-                         f"{f['energy_marginal_mj']:.4f} | {f['fuel_g']:.1f} | "
-                         f"{f['soc_start_pct']:.2f} | {f['soc_end_pct']:.2f} | {f['ac_energy_mj']:.4f} | "
-                         f"{f['mean_cabin_c']:.2f} | {f['feasible'] and f['terminal_soc_ok']} | "
-                         f"{rk['rank_fixed']:.0f} / {rk['rank_marginal']:.0f}{flip} |")
-        if driven:
-            for name in ("sequential", "joint"):
-                f = r["planned"][name]
-                lines.append(f"| {name}, as planned | {f['energy_equiv_mj']:.4f} | {f['energy_marginal_mj']:.4f} | "
-                             f"{f['fuel_g']:.1f} | {f['soc_start_pct']:.2f} | {f['soc_end_pct']:.2f} | "
-                             f"{f['ac_energy_mj']:.4f} | {f['mean_cabin_c']:.2f} | "
-                             f"{f['feasible'] and f['terminal_soc_ok']} | not ranked |")
-        if r.get("stage1_controller_energy_mj") is not None:
-            lines += ["", f"For reference, the sequential chain on the eco controller's own as-driven SUMO trace (it "
-                      f"re-plans in the traffic; the main study's scoring): {r['stage1_controller_energy_mj']:.4f} MJ."]
-        lines += ["", f"Gap (sequential − joint) / sequential{', as driven' if driven else ''}: "
-                  f"**{r['sequential_gap_pct']:.2f} %** (fixed factor), "
-                  f"{r['sequential_gap_marginal_pct']:.2f} % (trip's SOC value)"
-                  + (f"; as planned {r['planned']['sequential_gap_pct']:.2f} %" if driven else "")
-                  + f". Relaxation objective {r['joint_relaxed_objective_mj']:.4f} MJ (not a bound: "
-                  f"{summary['relaxation']}); M/G loss in the joint model: {r['joint_mg_loss']}."]
-        if driven:
-            lines += ["", "How far the as-driven traces depart from the plans (the last row: the eco controller's own "
-                      "as-driven trace driven again as a plan, the follower's own error):", ""]
-            lines += _departure_lines({**r["departure"],
-                                       "eco controller's trace": summary["drive"]["follower_check"]})
-        if r["joint_not_better_reason"]:
-            lines += ["", f"Joint not better: {r['joint_not_better_reason']}."]
-        if r["decomposition"]:
-            if driven:
-                lines += ["", "| coupling frozen | energy as driven [MJ] | gap kept [%] | gap lost [points] | "
-                          "as planned: energy [MJ] | gap kept [%] | gap lost [points] |", "|---|---|---|---|---|---|---|"]
-                for cpl, d in r["decomposition"].items():
-                    lines.append(f"| {cpl} | {d['energy_mj']:.4f} | {d['gap_pct']:.2f} | {d['gap_lost_pct_points']:.2f} | "
-                                 f"{d['planned_energy_mj']:.4f} | {d['planned_gap_pct']:.2f} | "
-                                 f"{d['planned_gap_lost_pct_points']:.2f} |")
-            else:
-                lines += ["", "| coupling frozen | energy [MJ] | gap kept [%] | gap lost [points] |", "|---|---|---|---|"]
-                for cpl, d in r["decomposition"].items():
-                    lines.append(f"| {cpl} | {d['energy_mj']:.4f} | {d['gap_pct']:.2f} | {d['gap_lost_pct_points']:.2f} |")
-            lines += ["", "A coupling's share is the gap lost when it alone is frozen; the shares need not add up "
-                      "to the whole gap (the couplings interact). With *all* frozen, the joint model still re-optimizes "
-                      "each stage with the plant's energy as its objective (instead of Stage I's traction proxy and "
-                      "Stage II's set-point terms): the gap kept there is not a coupling effect."]
-        lines.append("")
-    if summary.get("agree_in_sign") is not None:
-        lines.append(f"Joint advantage on Eq. (3) (restricted to its A/C domain) and on the physical battery agree in "
-                     f"sign: {summary['agree_in_sign']}"
-                     + (f" (as planned: {summary['agree_in_sign_planned']})." if summary.get("drive") else "."))
-    return "\n".join(lines) + "\n"
-
-
-def plot_comparison(runs: dict, battery: str, path: Path, title: str) -> Path:
-    sel = {name: res.timeseries for (b, name), res in runs.items() if b == battery and name in ("sequential", "joint")}
-    return plots.plot_timeseries(sel, path, title=title,
-                                 panels=[("v_mps", "speed [m/s]"), ("p_ac_w", "A/C power [kW]"), ("soc_pct", "SOC [%]"),
-                                         ("p_eng_w", "engine power [kW]"), ("t_cab_c", "cabin air [°C]")])
-
-
-def plot_drive(driven: dict, labels: tuple, path: Path, title: str) -> Path:
-    """Plan against as-driven speed and the position lag behind the plan, for each of ``labels``."""
-    sel = {}
-    for lab in labels:
-        d = driven[lab]
-        sel[f"{lab}: plan"] = _trace(d.plan_v_mps)
-        log = d.drive.log
-        sel[f"{lab}: as driven"] = pd.DataFrame({"t_s": log["t_plan_s"], "v_mps": d.drive.trajectory["v_mps"].to_numpy()[
-            :len(log)], "lag_m": log["lag_m"]})
-    return plots.plot_timeseries(sel, path, title=title,
-                                 panels=[("v_mps", "speed [m/s]"), ("lag_m", "lag behind the plan [m]")])
-
-
-def _write(out: Path, summary: dict, runs: dict, plans: dict, case: JointCase, driven: dict, no_plot: bool) -> None:
-    """Write every file only now, when all cases have finished."""
-    for (bname, name), res in runs.items():
-        d = out / "cases" / bname / name.replace(", ", "_").replace(" ", "_")
-        io.write_result(d, res.summary, res.timeseries)
-    io.write_csv(out / "plan.csv", pd.DataFrame(plans))
-    io.write_csv(out / "reference_trace.csv", case.reference)
-    for label, d in driven.items():
-        if d.drive is not None:
-            io.write_csv(out / "driven" / f"{label}_trace.csv", d.trace)
-            io.write_csv(out / "driven" / f"{label}_trajectory.csv", d.drive.trajectory)
-            io.write_csv(out / "driven" / f"{label}_follow.csv", d.drive.log)
-    io.atomic_write_text(out / "comparison.md", comparison_markdown(summary))
-    if not no_plot:
-        for bname in summary["batteries"]:
-            plot_comparison(runs, bname, out / f"joint_{bname}.png", f"{case.name}: sequential vs joint ({bname} battery)")
-            if driven["sequential"].drive is not None:
-                plot_drive(driven, ("sequential", f"joint_{bname}"), out / f"drive_{bname}.png",
-                           f"{case.name}: plans driven through SUMO ({bname} battery)")
-    io.write_json(out / "summary.json", summary)
