@@ -21,9 +21,9 @@ import pandas as pd
 
 from hevptm.formulations.queue import ERROR_COLUMNS, PREDICTION_COLUMNS, prediction_errors
 from hevptm.control.ecodrive import EcoDriver
-from .sumo import CorridorSimulation
+from .sumo import CorridorSimulation, GridlockError, SimulationTimeLimitError
 
-__all__ = ["CROSSING_COLUMNS", "PREDICTION_RECORD_COLUMNS", "RUN_COUNTER", "VehicleRun", "simulate_run", "simulate_batch",
+__all__ = ["RUN_ERRORS", "RunFailed", "CROSSING_COLUMNS", "PREDICTION_RECORD_COLUMNS", "RUN_COUNTER", "VehicleRun", "simulate_run", "simulate_batch",
            "baseline_run", "eco_run"]
 
 #: Simulated corridor runs started by this process (mode, sumo_seed); tests use it to check resume.
@@ -162,11 +162,37 @@ def simulate_batch(sumo_seed: int, releases: list[tuple[str, float, int]], mode:
     return simulate_run(sumo_seed, releases, [r[0] for r in releases] if mode == "eco" else (), cfg, settings)
 
 
+#: Failures of a SUMO run that another seed may avoid (retried); anything else stops the run.
+RUN_ERRORS = (GridlockError, SimulationTimeLimitError)
+
+
+@dataclass(frozen=True)
+class RunFailed:
+    """The result of a SUMO run that ended in an expected failure (:data:`RUN_ERRORS`: gridlock, time
+    limit): returned by the run tasks rather than raised, so a Dask worker does not log an expected
+    condition as a crashed task with its traceback."""
+
+    error: str  # the exception's class name, e.g. "GridlockError"
+    message: str
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _run_or_failure(sumo_seed, releases, eco_ids, cfg, settings):
+    try:
+        return simulate_run(sumo_seed, releases, eco_ids, cfg, settings)
+    except RUN_ERRORS as exc:
+        return RunFailed(type(exc).__name__, str(exc))
+
+
 def baseline_run(sumo_seed: int, releases, cfg, settings):
-    """Task: the baseline run of a batch (every vehicle SUMO-driven); see :func:`simulate_run`."""
-    return simulate_run(sumo_seed, releases, (), cfg, settings)
+    """Task: the baseline run of a batch (every vehicle SUMO-driven); see :func:`simulate_run`.  An
+    expected failure comes back as a :class:`RunFailed` record."""
+    return _run_or_failure(sumo_seed, releases, (), cfg, settings)
 
 
 def eco_run(sumo_seed: int, releases, eco_ids, cfg, settings):
-    """Task: an eco run of a batch (``eco_ids`` under the controller); see :func:`simulate_run`."""
-    return simulate_run(sumo_seed, releases, eco_ids, cfg, settings)
+    """Task: an eco run of a batch (``eco_ids`` under the controller); see :func:`simulate_run`.  An
+    expected failure comes back as a :class:`RunFailed` record."""
+    return _run_or_failure(sumo_seed, releases, eco_ids, cfg, settings)

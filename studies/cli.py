@@ -40,7 +40,7 @@ from .joint import add_joint_arguments, run_joint
 from .powersplit import add_powersplit_arguments, run_powersplit
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
 from .sequential import main_vehicle, run_sequential
-from .options import add_battery_argument, scenario_from_args
+from .options import add_battery_argument, integer, scenario_from_args
 from .simulate_cycle import add_simulate_arguments, run_simulate
 from .solvers import add_solvers_arguments, run_solvers
 from .sweep import add_sweep_arguments, check_spec, run_sweep
@@ -279,10 +279,10 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
 
 def _add_sequential_arguments(p: argparse.ArgumentParser) -> None:
     mv = main_vehicle()
-    p.add_argument("--seed", type=int, default=mv.seed, help="SUMO seed (default %(default)s, data/corridor/study.yaml)")
+    p.add_argument("--seed", type=integer, default=mv.seed, help="SUMO seed (default %(default)s, data/corridor/study.yaml)")
     p.add_argument("--release", type=float, default=mv.release_s,
                    help="release time [s] (default %(default)s, data/corridor/study.yaml)")
-    p.add_argument("--lane", type=int, choices=(0, 1), default=mv.lane, help="entry lane (default %(default)s)")
+    p.add_argument("--lane", type=integer, choices=(0, 1), default=mv.lane, help="entry lane (default %(default)s)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="A/C piloting layer (default nlp)")
     add_battery_argument(p)
     engines.add_engine_arguments(p)
@@ -387,6 +387,8 @@ def _input_files(config: dict) -> list[Path]:
 
 
 def _run(args) -> int:
+    if "workers" in vars(args):  # before anything is computed (demo runs its baseline first)
+        engines.check_engine_options(args.workers, args.scheduler)
     if args.check is not None:
         args.check(args)
     if args.output == "file":

@@ -145,7 +145,7 @@ from .corridor_vehicle import (
     vehicle_record,
 )
 from .fleet import RUN_ERRORS, FleetResult, Study, fleet_timings, run_studies
-from .options import add_battery_argument
+from .options import add_battery_argument, integer
 
 #: The study's API (defined in the modules above, importable from here).
 __all__ = [
@@ -163,9 +163,9 @@ __all__ = [
 def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add the ``hevptm corridor`` options (``--out`` is added by the CLI)."""
     d = CorridorConfig.defaults()
-    parser.add_argument("--vehicles", type=int, default=d.n_vehicles,
+    parser.add_argument("--vehicles", type=integer, default=d.n_vehicles,
                         help=f"study vehicles, 1-200 (default {d.n_vehicles})")
-    parser.add_argument("--seed", type=int, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
+    parser.add_argument("--seed", type=integer, default=d.seed, help=f"study seed, 0-1e6 (default {d.seed})")
     parser.add_argument("--design", choices=DESIGNS, default=d.design,
                         help=f"isolated: each vehicle's eco run differs from its baseline run only in its own "
                              f"controller; batched: one eco run per batch (cheaper, the eco vehicles interact) "
@@ -173,7 +173,7 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
     parser.add_argument("--controller", choices=CONTROLLERS, default=d.controller,
                         help=f"ecodrive: the eco-driving controller; sumo: the null controller (SUMO's own driver, "
                              f"every isolated saving is 0) (default {d.controller})")
-    parser.add_argument("--batch-size", type=int, default=d.batch_size,
+    parser.add_argument("--batch-size", type=integer, default=d.batch_size,
                         help=f"vehicles per batch (one SUMO seed and one baseline run) (default {d.batch_size})")
     parser.add_argument("--spacing", type=float, default=d.spacing_s,
                         help=f"release spacing within a batch [s] (default {d.spacing_s:g})")

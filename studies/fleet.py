@@ -12,8 +12,7 @@ from pathlib import Path
 import pandas as pd
 
 from hevptm.formulations.scenario import Scenario
-from hevptm.sim.corridor_run import baseline_run, eco_run
-from hevptm.sim.sumo import GridlockError, SimulationTimeLimitError
+from hevptm.sim.corridor_run import RUN_ERRORS, RunFailed, baseline_run, eco_run
 
 from . import engine as engines
 from . import io, progress, rundir
@@ -21,10 +20,6 @@ from .corridor_config import CorridorConfig, CorridorSettings, release_schedule
 from .corridor_vehicle import score_vehicle
 
 __all__ = ["RUN_ERRORS", "Study", "FleetResult", "run_studies", "fleet_timings"]
-
-#: Failures of a SUMO run that another seed may avoid (retried); anything else stops the run.
-RUN_ERRORS = (GridlockError, SimulationTimeLimitError)
-
 
 @dataclass(frozen=True)
 class Study:
@@ -256,6 +251,8 @@ class _Fleet:
         exc = task.exception()
         if exc is not None and not isinstance(exc, RUN_ERRORS):
             raise exc
+        if exc is None and isinstance(task.result(), RunFailed):
+            exc = task.result()
         self._status[id(task)] = exc
         self.result.runs[kind] += 1
         if exc is None:
@@ -278,7 +275,8 @@ class _Fleet:
             self.pb.total += 1
             self.pb.refresh()
             return
-        text = "; ".join(f"{name} run: {type(e).__name__}: {e}" for name, e in errors)
+        text = "; ".join(f"{name} run: {e.error if isinstance(e, RunFailed) else type(e).__name__}: {e}"
+                         for name, e in errors)
         v.errors.append(dict(sumo_seed=v.seed, attempt=v.attempt, error=text))
         self._unref(v.eco)
         self._unref(v.base)

@@ -94,7 +94,8 @@ from hevptm.solvers.joint import refine_fixed_modes, solve_joint, solve_stage1, 
 
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .joint_report import write_run
-from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, scenario_from_args
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
+                      scenario_from_args)
 from .progress import Steps
 from .ranking import marginal_figures, rank_runs
 from .sequential import main_vehicle
@@ -138,16 +139,16 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--source", choices=SOURCES, default="cycle",
                         help="a drive-cycle window (default) or the main study's corridor vehicle")
     add_cycle_argument(parser)
-    parser.add_argument("--start", type=int, default=0, help="first second of the cycle window (default 0)")
-    parser.add_argument("--duration", type=int, default=None,
+    parser.add_argument("--start", type=integer, default=0, help="first second of the cycle window (default 0)")
+    parser.add_argument("--duration", type=integer, default=None,
                         help="length of the window [s]: of the cycle (default 300; 0 = to the end of the cycle) or "
                              "of the corridor trip (default the whole trip)")
     mv = main_vehicle()
-    parser.add_argument("--seed", type=int, default=mv.seed,
+    parser.add_argument("--seed", type=integer, default=mv.seed,
                         help="corridor: SUMO seed of the main study's vehicle (default %(default)s, data/corridor/study.yaml)")
     parser.add_argument("--release", type=float, default=mv.release_s,
                         help="corridor: release time [s] (default %(default)s)")
-    parser.add_argument("--lane", type=int, choices=(0, 1), default=mv.lane,
+    parser.add_argument("--lane", type=integer, choices=(0, 1), default=mv.lane,
                         help="corridor: entry lane (default %(default)s)")
     parser.add_argument("--windows", default=None,
                         help="cycle source: a CSV of green windows (columns position_m, t_open_s, t_close_s[, name]; "
@@ -469,12 +470,17 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps) -> dic
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
+    if case.task.distance_m < 1.0:
+        raise ParameterError(f"the window of {case.name} is a standstill ({case.task.distance_m:.1f} m driven in "
+                             f"{case.task.duration_s:g} s): the joint model optimizes a drive; choose --start/--duration "
+                             "where the vehicle moves")
     soc0 = base.initial.soc_pct
     sc0, t_ul, k_cool = scenario_for(case, base, a["soc_tol"], None)
     check_comfort_reachable(sc0, base_plant)
     if k_cool >= case.task.duration_s - 1:
-        raise ParameterError(f"the task ({case.task.duration_s} s) ends before the cabin cool-down ({k_cool} s): choose a "
-                             "longer window so that comfort after the cool-down can be matched")
+        raise ParameterError(f"--duration {case.task.duration_s:g} s leaves no time after the cabin cool-down, which ends "
+                             f"at {k_cool} s (the last step is at {case.task.duration_s - 1:g} s): choose --duration "
+                             f"{k_cool + 2} s or more so that comfort after the cool-down can be matched")
 
     # ---- sequential I and II (battery-independent); Stage II plans on Stage I's plan (its preview)
     _print(f"{case.name}: Stage I speed on the blocks ({case.task.duration_s} s, {case.task.distance_m:.0f} m, "

@@ -32,7 +32,7 @@ Rules
   files and the code version) **and** its files still have the content recorded with it (a
   truncated or edited file is named and the unit recomputed); otherwise it is recomputed.
 * A study records its arguments (:meth:`RunDir.check_arguments`): a re-run with other arguments
-  is refused (``corridor``, ``sweep``) or told that the results are replaced (``sequential``).
+  is refused (``corridor``) or told that the results are replaced (``sequential``, ``sweep``).
 * A run removes only files it can prove an earlier run wrote: those listed in ``run.json`` and
   those recorded with a unit in ``units.json``, every path resolved against ``DIR`` (so a
   relative ``--out`` is handled like an absolute one); anything else in ``DIR`` is left alone.
@@ -70,6 +70,7 @@ import json
 import math
 import os
 import shutil
+import tempfile
 from contextlib import contextmanager
 from importlib import metadata, resources
 from pathlib import Path
@@ -175,6 +176,13 @@ def check_output_file(path, suffixes: Iterable[str] = (), option: str = "--out",
     if p.exists() and not os.access(p, os.W_OK):
         raise RunDirError(f"{option} {_unwritable(p)}; choose a writable {option}")
     _check_parents(p, option)
+    parent = _nearest_existing(p.parent)
+    if parent == p.parent:  # the file is written through a temporary file beside it: try one now
+        try:
+            tempfile.TemporaryFile(dir=parent).close()
+        except OSError as exc:
+            raise RunDirError(f"{option} {p}: cannot write a file in {parent} ({exc.strerror}); choose another "
+                              f"{option}") from None
     return p
 
 
@@ -572,6 +580,7 @@ class RunDir:
         if old is not None and old != new:
             diff = "; ".join(_differences(old, new)) or "other arguments"
             if refuse:
+                io.write_json(self.meta / "run.json", self._marker)  # the directory stays as it was
                 raise RunDirError(f"{self.option} {self.path} holds a {what} run made with other arguments ({diff}); "
                                   f"re-run with those arguments to resume it, or choose another {self.option} "
                                   f"(or delete {self.path}) for this one")
