@@ -24,9 +24,10 @@ venv: $(VENV)/.installed
 demo: $(VENV)/.installed
 	$(BIN)/hevptm demo --out $(DEMO_OUT)
 
-# pdflatex for the test that compiles the LaTeX export: installed from Debian's packages when missing
-# and make runs as root (about 3.5 min of wall time, 45 s of CPU, on a 2-core machine at load 8-12);
-# elsewhere that test is reported as skipped
+# pdflatex for the test that compiles the LaTeX export (`make tex test`): installed from Debian's
+# packages when missing and make runs as root (about 3.5 min of wall time, 45 s of CPU, on a 2-core
+# machine at load 8-12, too much for `make test` alone); without pdflatex that test is reported as
+# skipped
 tex:
 	@if ! command -v pdflatex >/dev/null 2>&1 && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
 	  echo "installing pdflatex ($(TEX_PACKAGES)) for the LaTeX export test"; \
@@ -37,7 +38,7 @@ tex:
 	  echo "could not install pdflatex: the LaTeX compile test will be skipped"; \
 	fi
 
-test: $(VENV)/.installed tex
+test: $(VENV)/.installed
 	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
 clean:

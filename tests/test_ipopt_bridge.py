@@ -407,6 +407,7 @@ def test_persistent_resolve_matches_fresh_solve(backend):
     opt.set_instance(m)
     first = opt.solve()
     assert first.solver.termination_condition == TC.optimal
+    compiled = opt.compiled
     assert m.u[0].value == pytest.approx(-1.0, abs=1e-7)  # pushing 3 down to 1: bound active
 
     for x_new in (-2.0, 0.5):
@@ -423,7 +424,7 @@ def test_persistent_resolve_matches_fresh_solve(backend):
             assert m.x[k].value == pytest.approx(ref.x[k].value, abs=1e-7)
         for k in ref.dyn:
             assert m.dual[m.dyn[k]] == pytest.approx(ref.dual[ref.dyn[k]], abs=1e-6)
-        assert warm.solver.setup_time < 0.01
+        assert opt.compiled is compiled  # re-solved on new bounds, not compiled again
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
