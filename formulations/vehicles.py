@@ -482,7 +482,8 @@ def load_vehicle(spec: str | Path, cabin_file: str | Path | None = None) -> Vehi
         peak = float(np.max(eff))
         accounting = AccountingParams(eta_engine_ref=peak,
                                       eta_engine_to_battery=reference("accounting", "eta_engine_to_battery"),
-                                      aux_base_w=reference("accounting", "aux_base_w"))
+                                      aux_base_w=reference("accounting", "aux_base_w"),
+                                      soc_tol_pct=reference("accounting", "soc_tol_pct"))
         prov["accounting.eta_engine_ref"] = f"peak of {where}: {vpath}"
     except ParameterError as exc:
         if isinstance(exc, VehicleError):

@@ -222,10 +222,12 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     in the plant's convention), so that trace meets the task.  ``duration_s`` (default: the whole
     trip) keeps the first seconds of the trip, with the stop bars crossed in them.
     """
+    mv = main_vehicle()
+    seed = mv.seed if seed is None else seed
+    release_s = mv.release_s if release_s is None else release_s
+    lane = mv.lane if lane is None else lane
     if traces is None:
-        mv = main_vehicle()
-        traces = one_vehicle_traces(mv.seed if seed is None else seed, mv.release_s if release_s is None else release_s,
-                                    mv.lane if lane is None else lane)
+        traces = one_vehicle_traces(seed, release_s, lane)
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):

@@ -300,8 +300,10 @@ def test_steps_bar_advances_per_phase_prints_lines_and_is_silent_when_quiet(caps
 def test_joint_takes_quiet_and_estimates_its_phases():
     a = vars(js.add_joint_arguments(argparse.ArgumentParser()).parse_args(["--quiet"]))
     assert a["quiet"] is True
-    assert js._estimated_steps(dict(a, battery="both", no_decomposition=False), corridor=False) == 2 + 2 * 8
-    assert js._estimated_steps(dict(a, battery="eq3", no_decomposition=True), corridor=True) == 2 + 4 + 4
+    assert js._estimated_steps(dict(a, battery="both", no_decomposition=False), corridor=False) == 2 + 2 * (9 + 1)
+    assert js._estimated_steps(dict(a, battery="eq3", no_decomposition=True), corridor=True) == 2 + 4 + (4 + 1) + (2 + 1)
+    # without the coordinated chain: one solve per battery fewer, and on the corridor one drive fewer
+    assert js._estimated_steps(dict(a, battery="eq3", no_decomposition=True, no_coordinated=True), corridor=True) == 2 + 4 + 4 + 2
 
 
 def test_milp_reports_progress_and_gives_the_same_answer():
