@@ -5,7 +5,7 @@ For each trace (UDDS, and the main study's eco trace with ``--trace DIR/trace_ec
 by ``hevptm sequential``) the script runs, with the rule-based power split on the same plant:
 
 * the **reference**: the H-MPC of the git revision ``--reference-rev`` (default: the code before
-  the 1-s work; its ``solvers/hmpc.py`` and ``formulations/ac_mpc.py`` loaded from git into this
+  the 1-s work; its H-MPC module (today ``control/hmpc.py``, in ``solvers/`` then) and ``formulations/ac_mpc.py`` loaded from git into this
   process), with 5-s scheduling steps (the comfort and A/C-energy reference) and with
   ``--sched-step`` steps;
 * the **current** H-MPC with 5-s steps and with ``--sched-step`` steps, for each scheduling period
@@ -60,6 +60,16 @@ def _git_show(rev: str, path: str) -> str:
     return out.stdout
 
 
+def _git_find(rev: str, name: str) -> str:
+    """The path of the one file called ``name`` in a package folder at revision ``rev``."""
+    out = subprocess.run(["git", "-C", str(REPO), "ls-tree", "-r", "--name-only", rev], capture_output=True, text=True)
+    hits = [p for p in out.stdout.split() if p.count("/") == 1 and p.endswith("/" + name)]
+    if out.returncode or len(hits) != 1:
+        raise SystemExit(f"--reference-rev {rev}: no single {name} in git ({out.stderr.strip() or hits}); "
+                         "use --no-reference")
+    return hits[0]
+
+
 def _module(name: str, source: str, origin: str, package: str) -> types.ModuleType:
     mod = types.ModuleType(name)
     mod.__package__, mod.__file__ = package, origin
@@ -91,11 +101,12 @@ def _moved(source: str) -> str:
 
 def reference_controller(rev: str):
     """``HMPCController`` of git revision ``rev`` (its A/C MPC formulation with it)."""
-    am = _module("hevptm.formulations._reference_ac_mpc", _git_show(rev, "formulations/ac_mpc.py"),
-                 f"{rev}:formulations/ac_mpc.py", "hevptm.formulations")
-    src = _git_show(rev, "solvers/hmpc.py").replace("from hevptm.formulations import ac_mpc as am",
-                                                     f"import {am.__name__} as am")
-    return _module("hevptm.solvers._reference_hmpc", _moved(src), f"{rev}:solvers/hmpc.py", "hevptm.solvers").HMPCController
+    pkg = "hevptm.formulations"   # the revision's modules are loaded under new names beside today's
+    am = _module(f"{pkg}._reference_ac_mpc", _git_show(rev, "formulations/ac_mpc.py"), f"{rev}:formulations/ac_mpc.py", pkg)
+    path = _git_find(rev, "hmpc.py")   # the H-MPC's folder at that revision (it moved to control/)
+    src = _git_show(rev, path).replace("from hevptm.formulations import ac_mpc as am", f"import {am.__name__} as am")
+    room = path.split("/")[0]
+    return _module(f"hevptm.{room}._reference_hmpc", _moved(src), f"{rev}:{path}", f"hevptm.{room}").HMPCController
 
 
 def run(cls, trace: pd.DataFrame, sc, piloting: str, sched_period: int) -> dict:

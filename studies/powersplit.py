@@ -78,6 +78,8 @@ def check_options(o: dict) -> None:
               ("--mip-gap", o["mip_gap"], 0.0, 1.0), ("--mip-time-limit", o["mip_time_limit"], 1e-3, 86400.0),
               ("--soc-tol", o["soc_tol"], 0.0, 70.0), ("--soc-step", o["soc_step"], 1e-3, 5.0))
     for opt, value, lo, hi in checks:
+        if opt == "--soc-tol" and value is None:
+            continue  # not given: the plant's accounting.soc_tol_pct (data/prius.yaml)
         try:
             check_range(opt, value, lo, hi)
         except ParameterError as exc:
