@@ -289,7 +289,7 @@ def test_corrupted_saved_vehicle_is_named_and_recomputed(study, tmp_path, capsys
     n0 = len(cs.RUN_COUNTER)
     s = cs.run_corridor(SMALL, out)
     msg = capsys.readouterr().out
-    assert f"saved vehicle {out / 'vehicles' / 'veh_001.json'} is corrupted" in msg
+    assert f"saved file {out / 'vehicles' / 'veh_001.json'} differs from what was saved (edited or truncated)" in msg
     assert s["vehicles_resumed"] == 1 and len(cs.RUN_COUNTER) == n0 + 2  # its batch's baseline run and its eco run
     assert _tree(out) == _tree(study["out"])  # recomputed to the same bytes
 
