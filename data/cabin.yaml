@@ -18,7 +18,7 @@ cabin:
   cp_air_jpkgk:     {value: 1006.0, unit: J/(kg K), source: "specific heat of dry air at 25 °C"}
   latent_factor:    {value: 1.3, unit: "-", source: "chosen: sensible heat ratio ~0.77 of an evaporator in humid summer air"}
   tau_evap_s:       {value: 10.0, unit: s, source: "chosen: evaporator wall response under the compressor's low-level control (~10 s)"}
-  carnot_frac:      {value: 0.25, unit: "-", source: "calibrated: automotive R134a systems reach ~25-35 % of Carnot COP; 0.25 puts the steady standstill A/C power at ~1.3 kW"}
+  carnot_frac:      {value: 0.25, unit: "-", source: "calibrated: automotive R134a systems reach ~25-35 % of Carnot COP; 0.25 puts the steady standstill A/C power at ~1.4 kW (after an hour)"}
   dt_cond_k:        {value: 15.0, unit: K, source: "chosen: condensing temperature ~15 K above ambient"}
   bl_p0_w:          {value: 20.0, unit: W, source: "chosen: blower electronics at minimum flow"}
   bl_k_w_per_kgps3: {value: 7.4e+4, unit: W/(kg/s)^3, source: "chosen: fan law scaled to ~270 W at 0.15 kg/s (typical HVAC blower 200-350 W)"}
