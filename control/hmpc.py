@@ -179,9 +179,8 @@ class SchedulingNLP(_PersistentLayer):
         ok, status, it, out = self._run()
         plan = None
         if ok:
-            plan = {"eps_c": self._values(out, "eps"), "t_cab_c": self._values(out, "t_cab"),
-                    "w_bl_kgps": self._values(out, "w_bl"), "t_evap_sp_c": self._values(out, "t_evap_sp"),
-                    "objective_kj": float(out.objective)}
+            plan = {am.SCHEDULING_COLUMNS[v]: self._values(out, v) for v in ("eps", "t_cab", "w_bl", "t_evap_sp")}
+            plan["objective_kj"] = float(out.objective)
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 
@@ -210,7 +209,7 @@ class PilotingNLP(_PersistentLayer):
         plan = None
         if ok:
             plan = {"u": np.column_stack([self._values(out, "w_bl"), self._values(out, "t_evap_sp")]),
-                    "t_cab_c": self._values(out, "t_cab"), "objective_kj": float(out.objective)}
+                    am.SCHEDULING_COLUMNS["t_cab"]: self._values(out, "t_cab"), "objective_kj": float(out.objective)}
         return LayerResult(ok, status, time.perf_counter() - t0, it, plan)
 
 
