@@ -117,25 +117,84 @@ def _lattice_min(Jv, i0, i1, cost, n_l, t_lo, m, FR, n_col, c_min):
 
 
 @njit(cache=True, fastmath=True, boundscheck=False)
+def _quadratic_run(jv, ss, n, C0, C1, C2, b, l_a, t_a, t_b, m, FR, n_col, c_off):
+    """``jv[j] = min(jv[j], min_t C0 + s_j (C1 + s_j C2) + FR[r, j + o + c_off])`` for ``j < n`` over the
+    levels ``t = o m + r`` in ``t_a .. t_b`` (table column ``t - t_a + l_a``), four levels per pass
+    over the states, so each ``jv[j]`` and ``s_j`` is loaded once per four levels (the loop vectorizes)."""
+    t = t_a
+    while t + 3 <= t_b:
+        l = t - t_a + l_a
+        a0, a1, a2, a3 = C0[b, l], C0[b, l + 1], C0[b, l + 2], C0[b, l + 3]
+        b0, b1, b2, b3 = C1[b, l], C1[b, l + 1], C1[b, l + 2], C1[b, l + 3]
+        e0, e1, e2, e3 = C2[b, l], C2[b, l + 1], C2[b, l + 2], C2[b, l + 3]
+        o0, o1, o2, o3 = t // m, (t + 1) // m, (t + 2) // m, (t + 3) // m
+        p0 = (t - o0 * m) * n_col + o0 + c_off
+        f0 = FR[p0:p0 + n]
+        p1 = (t + 1 - o1 * m) * n_col + o1 + c_off
+        f1 = FR[p1:p1 + n]
+        p2 = (t + 2 - o2 * m) * n_col + o2 + c_off
+        f2 = FR[p2:p2 + n]
+        p3 = (t + 3 - o3 * m) * n_col + o3 + c_off
+        f3 = FR[p3:p3 + n]
+        for j in range(n):
+            s = ss[j]
+            v0 = a0 + s * (b0 + s * e0) + f0[j]
+            v1 = a1 + s * (b1 + s * e1) + f1[j]
+            v2 = a2 + s * (b2 + s * e2) + f2[j]
+            v3 = a3 + s * (b3 + s * e3) + f3[j]
+            jv[j] = min(min(jv[j], min(v0, v1)), min(v2, v3))
+        t += 4
+    while t <= t_b:
+        l = t - t_a + l_a
+        c0, c1, c2 = C0[b, l], C1[b, l], C2[b, l]
+        o = t // m
+        p = (t - o * m) * n_col + o + c_off
+        f = FR[p:p + n]
+        for j in range(n):
+            s = ss[j]
+            jv[j] = min(jv[j], c0 + s * (c1 + s * c2) + f[j])
+        t += 1
+
+
+@njit(cache=True, fastmath=True, boundscheck=False)
 def _lattice_min_quadratic(Jv, i0, i1, blk_w, blk_lo, blk_hi, tmin, m, C0, C1, C2, s_i, t_a, t_b, FR, n_col, c_min):
     """``Jv[i] = min(Jv[i], min_t C0 + s_i (C1 + s_i C2) + FR[r, i + o - c_min])`` over the levels
     ``t = o m + r`` in ``t_a[i - i0] .. t_b[i - i0]`` of each state ``i0..i1`` (tables ``[b, t - tmin]``
-    of the state's block ``b``).  Looped block by block over the union of its states' levels with
-    the states innermost (contiguous, a level outside a state's range masked to inf): the loop
-    vectorizes.  ``fastmath`` is safe: no NaN enters (``FR`` holds inf, never NaN)."""
+    of the state's block ``b``).  Per run of consecutive states of a block, the levels every state
+    of the run admits (the core, nearly all: the ranges move little within a block) go unmasked
+    through :func:`_quadratic_run`; the few at either side, admitted by some states only, state by
+    state.  ``fastmath`` is safe: no NaN enters (``FR`` holds inf, never NaN)."""
     for b in range(i0 // blk_w, i1 // blk_w + 1):
         ia, ib = max(i0, b * blk_w), min(i1, (b + 1) * blk_w - 1)
-        n = np.uint64(ib - ia + 1)
-        ua, ur = np.uint64(ia), np.uint64(ia - i0)
-        for t in range(blk_lo[b], blk_hi[b] + 1):
-            c0, c1, c2 = C0[b, t - tmin], C1[b, t - tmin], C2[b, t - tmin]
-            o = t // m
-            start = np.uint64((t - o * m) * n_col + o - c_min + ia)
-            for j in range(n):
-                s = s_i[ua + j]
-                v = c0 + s * (c1 + s * c2) + FR[start + j]
-                ok = (t_a[ur + j] <= t) & (t <= t_b[ur + j])
-                Jv[ua + j] = min(Jv[ua + j], v if ok else np.inf)
+        ra = ia
+        while ra <= ib:
+            # a run ra..rb of consecutive states with levels (a state without any is left alone)
+            if t_b[ra - i0] < t_a[ra - i0]:
+                ra += 1
+                continue
+            rb = ra
+            core_lo, core_hi = t_a[ra - i0], t_b[ra - i0]
+            while rb + 1 <= ib and t_b[rb + 1 - i0] >= t_a[rb + 1 - i0]:
+                rb += 1
+                core_lo = max(core_lo, t_a[rb - i0])
+                core_hi = min(core_hi, t_b[rb - i0])
+            if core_hi >= core_lo:
+                _quadratic_run(Jv[ra:rb + 1], s_i[ra:rb + 1], rb - ra + 1, C0, C1, C2, b, core_lo - tmin, core_lo,
+                               core_hi, m, FR, n_col, ra - c_min)
+            for i in range(ra, rb + 1):
+                ta, tb = t_a[i - i0], t_b[i - i0]
+                s = s_i[i]
+                best = Jv[i]
+                for t in range(ta, min(tb, core_lo - 1) + 1):
+                    o = t // m
+                    l = t - tmin
+                    best = min(best, C0[b, l] + s * (C1[b, l] + s * C2[b, l]) + FR[(t - o * m) * n_col + o - c_min + i])
+                for t in range(max(ta, core_hi + 1, core_lo), tb + 1):
+                    o = t // m
+                    l = t - tmin
+                    best = min(best, C0[b, l] + s * (C1[b, l] + s * C2[b, l]) + FR[(t - o * m) * n_col + o - c_min + i])
+                Jv[i] = best
+            ra = rb + 1
 
 
 @njit(cache=True)

@@ -215,3 +215,40 @@ def test_kernel_and_grid_combinations_are_checked(short):
         solve_dp(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, SOC0, kernel="compiled", control_grid="pmg")
     with pytest.raises(ValueError, match="kernel must be"):
         solve_dp(L["p_trac_w"], L["p_ac_w"], PLANT, SOC0, kernel="numba")
+
+
+def test_physical_lattice_minimum_equals_the_masked_formula():
+    """The pack's lattice minimum (four levels a pass over each run's common levels, the rest state
+    by state) against the plain formula, with ranges that move within a block and states without levels."""
+    rng = np.random.default_rng(3)
+    n_s, m, blk_w, tmin, n_t = 57, 4, 10, -7, 40
+    n_blk = -(-n_s // blk_w)
+    n_col = n_s + 20
+    FR = rng.uniform(0.0, 10.0, m * n_col)
+    FR[rng.random(FR.size) < 0.05] = np.inf
+    C0, C1, C2 = (rng.normal(size=(n_blk, n_t)) for _ in range(3))
+    s_i = rng.uniform(-1.0, 1.0, n_s)
+    i0, i1, c_min = 3, 51, -1
+    t_a = np.zeros(n_s + 2, np.int64)
+    t_b = np.zeros(n_s + 2, np.int64)
+    t_a[:i1 - i0 + 1] = tmin + rng.integers(0, 8, i1 - i0 + 1)
+    t_b[:i1 - i0 + 1] = t_a[:i1 - i0 + 1] + rng.integers(-2, 30, i1 - i0 + 1)   # some ranges empty
+    blk_lo = np.full(n_blk, tmin + n_t)
+    blk_hi = np.full(n_blk, tmin - 1)
+    for i in range(i0, i1 + 1):
+        if t_b[i - i0] >= t_a[i - i0]:
+            b = i // blk_w
+            blk_lo[b], blk_hi[b] = min(blk_lo[b], t_a[i - i0]), max(blk_hi[b], t_b[i - i0])
+    Jv0 = rng.uniform(5.0, 20.0, n_s)
+    expect = Jv0.copy()
+    for i in range(i0, i1 + 1):
+        b, s = i // blk_w, s_i[i]
+        for t in range(t_a[i - i0], t_b[i - i0] + 1):
+            o, r = t // m, t % m
+            v = C0[b, t - tmin] + s * (C1[b, t - tmin] + s * C2[b, t - tmin]) + FR[r * n_col + i + o - c_min]
+            expect[i] = min(expect[i], v)
+    Jv = Jv0.copy()
+    dp_kernels._lattice_min_quadratic(Jv, i0, i1, blk_w, blk_lo, blk_hi, tmin, m, C0, C1, C2, s_i, t_a, t_b, FR,
+                                      n_col, c_min)
+    np.testing.assert_allclose(Jv, expect, rtol=1e-13)
+    assert (Jv < Jv0).sum() > 20                         # the levels did lower the values
