@@ -14,6 +14,10 @@ exactly ``m g (z_end - z_0)``.  :func:`trace_grade_rad` gives the grade the road
 takes: ``grade_pct / 100`` (the small-angle form of
 :func:`hevptm.formulations.vehicle.road_load_force_n`, ``sin θ ≈ tan θ``).  A trace without either
 column is flat (grade 0).
+
+A grade belongs to the road, not to the clock: :func:`grade_along` places a trace's grade on
+another speed driven along the same road (elevation interpolated in distance), so a policy that
+drives the route at another speed is scored on the same hills.
 """
 
 from __future__ import annotations
@@ -133,6 +137,32 @@ def trace_grade_rad(trace: pd.DataFrame):
     if "grade_pct" not in trace.columns:
         return 0.0
     return trace["grade_pct"].to_numpy(dtype=float) / 100.0
+
+
+def grade_along(reference: pd.DataFrame, v_mps) -> pd.DataFrame:
+    """The trace of speed ``v_mps`` (1 s) driven along the road of the validated trace ``reference``.
+
+    The road's elevation over distance is the reference's (its ``grade_pct`` times the distance of
+    each step, piecewise linear between the samples, held beyond its end); the new trace's ``z_m``
+    is that elevation at its own sample positions, turned into ``grade_pct`` by
+    :func:`validate_trace` (module notes).  Grade work over the new trace is ``m g Δz`` of the road
+    between its start and its end.  A flat reference (no ``grade_pct``) gives a flat trace.
+
+    Returns
+    -------
+    DataFrame with ``t_s`` (from 0), ``v_mps`` and, on a graded road, ``grade_pct``.
+    """
+    v = np.asarray(v_mps, dtype=float)
+    out = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
+    if "grade_pct" not in reference.columns:
+        return validate_trace(out, "grade_along")
+    v_ref = reference["v_mps"].to_numpy(dtype=float)
+    ds_ref = 0.5 * (v_ref + np.append(v_ref[1:], v_ref[-1])) * DT_S
+    s_ref = np.concatenate([[0.0], np.cumsum(ds_ref)])
+    z_ref = np.concatenate([[0.0], np.cumsum(reference["grade_pct"].to_numpy(dtype=float) / 100.0 * ds_ref)])
+    ds = 0.5 * (v + np.append(v[1:], v[-1])) * DT_S
+    s = np.concatenate([[0.0], np.cumsum(ds[:-1])])  # the position of every sample
+    return validate_trace(out.assign(z_m=np.interp(s, s_ref, z_ref)), "grade_along", v_max_mps=max(40.0, v.max()))
 
 
 def _shown(x) -> str:

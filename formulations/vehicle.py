@@ -18,7 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import ops
-from .params import MotorParams, VehicleParams
+from .cycles import trace_grade_rad, validate_trace
+from .params import MotorParams, PlantParams, VehicleParams
 
 
 def road_load_force_n(v_mps, a_mps2, p: VehicleParams, grade_rad=0.0):
@@ -110,3 +111,13 @@ def trace_traction(v_mps: np.ndarray, p: VehicleParams, motor: MotorParams, dt_s
     p_wheel = wheel_power_w(v_mean, acc, p, grade_rad)
     p_trac, p_brake = split_braking(traction_power_w(p_wheel, p), motor)
     return {"p_wheel_w": p_wheel, "p_trac_w": p_trac, "p_brake_w": p_brake}
+
+
+def trace_loads(trace, plant: PlantParams) -> dict:
+    """:func:`trace_traction` of a trace (``t_s``, ``v_mps`` and optionally ``grade_pct`` or ``z_m``,
+    validated as the simulator validates it) on ``plant``, on the trace's road grade
+    (:func:`hevptm.formulations.cycles.trace_grade_rad`): the traction loads the simulator sees,
+    the input of the DP, the MILP and the other splits.  A flat trace gives ``trace_traction(v)``
+    exactly."""
+    tr = validate_trace(trace, v_max_mps=plant.vehicle.speed_limit_mps)
+    return trace_traction(tr["v_mps"].to_numpy(dtype=float), plant.vehicle, plant.motor, grade_rad=trace_grade_rad(tr))

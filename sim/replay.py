@@ -16,7 +16,8 @@ import pandas as pd
 from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.formulations.battery import SocWindowError
 from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
+from hevptm.formulations.cycles import grade_along, validate_trace
+from hevptm.formulations.vehicle import trace_loads
 from hevptm.solvers.dp import DPSolution, solve_dp
 
 from .simulate import SimResult, simulate
@@ -35,15 +36,18 @@ def baseline_loads(trace: pd.DataFrame, scenario: Scenario, ac_controller=None, 
     plant = scenario.plant
     ac = ac_controller or ConstantSetpointAC.from_scenario(scenario)
     res = simulate(trace, ac, RuleBasedSplit.from_scenario(scenario), scenario, **sim_kw)
-    tr = trace_traction(trace["v_mps"].to_numpy(float), plant.vehicle, plant.motor)
+    tr = trace_loads(trace, plant)  # on the trace's grade, as the simulator sees it
     return {"t_s": res.timeseries["t_s"].to_numpy(), "p_trac_w": tr["p_trac_w"],
             "p_ac_w": res.timeseries["p_ac_w"].to_numpy(), "result": res}
 
 
 def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,
-                      dp_kwargs: dict | None = None) -> tuple[SimResult, DPSolution]:
+                      dp_kwargs: dict | None = None, road: pd.DataFrame | None = None) -> tuple[SimResult, DPSolution]:
     """Score a (speed, A/C commands) policy on the plant of ``scenario`` (from its ambient and
     initial state) with the power split repaired by DP.
+
+    ``road``: a trace whose road grade the policy drives on (placed by distance,
+    :func:`hevptm.formulations.cycles.grade_along`); default flat.
 
     The A/C commands are replayed on the plant (cabin states and A/C load as the plant computes
     them), the DP is solved on the plant's traction and A/C loads (charge-sustaining within its
@@ -62,11 +66,12 @@ def repair_and_replay(v_mps, w_bl_kgps, t_evap_sp_c, scenario: Scenario,
         cannot be held on this task.
     """
     v = np.asarray(v_mps, dtype=float)
-    trace = pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
+    trace = (pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v}) if road is None
+             else grade_along(validate_trace(road), v))
     cmds = pd.DataFrame({"w_bl_kgps": np.asarray(w_bl_kgps, float), "t_evap_sp_c": np.asarray(t_evap_sp_c, float)})
     plant = scenario.plant
     ac_only = simulate(trace, ReplayAC(cmds), _HoldCharge(), scenario, soc_window="flag")
-    loads = trace_traction(v, plant.vehicle, plant.motor)
+    loads = trace_loads(trace, plant)
     p_ac = ac_only.timeseries["p_ac_w"].to_numpy()
     sol = solve_dp(loads["p_trac_w"], p_ac, plant, scenario.initial.soc_pct, **(dp_kwargs or {}))
     ctl = sol.controller()

@@ -124,7 +124,7 @@ def ac_stage(sc: JointScenario, plant: PlantParams, policy: dict, replay, value_
     """
     t0 = time.perf_counter()
     v = np.asarray(policy["v_mps"], float)
-    frozen = {"speed_split": trace_traction(v, plant.vehicle, plant.motor)["p_trac_w"],
+    frozen = {"speed_split": trace_traction(v, plant.vehicle, plant.motor, grade_rad=sc.task.steps_grade_rad())["p_trac_w"],
               "speed_ac": cab.eta_ac(step_kinematics(v)[0], plant.cabin)}
     m = build_joint_model(sc, plant, frozen=frozen, warm=warm_start_of(policy, replay), mg_loss=mg_loss,
                           engine_modes=engine_modes_of(replay), name="coordinated_ac")

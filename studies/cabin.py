@@ -41,7 +41,8 @@ from hevptm.sim.simulate import simulate
 
 from . import io, plots
 from .options import (add_ambient_arguments, add_battery_argument, add_comfort_arguments, add_cycle_argument,
-                      add_set_point_argument, add_soc0_argument, integer, scenario_from_args)
+                      add_set_point_argument, add_soc0_argument, add_vehicle_argument, check_vehicle_battery, integer,
+                      scenario_from_args, vehicle_battery)
 from .protocol import StudyConfig, Summary, execute
 
 __all__ = ["Config", "run", "add_cabin_arguments", "run_cabin", "run_controller", "comfort_metrics", "signatures",
@@ -76,10 +77,15 @@ class Config(StudyConfig):
     params: str | None = None
     compare_piloting: bool = False
     no_plot: bool = False
-    battery: str = choice(BATTERY_MODELS, "battery model of the plant", default="eq3")
+    battery: str | None = choice(BATTERY_MODELS, "battery model of the plant (None: the vehicle's)", default=None)
+    vehicle: str | None = None
+
+    def data_defaults(self) -> dict:
+        return {"battery": vehicle_battery(self.vehicle)}
 
     def _check(self) -> None:
         _refuse_ignored(self.as_dict())
+        check_vehicle_battery(self.vehicle, self.battery)
         if self.piloting not in (None, "nlp", "qp"):
             raise ParameterError(f"--piloting must be one of nlp, qp, got {self.piloting!r}")
 
@@ -102,7 +108,8 @@ def add_cabin_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--compare-piloting", action="store_true",
                         help="with --controller hmpc: also run the other piloting layer and write piloting_comparison.csv")
     parser.add_argument("--no-plot", action="store_true", help="skip the figure")
-    add_battery_argument(parser)
+    add_battery_argument(parser, by_vehicle=True)
+    add_vehicle_argument(parser)
     return parser
 
 

@@ -6,6 +6,7 @@ with the constant set-point A/C and the rule-based split of the scenario.
 
 from __future__ import annotations
 
+import dataclasses
 import io as _text_io
 import math
 from pathlib import Path
@@ -210,7 +211,8 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
 
 def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = "eb",
                        comm_range_m: float | None = None, demand_scale: float | None = None,
-                       twin_driver: str | None = None, engine: engines.Engine | None = None):
+                       twin_driver: str | None = None, engine: engines.Engine | None = None,
+                       scenario: Scenario | None = None):
     """One eco vehicle and its twin, alone in the background traffic, at 1 s.
 
     Runs two corridor simulations with SUMO seed ``seed`` (eco and twin; two tasks on ``engine``
@@ -231,6 +233,9 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
         study's (``study.yaml``).
     engine : Engine, optional
         Where the two runs go (:mod:`hevptm.studies.engine`).
+    scenario : Scenario, optional
+        The plant of the planner's fuel objective and of the scoring (default the study's,
+        ``data/``): e.g. a ``--vehicle``'s.
 
     Returns
     -------
@@ -251,6 +256,8 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
             over[k] = v
     cfg = CorridorConfig.defaults(**over)
     settings = load_settings(direction=cfg.direction)
+    if scenario is not None:
+        settings = dataclasses.replace(settings, scenario=scenario)
     check_inputs(cfg, settings)
     rel = [("veh", float(release_s), int(lane))]
     if engine is None:

@@ -17,11 +17,11 @@ import sys
 from hevptm.formulations.cycles import CYCLE_HELP
 from hevptm.formulations.params import BATTERY_MODELS, ParameterError, check_range
 from hevptm.formulations.scenario import Scenario, load_scenario
-from hevptm.formulations.vehicles import VEHICLE_HELP
+from hevptm.formulations.vehicles import VEHICLE_HELP, load_vehicle
 
 __all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
            "add_comfort_arguments",
-           "add_battery_argument", "add_vehicle_argument", "batteries_of", "int_at_least", "integer", "scenario_from_args"]
+           "add_battery_argument", "add_vehicle_argument", "batteries_of", "vehicle_battery", "check_vehicle_battery", "int_at_least", "integer", "scenario_from_args"]
 
 
 class _DeprecatedAlias(argparse.Action):
@@ -101,6 +101,19 @@ def add_vehicle_argument(parser: argparse.ArgumentParser) -> None:
     """``--vehicle FILE_OR_NAME``: the plant of a FASTSim hybrid (default: the reference plant, data/prius.yaml)."""
     parser.add_argument("--vehicle", default=None,
                         help=f"the vehicle: {VEHICLE_HELP} (default: the reference plant, data/prius.yaml)")
+
+
+def vehicle_battery(vehicle: str | None) -> str:
+    """The battery model a study runs when ``--battery`` is not given: ``eq3`` for the reference
+    plant and the catalog's Prius, ``physical`` for any other ``--vehicle`` (its plant's)."""
+    return "eq3" if vehicle is None else load_vehicle(vehicle).plant.battery_model
+
+
+def check_vehicle_battery(vehicle: str | None, battery: str) -> None:
+    """Refuse, before a run starts, a ``--vehicle`` that cannot be built or a ``--battery`` it does
+    not allow (``eq3`` on a vehicle other than the Prius), with the one line ``simulate`` prints."""
+    if vehicle is not None:
+        load_scenario(battery, vehicle=vehicle)
 
 
 def batteries_of(choice: str) -> tuple[str, ...]:

@@ -34,7 +34,8 @@ from hevptm.sim.replay import baseline_loads
 from hevptm.sim.simulate import simulate
 
 from . import io, plots
-from .options import add_battery_argument, add_cycle_argument, add_soc0_argument, int_at_least, scenario_from_args
+from .options import (add_battery_argument, add_cycle_argument, add_soc0_argument, add_vehicle_argument,
+                      check_vehicle_battery, int_at_least, scenario_from_args, vehicle_battery)
 from .progress import MIPProgress
 from .protocol import StudyConfig, Summary, execute
 from .ranking import marginal_figures, rank_runs
@@ -68,11 +69,16 @@ class Config(StudyConfig):
     mip_gap: float = 0.005
     mip_time_limit: float = 60.0
     mip_fuel: str = choice(("perspective", "bigm"), "MILP fuel-map formulation", default="perspective")
-    battery: str = choice(BATTERY_MODELS, "battery model of the plant", default="eq3")
+    battery: str | None = choice(BATTERY_MODELS, "battery model of the plant (None: the vehicle's)", default=None)
+    vehicle: str | None = None
     quiet: bool = False
+
+    def data_defaults(self) -> dict:
+        return {"battery": vehicle_battery(self.vehicle)}
 
     def _check(self) -> None:
         check_options(self.as_dict())
+        check_vehicle_battery(self.vehicle, self.battery)
 
 
 def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -95,7 +101,8 @@ def add_powersplit_arguments(parser: argparse.ArgumentParser) -> argparse.Argume
     parser.add_argument("--mip-gap", type=float, default=c("mip_gap"), help="MILP relative gap (default 0.005)")
     parser.add_argument("--mip-time-limit", type=float, default=c("mip_time_limit"), help="MILP time limit [s] (default 60)")
     parser.add_argument("--mip-fuel", choices=("perspective", "bigm"), default=c("mip_fuel"), help="MILP fuel-map formulation")
-    add_battery_argument(parser)
+    add_battery_argument(parser, by_vehicle=True)
+    add_vehicle_argument(parser)
     parser.add_argument("--quiet", action="store_true", help="no progress bar (the MILP's bar: elapsed time, gap)")
     return parser
 

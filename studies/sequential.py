@@ -42,7 +42,7 @@ import pandas as pd
 
 from hevptm.formulations.params import BATTERY_MODELS, Validated, choice, load_section, param
 from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
+from hevptm.formulations.vehicle import trace_loads
 from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
 from hevptm.control.hmpc import HMPCController
@@ -51,7 +51,8 @@ from hevptm.sim.simulate import SimResult, simulate
 from . import engine as engines
 from . import io, plots, progress, rundir
 from .corridor_vehicle import one_vehicle_traces, scored_fields
-from .options import add_battery_argument, integer, scenario_from_args
+from .options import (add_battery_argument, add_vehicle_argument, check_vehicle_battery, integer, scenario_from_args,
+                      vehicle_battery)
 from .protocol import StudyConfig, Summary, execute
 from .ranking import marginal_figures, rank_runs
 
@@ -93,17 +94,19 @@ class Config(StudyConfig):
     release: float | None = None
     lane: int | None = None
     piloting: str = choice(("nlp", "qp"), "A/C piloting layer", default="nlp")
-    battery: str = choice(BATTERY_MODELS, "battery model of the plant", default="eq3")
+    battery: str | None = choice(BATTERY_MODELS, "battery model of the plant (None: the plant's)", default=None)
+    vehicle: str | None = None
     quiet: bool = False
 
     def data_defaults(self) -> dict:
         mv = main_vehicle()
-        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
+        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane, "battery": vehicle_battery(self.vehicle)}
 
     def _check(self) -> None:
-        self.vehicle()
+        self.main_vehicle()
+        check_vehicle_battery(self.vehicle, self.battery)
 
-    def vehicle(self) -> MainVehicle:
+    def main_vehicle(self) -> MainVehicle:
         """The corridor vehicle of the run (validated like ``data/``'s)."""
         return MainVehicle(self.seed, self.release, self.lane)
 
@@ -118,7 +121,8 @@ def add_sequential_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentPar
                    help=f"entry lane (default: data/{MAIN_VEHICLE_FILE}, main_vehicle.lane)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default=Config.default("piloting"),
                    help="A/C piloting layer (default %(default)s)")
-    add_battery_argument(p)
+    add_battery_argument(p, by_vehicle=True)
+    add_vehicle_argument(p)
     engines.add_engine_arguments(p)
     return p
 
@@ -145,13 +149,14 @@ def load_vehicle_traces(out: Path):
 
 
 def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine,
-                   quiet: bool = False):
+                   quiet: bool = False, scenario: Scenario | None = None):
     """The corridor vehicle's two traces, a unit of the run directory ``rd``
     (:func:`~hevptm.studies.engine.run_units`): reused when seed, release, lane, data and code are
     unchanged (recomputed if the saved files are missing, edited or corrupted), computed as one
     task (:func:`~hevptm.studies.corridor_vehicle.one_vehicle_traces`, both SUMO runs) otherwise.
     Saved with the vehicle's record and its stop-bar crossings (what ``joint --source corridor``
-    plans on); always returned as read back from the files (:func:`load_vehicle_traces`), so a
+    plans on).  ``scenario``: the plant of the eco vehicle's planner and of the record's scoring
+    (default ``data/``'s; a ``--vehicle``'s plant is part of the unit's key); always returned as read back from the files (:func:`load_vehicle_traces`), so a
     fresh and a resumed run continue from the same numbers."""
     out = rd.path
 
@@ -178,8 +183,10 @@ def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, en
         if reused:
             print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
 
-    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
-                        (seed, release_s, lane))
+    # the reference plant's key is today's (seed, release, lane); another plant is part of it
+    key = rd.unit_key("traces", seed, release_s, lane, *(() if scenario is None else (scenario,)))
+    unit = engines.Unit("traces", key, one_vehicle_traces, (seed, release_s, lane),
+                        {} if scenario is None else {"scenario": scenario})
     return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
                              on_done=finished)["traces"]
 
@@ -189,10 +196,12 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     traces (:func:`vehicle_traces`), then the four cases (:func:`run_sequential`) in ``rd``."""
     # README: a re-run with other arguments recomputes what changed; say so
     rd.check_arguments(dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
-                            battery=config.battery), refuse=False, what="sequential study")
-    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet)
+                            battery=config.battery, vehicle=config.vehicle), refuse=False, what="sequential study")
+    sc = scenario_from_args({"battery": config.battery, "vehicle": config.vehicle})
+    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet,
+                                     scenario=sc if config.vehicle is not None else None)
     record = {k: v for k, v in info.items() if k != "crossings"}
-    return Summary(run_sequential(base, eco, rd.path, scenario_from_args({"battery": config.battery}),
+    return Summary(run_sequential(base, eco, rd.path, sc,
                                   piloting=config.piloting, info=record, progress=not config.quiet, engine=engine))
 
 
@@ -238,7 +247,7 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, s
         extra = {"failed_solves": int((~log["sched_ok"].astype(bool) | ~log["pilot_ok"].astype(bool)).sum())}
     elif name == "sequential":
         prev = done["speed_cooling"].timeseries
-        loads = trace_traction(eco_trace["v_mps"].to_numpy(), plant.vehicle, plant.motor)
+        loads = trace_loads(eco_trace, plant)
         sol = solve_dp(loads["p_trac_w"], prev["p_ac_w"].to_numpy(), plant, soc0, **(dp_kwargs or {}))
         res = simulate(eco_trace, ReplayAC(prev), sol.controller(), scenario)
         np.testing.assert_allclose(res.timeseries["p_ac_w"], prev["p_ac_w"], rtol=1e-6, atol=1e-3,
@@ -248,7 +257,7 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, s
         raise ValueError(f"unknown case '{name}'; cases are {CASES}")
     if name != "sequential":
         ts = res.timeseries
-        loads = trace_traction(ts["v_mps"].to_numpy(), plant.vehicle, plant.motor)
+        loads = trace_loads(baseline_trace if name == "baseline" else eco_trace, plant)
         sol = solve_dp(loads["p_trac_w"], ts["p_ac_w"].to_numpy(), plant, res.summary["soc_start_pct"],
                        **(dp_kwargs or {}))
     extra.update(marginal_figures(res.summary, sol.marginal_soc_value_j_per_pct()))

@@ -332,7 +332,8 @@ def initialize_from(m, plant: PlantParams, warm: dict, scenario: JointScenario) 
     v = np.asarray(warm.get("v_mps", [pyo.value(m.speed.v[t]) for t in m.time]), dtype=float)
     v = np.append(v, v[-1]) if v.size == n else v
     # traction of the starting speed from the plant physics (numbers; the model's expressions agree)
-    p_trac = np.maximum(trace_traction(v[:-1], plant.vehicle, plant.motor)["p_trac_w"], -plant.motor.p_regen_max_w)
+    p_trac = np.maximum(trace_traction(v[:-1], plant.vehicle, plant.motor, grade_rad=scenario.task.steps_grade_rad())
+                        ["p_trac_w"], -plant.motor.p_regen_max_w)
     if "v_mps" in warm:
         x = np.concatenate([[0.0], np.cumsum(0.5 * (v[:-1] + v[1:]))])
         for t in m.time:

@@ -6,7 +6,7 @@ speed ``(v_k + v_{k+1})/2`` and acceleration ``(v_{k+1} - v_k)/Δt``, so a solut
 are a 1-s trace the simulator scores exactly as the model saw it::
 
     v[k+1] = v[k] + a[k] Δt,        x[k+1] = x[k] + (v[k] + v[k+1]) Δt / 2
-    P_wheel[k] = F(v̄_k, a_k) v̄_k                         (vehicle.wheel_power_w)
+    P_wheel[k] = F(v̄_k, a_k, θ_k) v̄_k                    (vehicle.wheel_power_w, grade θ_k)
     P_dem[k]   = P_wheel / η_t  or  P_wheel η_t           (vehicle.traction_power_w, smooth switch)
     P_trac[k]  = P_dem[k] - P_brake[k],   P_brake <= 0,   P_trac >= -P_regen,max
 
@@ -16,6 +16,13 @@ block); the friction brakes ``P_brake`` take what the M/G may not regenerate.  L
 windows are arrival constraints: the stop bar at ``s_i`` may not be passed before the window opens
 (``x[⌊t_open⌋] <= s_i``) and must be passed when it closes (``x[⌈t_close⌉] >= s_i``); with
 ``v >= 0`` the position is monotone, so the crossing lies in the window.
+
+Road grade: the task's ``grade_rad`` (one value per step, [rad]; empty: flat) is the grade the
+reference trace of the task meets at each second (:meth:`DrivingTask.from_trace` of a trace with
+``grade_pct``), passed to the one road-load function.  It is attached to the step, not to the
+position: exact when the speed is the reference's (``v_fixed_mps``, the sequential setting); with a
+free speed it is the reference's timing of the hills, and the plant's replay of a solution places
+the grade by distance (:func:`hevptm.formulations.cycles.grade_along`), so the score is exact.
 
 The Stage I objective on the block, ``stage1_cost_j``, is Stage I's proxy
 (:mod:`hevptm.formulations.speed_profile`): the marginal fuel of the engine supplying the positive
@@ -81,20 +88,37 @@ class DrivingTask:
     j_max_mps3: float | None = None
     arrivals: tuple = field(default_factory=tuple)
     hold_last: bool = True
+    grade_rad: tuple = field(default_factory=tuple)   # per step [rad]; empty: flat (module notes)
 
     def __post_init__(self):
         names = ("a_max_mps2", "b_max_mps2", "j_max_mps3")
         for name, value in zip(names, limits_or_defaults(**{k: getattr(self, k) for k in names})):
             object.__setattr__(self, name, value)
+        grade = tuple(float(g) for g in np.asarray(self.grade_rad, dtype=float).ravel())
+        if grade and len(grade) != self.duration_s:
+            raise ParameterError(f"grade_rad needs one value per step ({self.duration_s}), got {len(grade)}")
+        object.__setattr__(self, "grade_rad", grade)
+
+    def step_grade_rad(self, i: int) -> float:
+        """The road grade of step ``i`` [rad] (0 on a flat task)."""
+        return self.grade_rad[i] if self.grade_rad else 0.0
+
+    def steps_grade_rad(self):
+        """The road grade of every step [rad] as :func:`~hevptm.formulations.vehicle.trace_traction`
+        takes it: an array, or ``0.0`` on a flat task (so flat numbers stay exactly today's)."""
+        return np.asarray(self.grade_rad, dtype=float) if self.grade_rad else 0.0
 
     @classmethod
-    def from_trace(cls, v_mps, v_max_mps: float | None = None, arrivals=(), **limits) -> "DrivingTask":
+    def from_trace(cls, v_mps, v_max_mps: float | None = None, arrivals=(), grade_pct=None, **limits) -> "DrivingTask":
         """The task of a 1-s speed trace of ``L`` samples as the simulator scores it: ``L`` steps,
-        its distance, start and end speed, and (default) its own top speed as the speed limit."""
+        its distance, start and end speed, (default) its own top speed as the speed limit, and its
+        road grade ``grade_pct`` [%] of every step if it has one (a validated trace's column)."""
         v = np.asarray(v_mps, dtype=float)
         v_mean, _ = step_kinematics(v)
+        grade = () if grade_pct is None else np.asarray(grade_pct, dtype=float) / 100.0
         return cls(duration_s=len(v), distance_m=float(np.sum(v_mean)), v0_mps=float(v[0]), v_end_mps=float(v[-1]),
-                   v_max_mps=float(v.max() if v_max_mps is None else v_max_mps), arrivals=tuple(arrivals), **limits)
+                   v_max_mps=float(v.max() if v_max_mps is None else v_max_mps), arrivals=tuple(arrivals),
+                   grade_rad=grade, **limits)
 
 
 def check_task(task: DrivingTask) -> None:
@@ -233,8 +257,9 @@ def add_longitudinal_block(b, horizon: Horizon, plant: PlantParams, task: Drivin
         b.arrive_by = pyo.Constraint(b.WINDOWS, rule=lambda m, i: m.x[by[i][1]] >= by[i][2],
                                      doc="stop bar passed when its window closes [m]")
     b.v_mean_mps = pyo.Expression(K, rule=lambda m, k: 0.5 * (m.v[k] + m.v[k + 1]), doc="mean speed of the step [m/s]")
-    b.p_wheel_w = pyo.Expression(K, rule=lambda m, k: wheel_power_w(m.v_mean_mps[k], m.a[k], veh),
-                                 doc="wheel power F(v, a) v [W]")
+    b.p_wheel_w = pyo.Expression(K, rule=lambda m, k: wheel_power_w(m.v_mean_mps[k], m.a[k], veh,
+                                                                    task.step_grade_rad(k)),
+                                 doc="wheel power F(v, a, grade) v [W]")
     b.p_dem_w = pyo.Expression(K, rule=lambda m, k: traction_power_w(m.p_wheel_w[k], veh, smooth_w=smooth_w),
                                doc="traction demand at the power-split device before braking [W]")
     b.p_brake_w = pyo.Var(K, bounds=(None, 0.0), initialize=0.0, doc="friction brake power (<= 0) [W]")
@@ -276,7 +301,7 @@ LONGITUDINAL_LATEX = r"""
 #: The longitudinal block's named expressions.
 LONGITUDINAL_EXPRESSIONS_LATEX = r"""
 &\bar v_k = \tfrac12 (v_k + v_{k+1}) && k\in\mathcal{K} && (\mathtt{v\_mean\_mps})\\
-&P^{wh}_k = F(\bar v_k, a_k)\,\bar v_k,\quad F(v, a) = m_{eff}\,a + \tfrac12 \rho\,C_d A\,v^2 + m g\,C_{rr}
+&P^{wh}_k = F(\bar v_k, a_k, \theta_k)\,\bar v_k,\quad F(v, a, \theta) = m_{eff}\,a + \tfrac12 \rho\,C_d A\,v^2 + m g\,(C_{rr} + \theta)
   && k\in\mathcal{K} && (\mathtt{p\_wheel\_w})\\
 &P^{dem}_k = \frac{\sigma(P^{wh}_k)}{\eta_t} + \big(P^{wh}_k - \sigma(P^{wh}_k)\big)\,\eta_t,\quad
   \sigma(x) = \tfrac12\big(x + \sqrt{x^2 + w^2}\big) && k\in\mathcal{K} && (\mathtt{p\_dem\_w})\\
@@ -307,7 +332,8 @@ with
 \]
 where $D$ is the task's distance, $v^0, v^{end}$ its end speeds, $v_{max}, a_{max}, b_{max}, j_{max}$ its limits,
 $s_i$ the stop bar of window $i$ and $[t^o_i, t^c_i]$ its green window (\texttt{DrivingTask}, \texttt{Arrival});
-$m_{eff} = m + n_w J_w / r_w^2$; $w$ the width of the smooth switch (\texttt{smooth\_w}, 200 W).  Symbols and data
+$m_{eff} = m + n_w J_w / r_w^2$; $\theta_k$ the road grade of step $k$ (\texttt{DrivingTask.grade\_rad}, 0 on a
+flat road); $w$ the width of the smooth switch (\texttt{smooth\_w}, 200 W).  Symbols and data
 (\texttt{data/prius.yaml}): $m, J_w, n_w, r_w, C_d, A, C_{rr}, \rho, g, \eta_t$ = \texttt{vehicle.mass\_kg},
 \texttt{wheel\_inertia\_kgm2}, \texttt{n\_wheels}, \texttt{wheel\_radius\_m}, \texttt{drag\_coef},
 \texttt{frontal\_area\_m2}, \texttt{rr\_coef}, \texttt{air\_density\_kgpm3}, \texttt{gravity\_mps2}, \texttt{trans\_eff};
