@@ -338,6 +338,8 @@ def run(config: Config, rd, engine=None) -> Summary:
         if a.compare_piloting:
             comparison = compare_piloting(trace, sc, sched_period=a.sched_period, base=base)
     summary["cycle"] = str(a.cycle)
+    if sc.plant.origin is not None:
+        summary["vehicle"] = sc.plant.origin.name
     # write only when everything has succeeded (atomically, summary.json last)
     io.write_csv(out / "timeseries.csv", ts, float_format=None)
     if a.controller == "hmpc":

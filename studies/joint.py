@@ -105,12 +105,12 @@ from . import engine as engines
 from . import rundir
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .joint_report import write_run
-from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
-                      scenario_from_args)
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_vehicle_argument,
+                      batteries_of, check_vehicle_battery, integer, scenario_from_args, vehicle_battery)
 from .progress import Steps
 from .protocol import StudyConfig, Summary
 from .ranking import marginal_figures, rank_runs
-from .sequential import MAIN_VEHICLE_FILE, main_vehicle, vehicle_traces
+from .sequential import MAIN_VEHICLE_FILE, main_vehicle, traces_scenario, vehicle_traces
 
 __all__ = ["Config", "run", "add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive",
            "scenario_for", "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
@@ -163,11 +163,23 @@ class Config(StudyConfig):
     no_coordinated: bool = False
     no_plot: bool = False
     quiet: bool = False
-    battery: str = choice(("eq3", "physical", "both"), "battery model(s) of the plant", default="both")
+    battery: str | None = choice(("eq3", "physical", "both"), "battery model(s) of the plant (None: both for the "
+                                 "Prius, the vehicle's otherwise)", default=None)
+    vehicle: str | None = None
 
     def data_defaults(self) -> dict:
         mv = main_vehicle()
-        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
+        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane,
+                "battery": "both" if vehicle_battery(self.vehicle) == "eq3" else "physical"}
+
+    def _check(self) -> None:
+        for b in batteries_of(self.battery):
+            try:
+                check_vehicle_battery(self.vehicle, b)
+            except ParameterError as exc:
+                if self.battery != "both":
+                    raise
+                raise ParameterError(str(exc).replace("--battery eq3:", "--battery both (eq3 and physical):")) from None
 
 
 @dataclass
@@ -222,7 +234,8 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
-    add_battery_argument(parser, allow_both=True)
+    add_battery_argument(parser, allow_both=True, by_vehicle=True)
+    add_vehicle_argument(parser)
     return parser
 
 
@@ -260,13 +273,14 @@ def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, window
     check_range("duration", duration, 3, n - start, "s")
     win = trace.iloc[int(start):int(start) + int(duration)].reset_index(drop=True)
     win["t_s"] = np.arange(len(win), dtype=float)
-    task = DrivingTask.from_trace(win["v_mps"].to_numpy(), arrivals=tuple(windows))
+    grade = win["grade_pct"].to_numpy() if "grade_pct" in win.columns else None  # the road's, on the window
+    task = DrivingTask.from_trace(win["v_mps"].to_numpy(), arrivals=tuple(windows), grade_pct=grade)
     return JointCase(f"{cycle}[{start}:{start + duration}]", task, win,
                      {"source": "cycle", "cycle": str(cycle), "start_s": int(start), "duration_s": int(duration)})
 
 
 def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
-                  duration_s: int | None = None) -> JointCase:
+                  duration_s: int | None = None, vehicle: str | None = None) -> JointCase:
     """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
 
     ``seed``, ``release_s`` and ``lane`` default to :func:`~hevptm.studies.sequential.main_vehicle`'s.
@@ -282,7 +296,7 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     release_s = mv.release_s if release_s is None else release_s
     lane = mv.lane if lane is None else lane
     if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane)
+        traces = one_vehicle_traces(seed, release_s, lane, scenario=traces_scenario(vehicle))
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):
@@ -519,13 +533,15 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
         return None
     with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as vrd:
         with engines.Engine() if engine is None else contextlib.nullcontext(engine) as eng:
-            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True)
+            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True,
+                                  scenario=traces_scenario(a["vehicle"]))
 
 
 def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine: engines.Engine | None = None) -> dict:
     out = Path(out_dir)
     t_start = time.perf_counter()
-    base = scenario_from_args(dict(a, battery="eq3"))  # comfort band from --t-ul, --cooldown-rate
+    # comfort band from --t-ul, --cooldown-rate; Stages I and II on the Prius's Eq. (3) plant, another vehicle's physical one
+    base = scenario_from_args(dict(a, battery=vehicle_battery(a["vehicle"])))
     a["soc_tol"] = terminal_soc_tol_pct(base.plant, a["soc_tol"])
     check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     try:
@@ -548,7 +564,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
                               windows)
         elif a["source"] == "corridor":
             case = corridor_case(a["seed"], a["release"], a["lane"], traces=_corridor_traces(a, engine, progress),
-                                 duration_s=a["duration"])
+                                 duration_s=a["duration"], vehicle=a["vehicle"])
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
@@ -575,7 +591,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
     stage2_s = time.perf_counter() - t0
     ac_cmds = {"w_bl_kgps": ac_ts["w_bl_kgps"].to_numpy(), "t_evap_sp_c": ac_ts["t_evap_sp_c"].to_numpy()}
     eta_seq = cab.eta_ac(step_kinematics(v1)[0], base_plant.cabin)
-    p_trac_seq = trace_traction(v1, base_plant.vehicle, base_plant.motor)["p_trac_w"]
+    p_trac_seq = trace_traction(v1, base_plant.vehicle, base_plant.motor, grade_rad=case.task.steps_grade_rad())["p_trac_w"]
     p_ac_seq = ac_ts["p_ac_w"].to_numpy()
     memo: dict = {}
     seq_drv = drive(v1, case, memo=memo, label="sequential", progress=progress)
@@ -602,7 +618,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
             to the trace's length)."""
             n = len(v)
             res_, sol_ = repair_and_replay(v, _fit(cmds["w_bl_kgps"], n), _fit(cmds["t_evap_sp_c"], n), scn,
-                                           dp_kwargs=dp_kw)
+                                           dp_kwargs=dp_kw, road=case.reference)
             return res_, _run_figures(res_, _fit(t_ul, n + 1), comfort, sol_.marginal_soc_value_j_per_pct(), k_cool,
                                       plant.accounting.soc_tol_pct)
 
@@ -783,7 +799,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
             "decomposition": decomposition,
             "joint_start": j_start, "joint_starts_tried": tried,
             "stage1_controller_energy_mj": (None if stage1_ctl is None else repair_and_replay(
-                *stage1_ctl, scn, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
+                *stage1_ctl, scn, dp_kwargs=dp_kw, road=case.reference)[0].summary["energy_equiv_mj"]),
             "solve": {"stage1_iterations": s1.iterations, "stage1_s": s1.build_s + s1.solve_s, "stage2_s": stage2_s,
                       "stage2_failed_solves": ac_failed, "sequential_dp_s": seq_dp_s, "joint_iterations": jo.iterations,
                       "joint_build_s": jo.build_s, "joint_solve_s": jo.solve_s, "joint_dp_s": j_dp_s,

@@ -49,6 +49,7 @@ from .joint import corridor_case, run_joint
 from .options import batteries_of
 from .plots import plt, save_figure
 from .protocol import StudyConfig, Summary
+from .sequential import traces_scenario
 from .uncertainty import bootstrap_mean_ci
 
 __all__ = ["JointFleetConfig", "run", "joint_vehicle", "fleet_table", "fleet_summary", "VEHICLE_ERRORS"]
@@ -125,7 +126,7 @@ def joint_vehicle(meta: dict, options: dict, out_dir: str) -> dict:
     ``error`` when the vehicle's SUMO runs or its study fail (:data:`VEHICLE_ERRORS`)."""
     seed, release_s, lane = int(meta["sumo_seed"]), float(meta["release_s"]), int(meta["lane"])
     try:
-        traces = one_vehicle_traces(seed, release_s, lane)
+        traces = one_vehicle_traces(seed, release_s, lane, scenario=traces_scenario(options.get("vehicle")))
         case = corridor_case(seed, release_s, lane, traces=traces)
         s = run_joint(dict(options, source="corridor", seed=seed, release=release_s, lane=lane, quiet=True),
                       out_dir, case=case, progress=False)

@@ -196,6 +196,8 @@ def run(config: Config, rd, engine=None) -> Summary:
         r = run_method(o["method"], trace, loads, sc, o)
         base = loads["result"].summary["energy_equiv_mj"]
         r["summary"]["saving_vs_rule_pct"] = 100.0 * (1.0 - r["summary"]["energy_equiv_mj"] / base)
+        if plant.origin is not None:
+            r["summary"]["vehicle"] = plant.origin.name
         _write(out, "", r)
         return Summary(r["summary"])
     results = {}
@@ -218,6 +220,8 @@ def run(config: Config, rd, engine=None) -> Summary:
     plot_comparison(results, out / "comparison.png", title=str(o["cycle"]))
     summary = {"cycle": str(o["cycle"]), "battery": plant.battery_model, "soc_value_j_per_pct": value,
                "table": table.to_dict(orient="records")}
+    if plant.origin is not None:
+        summary["vehicle"] = plant.origin.name
     if plant.battery_model != "eq3":
         summary["note"] = "mip and relaxed skipped: the MILP relaxes Eq. (3) and is defined for the eq3 battery only"
     io.write_json(out / "summary.json", summary)

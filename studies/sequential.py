@@ -191,6 +191,14 @@ def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, en
                              on_done=finished)["traces"]
 
 
+def traces_scenario(vehicle: str | None) -> Scenario | None:
+    """The scenario the corridor vehicle's traces are planned and scored on for ``--vehicle``
+    ``vehicle`` (its plant, on its default battery): ``None`` for the reference plant (the
+    corridor's own, ``data/``).  ``sequential`` and ``joint --source corridor`` build it alike, so
+    one saves the traces the other reuses."""
+    return None if vehicle is None else scenario_from_args({"vehicle": vehicle})
+
+
 def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     """The main study (the study protocol, :mod:`~hevptm.studies.protocol`): the corridor vehicle's
     traces (:func:`vehicle_traces`), then the four cases (:func:`run_sequential`) in ``rd``."""
@@ -199,7 +207,7 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
                             battery=config.battery, vehicle=config.vehicle), refuse=False, what="sequential study")
     sc = scenario_from_args({"battery": config.battery, "vehicle": config.vehicle})
     base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet,
-                                     scenario=sc if config.vehicle is not None else None)
+                                     scenario=traces_scenario(config.vehicle))
     record = {k: v for k, v in info.items() if k != "crossings"}
     return Summary(run_sequential(base, eco, rd.path, sc,
                                   piloting=config.piloting, info=record, progress=not config.quiet, engine=engine))
