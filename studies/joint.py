@@ -39,27 +39,15 @@ of ``hevptm sequential``, e.g. a demo's ``OUT/sequential``) the saved vehicle is
 made with the same seed, release time, lane, data and code, and computed and saved there
 otherwise; without it both runs are simulated for this study alone.
 
+On the corridor every plan is scored as driven through the traffic of Stage I's run of the vehicle
+(:func:`~hevptm.studies.joint_case.drive`; see :mod:`hevptm.studies.joint_case`, which builds the task
+both sides solve); the options are :mod:`hevptm.studies.joint_config`'s, the outputs
+:mod:`hevptm.studies.joint_report`'s, the study on several corridor vehicles
+:mod:`hevptm.studies.joint_fleet`'s.
+
 Every figure is the plant's (both battery models, ``--battery``), never an optimizer's objective.
 The gap is decomposed by freezing one coupling at a time (speed↔A/C through η_AC, A/C↔power split
 through the battery, speed↔power split through the traction power).
-
-Driving through traffic
------------------------
-A plan that knows the green windows but not the vehicles around it is credited only with what the
-traffic allows.  On the corridor every plan — Stage I's on the blocks, the joint model's, each
-frozen-coupling solution — passes through :func:`drive`: it is driven through SUMO in the traffic
-of Stage I's run of the vehicle (same SUMO seed, release time, lane and demand) by
-:class:`~hevptm.sim.plan_follow.PlanFollower`, commanded the way the eco controller commands
-its plans (comfort cap behind the leader, acceleration limit, SUMO's safety checks on, overrides
-logged), and the **as-driven** 1-s trace is scored: the plan's A/C commands are replayed on it (the
-cabin does not depend on the speed; the A/C power does, through η_AC) and the power split is
-repaired by DP on its loads, for both sides alike.  The planned replays are reported beside them,
-with how far each drive departs from its plan (:func:`hevptm.sim.plan_follow.plan_departure`:
-RMS speed difference, arrival delay at every stop bar, seconds overridden by SUMO and capped behind
-a leader).  Stage II plans on Stage I's plan (the preview it would have).  The joint model's start
-is chosen by the planned replay, as a planner would.  The main study's sequential chain on the eco
-controller's own as-driven trace (a controller that re-plans in the traffic) is reported beside it
-for reference.  A drive-cycle window has no traffic: there the plans are scored as planned.
 
 Outputs in ``DIR``: ``summary.json`` (per battery: ``sequential_energy_mj``, ``joint_energy_mj``,
 ``joint_relaxed_objective_mj``, ``sequential_gap_pct``, SOC start/end, A/C energy and mean cabin
@@ -74,28 +62,21 @@ case has finished.
 
 from __future__ import annotations
 
-import argparse
 import contextlib
-import hashlib
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from hevptm.formulations import cabin as cab
-from hevptm.formulations.battery import battery_model
-from hevptm.formulations.blocks.joint import COUPLINGS, MG_LOSS_FORMS, JointScenario
-from hevptm.formulations.blocks.longitudinal import Arrival, DrivingTask, check_task
-from hevptm.formulations.cycles import TraceError, load_trace
-from hevptm.formulations.params import (ComfortParams, ParameterError, PlantParams, check_range, choice,
-                                       terminal_soc_tol_pct)
+from hevptm.formulations.blocks.joint import COUPLINGS
+from hevptm.formulations.blocks.longitudinal import check_task
+from hevptm.formulations.params import ComfortParams, ParameterError, check_range, terminal_soc_tol_pct
 from hevptm.formulations.scenario import Scenario
 from hevptm.formulations.vehicle import step_kinematics, trace_traction
 from hevptm.control.baseline import RuleBasedSplit
 from hevptm.control.hmpc import HMPCController, check_mpc_comfort
-from hevptm.sim.plan_follow import PlanDrive, drive_plan, plan_departure
 from hevptm.sim.replay import repair_and_replay
 from hevptm.sim.simulate import SimResult, simulate
 from hevptm.solvers.coordinated import coordinate
@@ -103,24 +84,19 @@ from hevptm.solvers.joint import refine_fixed_modes, solve_joint, solve_stage1, 
 
 from . import engine as engines
 from . import rundir
-from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
+from .joint_case import (DRIVEN_NOTE, PLANNED_NOTE, DrivenPlan, JointCase, check_comfort_reachable, cooldown_end_s,
+                         corridor_case, cycle_case, drive, read_windows, say, scenario_for, speed_trace)
+from .joint_config import SOURCES, Config, add_joint_arguments
 from .joint_report import write_run
-from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
-                      scenario_from_args)
+from .options import batteries_of, scenario_from_args
 from .progress import Steps
-from .protocol import StudyConfig, Summary
+from .protocol import Summary
 from .ranking import marginal_figures, rank_runs
-from .sequential import MAIN_VEHICLE_FILE, main_vehicle, vehicle_traces
+from .sequential import vehicle_traces
 
 __all__ = ["Config", "run", "add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive",
            "scenario_for", "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
 
-SOURCES = ("cycle", "corridor")
-DRIVEN_NOTE = ("as-driven traces scored on the plant: each side's speed plan was driven through SUMO in the traffic of "
-               "Stage I's run of the vehicle (same seed, release time and lane; commanded like the eco controller's plans, "
-               "SUMO's safety checks on, overrides logged), its planned A/C commands replayed and the power split "
-               "repaired by DP on the as-driven loads")
-PLANNED_NOTE = "planned traces scored on the plant (a drive-cycle window has no traffic to drive through)"
 COORDINATED_NOTE = ("the stages stay separate problems: the DP on the speed and A/C plans gives the split's engine modes "
                     "and the trip's marginal value of SOC; Stage I (speed, the A/C commands held) and Stage II (A/C, "
                     "the speed held, the same comfort band and mean-cabin cap) charge the SOC they draw at that "
@@ -134,239 +110,6 @@ RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel mode
                    "by default its convex envelope, an under-estimate, while the repair and the replay use the exact loss) "
                    "is a nonconvex NLP (cubic road load, bilinear cabin dynamics, the battery model), so its local "
                    "optimum is not a bound on the joint problem")
-
-
-@dataclass(frozen=True)
-class Config(StudyConfig):
-    """Options of ``hevptm joint`` (see :func:`add_joint_arguments`); ``None``: the value of
-    ``data/`` (the corridor vehicle: ``data/corridor/study.yaml``; ``soc_tol``: the plant's
-    ``accounting.soc_tol_pct``; the comfort band: ``data/scenario.yaml``) or, for ``duration``,
-    300 s of a cycle and the whole corridor trip."""
-
-    COMMAND = "joint"
-    RUN_OPTIONS = ("quiet", "vehicle_run")
-    source: str = choice(SOURCES, "a drive-cycle window or the main study's corridor vehicle", default="cycle")
-    cycle: str = "udds"
-    start: int = 0
-    duration: int | None = None
-    seed: int | None = None
-    release: float | None = None
-    lane: int | None = None
-    vehicle_run: str | None = None
-    windows: str | None = None
-    soc_tol: float | None = None
-    soc_window: tuple | None = None
-    t_ul: float | None = None
-    cooldown_rate: float | None = None
-    mg_loss: str = choice(MG_LOSS_FORMS, "the M/G loss the joint model sees (physical battery)", default="convex")
-    no_decomposition: bool = False
-    no_coordinated: bool = False
-    no_plot: bool = False
-    quiet: bool = False
-    battery: str = choice(("eq3", "physical", "both"), "battery model(s) of the plant", default="both")
-
-    def data_defaults(self) -> dict:
-        mv = main_vehicle()
-        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
-
-
-@dataclass
-class JointCase:
-    """The task both sides solve, with where it came from."""
-
-    name: str
-    task: DrivingTask
-    reference: pd.DataFrame            # the reference trace (cycle window, or Stage I's as-driven trace)
-    info: dict = field(default_factory=dict)
-
-
-def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    """Options of ``hevptm joint`` (``--out`` is the command line's)."""
-    c = Config.default
-    parser.add_argument("--source", choices=SOURCES, default=c("source"),
-                        help="a drive-cycle window (default) or the main study's corridor vehicle")
-    add_cycle_argument(parser, c("cycle"))
-    parser.add_argument("--start", type=integer, default=c("start"), help="first second of the cycle window (default 0)")
-    parser.add_argument("--duration", type=integer, default=None,
-                        help="length of the window [s]: of the cycle (default 300; 0 = to the end of the cycle) or "
-                             "of the corridor trip (default the whole trip)")
-    parser.add_argument("--seed", type=integer, default=None,
-                        help=f"corridor: SUMO seed of the main study's vehicle (default: data/{MAIN_VEHICLE_FILE}, "
-                             "main_vehicle.seed)")
-    parser.add_argument("--release", type=float, default=None,
-                        help=f"corridor: release time [s] (default: data/{MAIN_VEHICLE_FILE})")
-    parser.add_argument("--lane", type=integer, choices=(0, 1), default=None,
-                        help=f"corridor: entry lane (default: data/{MAIN_VEHICLE_FILE})")
-    parser.add_argument("--vehicle-run", default=None, metavar="SEQ_DIR",
-                        help="corridor: a run directory of `hevptm sequential` (e.g. a demo's OUT/sequential) whose "
-                             "saved vehicle (traces and crossings) is reused if it was made with the same seed, "
-                             "release, lane, data and code, and where it is saved otherwise")
-    parser.add_argument("--vehicles", type=integer, default=None,
-                        help="corridor: the first N vehicles of the corridor study (data/corridor/study.yaml: its seed, "
-                             "release times and lanes), one resumable unit each, and the fleet summary "
-                             "(studies/joint_fleet.py); without it the main study's vehicle")
-    parser.add_argument("--windows", default=None,
-                        help="cycle source: a CSV of green windows (columns position_m, t_open_s, t_close_s[, name]; "
-                             "metres from the window's start, seconds from its start) that both sides must meet")
-    parser.add_argument("--soc-tol", type=float, default=None,
-                        help="terminal SOC tolerance of both sides [%%] (default data/prius.yaml: "
-                             "accounting.soc_tol_pct, 0.1)")
-    parser.add_argument("--soc-window", type=float, nargs=2, default=None, metavar=("MIN", "MAX"),
-                        help="SOC window of both sides [%%] (default data/prius.yaml: 25 95)")
-    add_comfort_arguments(parser)
-    parser.add_argument("--mg-loss", choices=MG_LOSS_FORMS, default=c("mg_loss"),
-                        help="physical battery: the M/G loss the joint model sees, its convex envelope (default) or "
-                             "exact; the repair and every replay use the exact loss")
-    parser.add_argument("--no-decomposition", action="store_true", help="skip the three frozen-coupling solves")
-    parser.add_argument("--no-coordinated", action="store_true",
-                        help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
-    parser.add_argument("--no-plot", action="store_true", help="skip the figures")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
-    add_battery_argument(parser, allow_both=True)
-    return parser
-
-
-# ------------------------------------------------------------------------------------ cases
-def read_windows(path) -> tuple:
-    """Green windows from a CSV with columns ``position_m, t_open_s, t_close_s`` (and optionally
-    ``name``) [m], [s]; rows with a missing or non-numeric value are refused, naming the row."""
-    p = Path(path)
-    if not p.is_file():
-        raise ParameterError(f"windows file not found: {p}")
-    try:
-        df = pd.read_csv(p, comment="#")
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise TraceError(f"{p}: cannot be read as CSV ({exc})") from exc
-    df.columns = [str(c).strip() for c in df.columns]
-    missing = [c for c in ("position_m", "t_open_s", "t_close_s") if c not in df.columns]
-    if missing:
-        raise ParameterError(f"{p}: missing column(s) {missing}; found {list(df.columns)}")
-    out = []
-    for i, row in df.iterrows():
-        vals = pd.to_numeric(pd.Series([row["position_m"], row["t_open_s"], row["t_close_s"]]), errors="coerce")
-        if not np.all(np.isfinite(vals.to_numpy(float))):
-            raise ParameterError(f"{p}: row {i}: position_m, t_open_s, t_close_s must be numbers")
-        out.append(Arrival(float(vals[0]), float(vals[1]), float(vals[2]), str(row.get("name", f"W{i + 1}"))))
-    return tuple(out)
-
-
-def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, windows=()) -> JointCase:
-    """A drive-cycle window: the speed is free between the window's distance and time, its start
-    and end speeds, its top speed as the speed limit, and optional green windows."""
-    trace = load_trace(cycle, plant.vehicle.speed_limit_mps)
-    n = len(trace)
-    check_range("start", start, 0, n - 3, "s")
-    duration = n - start if duration in (0, None) else duration
-    check_range("duration", duration, 3, n - start, "s")
-    win = trace.iloc[int(start):int(start) + int(duration)].reset_index(drop=True)
-    win["t_s"] = np.arange(len(win), dtype=float)
-    task = DrivingTask.from_trace(win["v_mps"].to_numpy(), arrivals=tuple(windows))
-    return JointCase(f"{cycle}[{start}:{start + duration}]", task, win,
-                     {"source": "cycle", "cycle": str(cycle), "start_s": int(start), "duration_s": int(duration)})
-
-
-def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
-                  duration_s: int | None = None) -> JointCase:
-    """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
-
-    ``seed``, ``release_s`` and ``lane`` default to :func:`~hevptm.studies.sequential.main_vehicle`'s.
-
-    The windows are those Stage I planned with (``window_start_s``, ``window_end_s`` of every eco
-    stop-bar crossing recorded by :func:`hevptm.studies.corridor.one_vehicle_traces`); the stop-bar
-    positions are where Stage I's as-driven trace crossed them (its distance at the crossing time,
-    in the plant's convention), so that trace meets the task.  ``duration_s`` (default: the whole
-    trip) keeps the first seconds of the trip, with the stop bars crossed in them.
-    """
-    mv = main_vehicle()
-    seed = mv.seed if seed is None else seed
-    release_s = mv.release_s if release_s is None else release_s
-    lane = mv.lane if lane is None else lane
-    if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane)
-    base, eco, info = traces
-    n_trip = len(eco)
-    if duration_s not in (None, 0):
-        check_range("duration", duration_s, 3, n_trip, "s")
-        eco = eco.iloc[:int(duration_s)].reset_index(drop=True)
-    v = eco["v_mps"].to_numpy(float)
-    t_abs = eco["t_abs_s"].to_numpy(float)
-    v_mean, _ = step_kinematics(v)
-    x_nodes = np.concatenate([[0.0], np.cumsum(v_mean)])
-    arrivals = []
-    for c in info["crossings"]:
-        if c["run"] != "eco":
-            continue
-        t_rel = float(c["t_cross_s"] - t_abs[0])
-        if t_rel > len(v) - 2.0:
-            continue   # crossed after the window
-        pos = float(np.interp(t_rel, np.arange(x_nodes.size, dtype=float), x_nodes))
-        lo, hi = c.get("window_start_s"), c.get("window_end_s")
-        if lo is None or hi is None or not (np.isfinite(lo) and np.isfinite(hi)):
-            lo, hi = c["t_cross_s"] - 1.0, c["t_cross_s"] + 1.0   # no window recorded: the as-driven crossing
-        lo_rel = min(max(float(lo) - t_abs[0], 0.0), t_rel)
-        hi_rel = max(float(hi) - t_abs[0], t_rel)
-        arrivals.append(Arrival(pos, lo_rel, min(hi_rel, float(len(v))), name=str(c["tls_id"])))
-    task = DrivingTask.from_trace(v, arrivals=arrivals)
-    ref = eco[["t_s", "v_mps"]].copy()
-    window = "" if len(v) == n_trip else f" [0:{len(v)}]"
-    return JointCase(f"corridor seed {seed} release {release_s:g} s lane {lane}{window}", task, ref,
-                     {"source": "corridor", "seed": int(seed), "release_s": float(release_s), "lane": int(lane),
-                      "t0_abs_s": float(t_abs[0]), "duration_s": len(v), "trip_s": n_trip,
-                      "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy()})
-
-
-@dataclass
-class DrivenPlan:
-    """A speed plan and the trace it is scored on.
-
-    On the corridor the plan is driven through SUMO (:func:`hevptm.sim.plan_follow.drive_plan`)
-    and ``trace`` is the as-driven 1-s trace; on a drive-cycle window there is no traffic and the
-    trace is the plan (``drive`` None, ``departure`` empty).
-    """
-
-    plan_v_mps: np.ndarray
-    trace: pd.DataFrame                 # t_s, v_mps (and on the corridor the columns of trace_1s)
-    departure: dict = field(default_factory=dict)
-    drive: PlanDrive | None = None
-
-    @property
-    def v_mps(self) -> np.ndarray:
-        return self.trace["v_mps"].to_numpy(float)
-
-
-def _trace(v_mps) -> pd.DataFrame:
-    v = np.asarray(v_mps, dtype=float)
-    return pd.DataFrame({"t_s": np.arange(v.size, dtype=float), "v_mps": v})
-
-
-def drive(v_mps, case: JointCase, memo: dict | None = None, label: str = "", progress: bool = False) -> DrivenPlan:
-    """The trace a plan is scored on: on the corridor the plan driven through SUMO in the traffic of
-    Stage I's run of the vehicle (same SUMO seed, release time, lane and demand; commanded like the
-    eco controller's plans, SUMO's overrides logged; :mod:`hevptm.sim.plan_follow`), on a
-    drive-cycle window the plan itself.  Both sides of the comparison pass through here.
-
-    ``memo`` (a dict) reuses the drive of an identical plan.
-    """
-    v = np.clip(np.asarray(v_mps, dtype=float), 0.0, None)
-    if case.info.get("source") != "corridor":
-        return DrivenPlan(v, _trace(v))
-    key = hashlib.sha1(np.round(v, 6).tobytes()).hexdigest()
-    if memo is not None and key in memo:
-        return memo[key]
-    cfg = CorridorConfig.defaults(n_vehicles=1, direction=case.info.get("direction", "eb"))
-    st = load_settings(direction=cfg.direction)
-    _print(f"driving the {label or 'speed'} plan through SUMO (seed {case.info['seed']}, release "
-           f"{case.info['release_s']:g} s, lane {case.info['lane']}) ...", progress)
-    d = drive_plan(v, seed=case.info["seed"], release_s=case.info["release_s"], lane=case.info["lane"],
-                   eco=st.ecodrive, limits=st.limits, t0_s=case.info["t0_abs_s"], direction=cfg.direction,
-                   max_time_s=case.info["release_s"] + cfg.trip_budget_s, demand_scale=cfg.demand_scale,
-                   files=st.files)
-    tr = trace_1s(d.trajectory)
-    dep = plan_departure(v, d, case.task.arrivals, tr["v_mps"].to_numpy(float))
-    out = DrivenPlan(v, tr, dep, d)
-    if memo is not None:
-        memo[key] = out
-    return out
 
 
 def _fit(x, n: int) -> np.ndarray:
@@ -414,14 +157,6 @@ def _run_figures(res: SimResult, t_ul: np.ndarray, comfort: ComfortParams, value
     return out
 
 
-def _print(msg: str, progress) -> None:
-    """A progress line: a phase of the run's :class:`~hevptm.studies.progress.Steps` bar, or (``progress``
-    True) a plain line."""
-    if isinstance(progress, Steps):
-        progress(msg)
-    elif progress:
-        print(f"  joint: {msg}", flush=True)
-
 
 def _estimated_steps(a: dict, corridor: bool) -> int:
     """The number of progress lines a run prints (the bar's total): Stage I and II, then per battery the
@@ -431,47 +166,6 @@ def _estimated_steps(a: dict, corridor: bool) -> int:
         per_battery += (2 if a["no_decomposition"] else 6) + (0 if a["no_coordinated"] else 1)
     return 2 + (4 if corridor else 0) + per_battery * len(batteries_of(a["battery"]))
 
-
-def cooldown_end_s(comfort: ComfortParams, t_cab0_c: float) -> int:
-    """End of the cool-down [s]: when the comfort upper limit's ramp reaches T_UL (0 without a ramp)."""
-    end = comfort.ramp_end_s(t_cab0_c)
-    return 0 if end is None else int(np.ceil(end))
-
-
-def scenario_for(case: JointCase, scenario: Scenario, soc_tol: float, mean_cabin_max_c: float | None,
-                 p_ac_seq_w=None) -> tuple[JointScenario, np.ndarray, int]:
-    """The joint scenario of a case on ``scenario`` (plant, ambient, initial state, comfort band):
-    the comfort band with Stage II's cool-down ramp, the mean-cabin cap after the cool-down, and
-    (Eq. 3) the A/C range Eq. (3) is used on, widened per second to the sequential solution's A/C
-    power ``p_ac_seq_w`` so that it stays a feasible point."""
-    plant, comfort = scenario.plant, scenario.comfort
-    x0 = scenario.initial.cabin
-    n = case.task.duration_s
-    t_cab0 = max(x0["t_cab_c"], comfort.t_ul_c)
-    t_ul = comfort.upper_limit_c(np.arange(n + 1, dtype=float), t_cab0)
-    k_cool = min(cooldown_end_s(comfort, t_cab0), n - 1)
-    cap = None
-    if plant.battery_model == "eq3" and p_ac_seq_w is not None:
-        cap = tuple(float(x) for x in np.maximum(battery_model(plant).p_ac_max_w, np.asarray(p_ac_seq_w, float) + 1.0))
-    sc = JointScenario(case.task, tuple(float(x) for x in t_ul), comfort.t_ll_c, x0, scenario.ambient.t_amb_c,
-                       scenario.ambient.q_solar_w, scenario.initial.soc_pct, soc_tol, mean_cabin_max_c, k_cool, cap)
-    return sc, t_ul, k_cool
-
-
-def check_comfort_reachable(sc: JointScenario, plant: PlantParams) -> None:
-    """Reject a comfort band the cabin cannot follow even at full cooling (names the second)."""
-    c = plant.cabin
-    x = [sc.cabin_x0[k] for k in ("t_cab_c", "t_int_c", "t_shell_c", "t_evap_c")]
-    t_ul = np.asarray(sc.t_ul_c, dtype=float)
-    if sc.t_ll_c > float(t_ul.min()):
-        raise ParameterError(f"comfort band: T_LL = {sc.t_ll_c:g} °C lies above T_UL = {t_ul.min():g} °C")
-    for k in range(sc.n_steps):
-        tc, ti, ts = cab.cabin_step(*x, c.w_bl_max_kgps, sc.t_amb_c, sc.q_solar_w, c)
-        x = [tc, ti, ts, cab.evap_step_c(x[3], c.t_evap_sp_min_c, c)]
-        if x[0] > t_ul[k + 1] + 1e-9:
-            raise ParameterError(
-                f"comfort band unreachable: T_UL(t = {k + 1} s) = {t_ul[k + 1]:.2f} °C but full cooling (blower "
-                f"{c.w_bl_max_kgps:g} kg/s, evaporator {c.t_evap_sp_min_c:g} °C) leaves the cabin at {x[0]:.2f} °C")
 
 
 def stage2_ac(trace: pd.DataFrame, scenario: Scenario):
@@ -513,7 +207,7 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
     """The corridor vehicle's traces: the unit saved in ``--vehicle-run`` (reused or computed there),
     or None (:func:`corridor_case` simulates both runs)."""
     where = a["vehicle_run"]
-    _print(f"corridor vehicle (seed {a['seed']}, release {a['release']:g} s, lane {a['lane']}) "
+    say(f"corridor vehicle (seed {a['seed']}, release {a['release']:g} s, lane {a['lane']}) "
            + (f"from the run directory {where} ..." if where else "in SUMO ..."), progress)
     if not where:
         return None
@@ -565,13 +259,13 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
                              f"{k_cool + 2} s or more so that comfort after the cool-down can be matched")
 
     # ---- sequential I and II (battery-independent); Stage II plans on Stage I's plan (its preview)
-    _print(f"{case.name}: Stage I speed on the blocks ({case.task.duration_s} s, {case.task.distance_m:.0f} m, "
+    say(f"{case.name}: Stage I speed on the blocks ({case.task.duration_s} s, {case.task.distance_m:.0f} m, "
            f"{len(case.task.arrivals)} windows) ...", progress)
     s1 = solve_stage1(case.task, base_plant)
     v1 = s1.policy["v_mps"]
-    _print(f"Stage I solved ({s1.iterations} iterations, {s1.solve_s:.1f} s); Stage II H-MPC ...", progress)
+    say(f"Stage I solved ({s1.iterations} iterations, {s1.solve_s:.1f} s); Stage II H-MPC ...", progress)
     t0 = time.perf_counter()
-    ac_ts, ac_failed = stage2_ac(_trace(v1), base)
+    ac_ts, ac_failed = stage2_ac(speed_trace(v1), base)
     stage2_s = time.perf_counter() - t0
     ac_cmds = {"w_bl_kgps": ac_ts["w_bl_kgps"].to_numpy(), "t_evap_sp_c": ac_ts["t_evap_sp_c"].to_numpy()}
     eta_seq = cab.eta_ac(step_kinematics(v1)[0], base_plant.cabin)
@@ -583,7 +277,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
     stage1_ctl = driven_check = None
     if case.info.get("source") == "corridor":
         # for reference: the main study's chain on the eco controller's own as-driven SUMO trace (H-MPC, then DP)
-        _print("Stage II H-MPC on the eco controller's as-driven trace (reference) ...", progress)
+        say("Stage II H-MPC on the eco controller's as-driven trace (reference) ...", progress)
         ref_ac, _ = stage2_ac(case.reference, base)
         stage1_ctl = (case.reference["v_mps"].to_numpy(), ref_ac["w_bl_kgps"].to_numpy(), ref_ac["t_evap_sp_c"].to_numpy())
         # the follower's own error: the eco controller's as-driven trace, driven again as a plan in the same traffic
@@ -610,7 +304,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
             """The as-driven trace's replay (the planned one when the plan was not driven through traffic)."""
             return planned if drv.drive is None else score(drv.v_mps, cmds)
 
-        _print(f"[{bname}] Stage III DP on the sequential loads ...", progress)
+        say(f"[{bname}] Stage III DP on the sequential loads ...", progress)
         t0 = time.perf_counter()
         seq_plan_res, seq_plan_fig = score(v1, ac_cmds)
         seq_dp_s = time.perf_counter() - t0
@@ -636,7 +330,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
         starts = [("sequential", warm)]
         if not a["no_decomposition"]:
             # every coupling frozen first: its solution is a second start of the full joint model
-            _print(f"[{bname}] joint with every coupling frozen ...", progress)
+            say(f"[{bname}] joint with every coupling frozen ...", progress)
             fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen=dict(frozen_data), warm=warm)
             f_plan = planned(fo)
             frozen_runs["all"] = (fo, f_plan)
@@ -644,7 +338,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
         best = None
         tried = []
         for start_name, w in starts:
-            _print(f"[{bname}] joint NLP ({case.task.duration_s} s) from the {start_name} solution ...", progress)
+            say(f"[{bname}] joint NLP ({case.task.duration_s} s) from the {start_name} solution ...", progress)
             jo_ = solve_joint(sc, plant, mg_loss=a["mg_loss"], warm=w)
             t0 = time.perf_counter()
             res_, fig_ = planned(jo_)
@@ -658,7 +352,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
         jo, jo_plan_res, jo_plan_fig, j_dp_s, j_start = best
         if not a["no_decomposition"]:
             for cpl in COUPLINGS:
-                _print(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
+                say(f"[{bname}] joint with the {cpl} coupling frozen ...", progress)
                 fo = solve_joint(sc, plant, mg_loss=a["mg_loss"], frozen={cpl: frozen_data[cpl]},
                                  warm=warm_of(jo, jo_plan_res))
                 frozen_runs[cpl] = (fo, planned(fo))
@@ -679,12 +373,12 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
 
         co = None
         if not a["no_coordinated"]:
-            _print(f"[{bname}] coordinated chain (Stage I and II at the DP's marginal value of SOC) ...", progress)
+            say(f"[{bname}] coordinated chain (Stage I and II at the DP's marginal value of SOC) ...", progress)
             co = coordinate(sc, plant, seq_policy, seq_plan_res, seq_plan_fig["soc_value_j_per_pct"], score_policy)
             cands["coordinated"] = (co.policy, co.replay, figs_seen[id(co.replay)])
         ref_start = _best_candidate(cands)
 
-        _print(f"[{bname}] refining the {ref_start} plan with the engine modes fixed ...", progress)
+        say(f"[{bname}] refining the {ref_start} plan with the engine modes fixed ...", progress)
         ref = refine_fixed_modes(sc, plant, cands[ref_start][0], cands[ref_start][1], lambda p_: score_policy(p_)[:3])
         if ref.improved:
             cands["refined"] = (ref.policy, ref.replay, figs_seen[id(ref.replay)])
@@ -701,7 +395,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
         j_drv, (j_res, j_fig) = scored[j_name]
         j_policy = cands[j_name][0]
         driven[f"joint_{bname}"] = j_drv
-        _print(f"[{bname}] joint: coupled NLP {jo.iterations} iterations ({jo.build_s + jo.solve_s:.1f} s, start: "
+        say(f"[{bname}] joint: coupled NLP {jo.iterations} iterations ({jo.build_s + jo.solve_s:.1f} s, start: "
                f"{j_start}), refinement from the {ref_start} plan {ref.rounds} round(s), returned: the {j_name} plan; "
                f"planned: sequential {seq_plan_fig['energy_equiv_mj']:.4f} MJ, joint {j_plan_fig['energy_equiv_mj']:.4f} MJ"
                + ("" if j_drv.drive is None else f"; as driven: sequential {seq_fig['energy_equiv_mj']:.4f} MJ, joint "
