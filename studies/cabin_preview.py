@@ -17,11 +17,13 @@ plant with the same comfort band (:func:`hevptm.studies.cabin.run_controller`). 
   no preview) and preview (no preview → exact), and whether the no-preview saving lies between.
 
 ``hevptm cabin --preview {none,exact,plan} [--preview-noise σ] [--preview-lag L]`` runs one
-preview; ``hevptm cabin --preview-curve`` the curve.
+preview; ``hevptm cabin-preview`` the curve (:class:`Config` and :func:`run`, the study protocol of
+:mod:`hevptm.studies.protocol`).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -29,13 +31,15 @@ import pandas as pd
 
 from hevptm.control.preview import speed_preview, preview_error_mps
 from hevptm.formulations.cycles import load_trace
-from hevptm.formulations.params import ACPreviewParams, check_range, load_ac_preview
+from hevptm.formulations.params import ACPreviewParams, choice, load_ac_preview, param
 from hevptm.formulations.scenario import Scenario, load_scenario
 
-from . import io, plots
+from . import engine as engines
+from . import io, plots, rundir
 from .cabin import run_controller
+from .protocol import StudyConfig, Summary
 
-__all__ = ["run_preview", "run_preview_curve", "plot_preview_curve", "CURVE_COLUMNS"]
+__all__ = ["Config", "run", "run_preview", "run_preview_curve", "plot_preview_curve", "CURVE_COLUMNS"]
 
 CURVE_COLUMNS = ["run", "preview", "noise_std_mps", "lag_s", "preview_error_mps", "ac_energy_mj",
                  "ac_energy_saving_pct", "energy_equiv_mj", "mean_cabin_after_cooldown_c",
@@ -174,26 +178,42 @@ def load_plan(path) -> tuple[pd.DataFrame, np.ndarray | None]:
     return trace, raw["v_cmd_mps"].fillna(raw["v_mps"]).to_numpy(dtype=float)
 
 
+@dataclass(frozen=True)
+class Config(StudyConfig):
+    """Options of ``hevptm cabin-preview`` (see :func:`add_preview_curve_arguments`); ``dt_sched``
+    ``None``: the value of ``data/ac_mpc.yaml``."""
+
+    COMMAND = "cabin-preview"
+    cycle: str = "udds"
+    piloting: str = choice(("nlp", "qp"), "H-MPC piloting layer", default="nlp")
+    sched_period: int = param(1, 3600, "s", "scheduling update period", default=1)
+    dt_sched: float | None = None
+    no_plot: bool = False
+
+
 def add_preview_curve_arguments(parser) -> None:
     """Options of ``hevptm cabin-preview`` (``--out`` is the CLI's)."""
-    parser.add_argument("--cycle", default="udds",
+    c = Config.default
+    parser.add_argument("--cycle", default=c("cycle"),
                         help="udds, hwfet or a 1-s trace CSV; a CSV with v_cmd_mps (trace_eco.csv of hevptm sequential) "
                              "adds the Stage I command as the 'plan' preview (default udds)")
-    parser.add_argument("--piloting", choices=("nlp", "qp"), default="nlp", help="H-MPC piloting layer (default nlp)")
-    parser.add_argument("--sched-period", type=int, default=1, help="scheduling update period [s] (default 1)")
+    parser.add_argument("--piloting", choices=("nlp", "qp"), default=c("piloting"),
+                        help="H-MPC piloting layer (default nlp)")
+    parser.add_argument("--sched-period", type=int, default=c("sched_period"),
+                        help="scheduling update period [s] (default 1)")
     parser.add_argument("--dt-sched", type=float, default=None, help="scheduling model step [s] (default data/ac_mpc.yaml)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figure")
 
 
-def run_preview_study(args, out_dir) -> dict:
-    """``hevptm cabin-preview``: :func:`run_preview_curve` on ``--cycle`` (module notes)."""
-    check_range("--sched-period", args.sched_period, 1, 3600, "s")
-    sc = load_scenario().updated(dt_sched_s=args.dt_sched)
-    if str(args.cycle).lower().endswith(".csv"):
-        trace, plan = load_plan(args.cycle)
+def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
+    """``hevptm cabin-preview``: :func:`run_preview_curve` on ``config.cycle`` into ``rd.work`` (module
+    notes; the runs are serial, ``engine`` is not used)."""
+    sc = load_scenario().updated(dt_sched_s=config.dt_sched)
+    if str(config.cycle).lower().endswith(".csv"):
+        trace, plan = load_plan(config.cycle)
     else:
-        trace, plan = load_trace(args.cycle, sc.plant.vehicle.speed_limit_mps), None
-    print(f"cabin-preview: {args.cycle}, {len(trace)} s, previews none/exact"
+        trace, plan = load_trace(config.cycle, sc.plant.vehicle.speed_limit_mps), None
+    print(f"cabin-preview: {config.cycle}, {len(trace)} s, previews none/exact"
           + ("/plan" if plan is not None else "") + " and degraded, beside the PI", flush=True)
-    return run_preview_curve(trace, out_dir, plan=plan, scenario=sc, piloting=args.piloting,
-                             sched_period_s=args.sched_period, plot=not args.no_plot)
+    return Summary(run_preview_curve(trace, rd.work, plan=plan, scenario=sc, piloting=config.piloting,
+                                     sched_period_s=config.sched_period, plot=not config.no_plot))

@@ -38,12 +38,11 @@ from hevptm.formulations import export, registry
 from hevptm.formulations.params import ParameterError
 from hevptm.formulations.vehicles import VEHICLE_HELP, catalog_table, load_vehicle
 
-from . import attribution, cabin, corridor, demo, joint, joint_fleet, powersplit, protocol, reference, rundir, sequential, simulate_cycle
+from . import attribution, cabin, cabin_preview, corridor, demo, joint, joint_fleet, powersplit, protocol, reference, rundir, sequential, simulate_cycle
 from . import engine as engines
-from . import solvers, sweep
-from .cabin_preview import add_preview_curve_arguments, run_preview_study
+from . import reproduce, solvers, sweep
 from .corridor import CorridorRunFailed
-from .reproduce import RunFailed, add_reproduce_arguments, run_reproduce
+from .reproduce import RunFailed
 from .sequential import PAPER_CUMULATIVE_SAVING_PCT as PAPER
 
 # file extensions accepted for each export format
@@ -53,9 +52,6 @@ EXPORT_CONTENT = {"nl": "AMPL NL", "lp": "CPLEX LP", "gms": "GAMS", "mps": "MPS"
 
 # failures of the environment rather than of the input: the run failed (exit code 1)
 _RUN_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EIO, errno.ENOMEM}
-# a command without a study Config (reproduce): what its run directory's configuration leaves out
-_INTERNAL = ("func", "output", "resumable", "check", "rundir", "out", "command", "config_of")
-_NOT_CONFIG = ("workers", "scheduler", "quiet")
 
 
 class Parser(argparse.ArgumentParser):
@@ -90,6 +86,19 @@ def _say_cabin(s, config, path, work=None) -> None:
     print(f"cabin study ({config.controller}) on {config.cycle} -> {path}")
     print_summary(s, ("ac_energy_mj", "energy_equiv_mj", "mean_cabin_after_cooldown_c", "comfort_violation_c_s",
                       "solve_time_p50_s", "failed_solves"))
+
+
+def _say_cabin_preview(s, config, path, work=None) -> None:
+    split = s["saving_split_pct_points"]
+    print(f"A/C saving against the PI: no preview {split['control_quality']:.2f} %, exact preview {split['total']:.2f} % "
+          f"(preview {split['preview']:+.2f} points) -> {path}")
+
+
+def _say_reproduce(s, config, path, work=None) -> None:
+    print(f"reproduce ({config.profile}: {len(s['runs'])} runs, {len(s['numbers'])} figures, {s['wall_s']:.0f} s) -> "
+          f"{path}/report.md, numbers.json")
+    if s["missing"]:
+        print(f"  not run yet: {', '.join(s['missing'])}")
 
 
 def _say_powersplit(s, config, path, work=None) -> None:
@@ -237,6 +246,13 @@ STUDIES = {
         description="Run the A/C controller (constant 26 °C set-point or the hierarchical MPC) in closed loop on a "
                     "speed trace with the rule-based power split; write summary.json, timeseries.csv and a Fig. "
                     "9-style plot."),
+    "cabin-preview": Study(
+        cabin_preview, cabin_preview.add_preview_curve_arguments, _say_cabin_preview,
+        help="Stage II: the H-MPC without, with and with degraded speed previews beside the PI",
+        description="Run the constant set-point PI and the two-layer A/C MPC with no speed preview (eta_AC "
+                    "and the loads held), the exact preview, the Stage I plan as the preview (a trace CSV "
+                    "with v_cmd_mps) and the exact preview degraded by noise and lag (data/ac_mpc.yaml, "
+                    "ac_preview), each scored on the plant; write preview_curve.csv/.png and summary.json."),
     "powersplit": Study(
         powersplit, powersplit.add_powersplit_arguments, _say_powersplit,
         help="Stage III: power split by rule, DP, MILP or its relaxation",
@@ -296,6 +312,16 @@ STUDIES = {
         help="run the main study on the built-in data",
         description="Run the baseline on UDDS (OUT/udds_baseline) and the main study (OUT/sequential) on the "
                     "built-in data; a re-run reuses what is still valid."),
+    "reproduce": Study(
+        reproduce, reproduce.add_reproduce_arguments, _say_reproduce,
+        run_of=lambda config: reproduce.runner_of(main, command_options),
+        help="run every study behind the README's figures; write report.md and numbers.json",
+        description="Run the studies behind the README's tables (baselines, the main study on both "
+                    "batteries, the corridor designs and ranges, the sweep, eco-cooling, the solver and "
+                    "the joint comparisons) at the sizes of a profile (data/reproduce/profiles.yaml), each "
+                    "run a unit on the engine (--workers, --scheduler); write report.md (every table and "
+                    "figure with its command, configuration key, machine and load) and numbers.json "
+                    "(every headline figure by a stable key). Resumes a stopped run unit by unit."),
 }
 
 
@@ -309,14 +335,6 @@ def _run_study(args) -> int:
     return 0
 
 
-def _cmd_cabin_preview(args) -> int:
-    s = run_preview_study(args, args.out)
-    split = s["saving_split_pct_points"]
-    print(f"A/C saving against the PI: no preview {split['control_quality']:.2f} %, exact preview {split['total']:.2f} % "
-          f"(preview {split['preview']:+.2f} points) -> {args.rundir.path}")
-    return 0
-
-
 @functools.lru_cache(maxsize=None)
 def command_options(command: str) -> frozenset:
     """The option names (without the leading dashes) that ``hevptm COMMAND`` takes."""
@@ -324,21 +342,8 @@ def command_options(command: str) -> frozenset:
     return frozenset(o[2:] for o in sub.choices[command]._option_string_actions if o.startswith("--"))
 
 
-def _cmd_reproduce(args) -> int:
-    argv = ["reproduce", "--profile", args.profile] + (["--only", *args.only] if args.only else []) + \
-        (["--profiles", args.profiles] if args.profiles else []) + \
-        (["--workers", str(args.workers)] if args.workers is not None else []) + \
-        (["--scheduler", args.scheduler] if args.scheduler else []) + ["--out", str(args.rundir.path)]
-    s = run_reproduce(args, args.rundir, runner=main, options_of=command_options, command="hevptm " + " ".join(argv))
-    print(f"reproduce ({args.profile}: {len(s['runs'])} runs, {len(s['numbers'])} figures, {s['wall_s']:.0f} s) -> "
-          f"{args.rundir.path}/report.md, numbers.json")
-    if s["missing"]:
-        print(f"  not run yet: {', '.join(s['missing'])}")
-    return 0
-
-
 def add_command(sub, name: str, func, add_arguments=None, *, help: str, description: str, output: str | None = "dir",
-                config=None, resumable: bool = False, check=None) -> argparse.ArgumentParser:
+                config=None, check=None) -> argparse.ArgumentParser:
     """Register subcommand ``name``.
 
     Parameters
@@ -356,8 +361,6 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
         (:class:`~hevptm.studies.protocol.StudyConfig`) built from the options before anything is
         computed (``args.config``); its ``RESUMABLE`` says whether the run writes into the directory
         unit by unit or is staged.
-    resumable : bool
-        For ``output="dir"`` without ``config`` (``reproduce``): write into the directory directly.
     check : callable, optional
         ``check(args)``, more checks before anything is computed (raise ``ValueError`` to refuse).
     """
@@ -367,7 +370,7 @@ def add_command(sub, name: str, func, add_arguments=None, *, help: str, descript
     if output is not None and "--out" not in p._option_string_actions:
         p.add_argument("--out", required=True, type=str,
                        help="output directory" if output == "dir" else "output file")
-    p.set_defaults(func=func, output=output, config_of=config, resumable=resumable, check=check)
+    p.set_defaults(func=func, output=output, config_of=config, check=check)
     return p
 
 
@@ -396,22 +399,8 @@ def build_parser() -> argparse.ArgumentParser:
                 description="Without an argument: the hybrids the workbench ships (name, source, mass, engine and "
                             "motor power, battery energy). With one: every plant value built from it, with the "
                             "file and field it came from, and the errors of the engine and motor fits.")
-    add_command(sub, "cabin-preview", _cmd_cabin_preview, add_preview_curve_arguments,
-                help="Stage II: the H-MPC without, with and with degraded speed previews beside the PI",
-                description="Run the constant set-point PI and the two-layer A/C MPC with no speed preview (eta_AC "
-                            "and the loads held), the exact preview, the Stage I plan as the preview (a trace CSV "
-                            "with v_cmd_mps) and the exact preview degraded by noise and lag (data/ac_mpc.yaml, "
-                            "ac_preview), each scored on the plant; write preview_curve.csv/.png and summary.json.")
     add_command(sub, "models", _cmd_models, output=None, help="list the models that can be exported",
                 description="List the registered algebraic models.")
-    add_command(sub, "reproduce", _cmd_reproduce, add_reproduce_arguments, resumable=True,
-                help="run every study behind the README's figures; write report.md and numbers.json",
-                description="Run the studies behind the README's tables (baselines, the main study on both "
-                            "batteries, the corridor designs and ranges, the sweep, eco-cooling, the solver and "
-                            "the joint comparisons) at the sizes of a profile (data/reproduce/profiles.yaml), each "
-                            "run a unit on the engine (--workers, --scheduler); write report.md (every table and "
-                            "figure with its command, configuration key, machine and load) and numbers.json "
-                            "(every headline figure by a stable key). Resumes a stopped run unit by unit.")
     return parser
 
 
@@ -436,16 +425,10 @@ def _run(args) -> int:
         args.out = rundir.check_output_file(args.out)
     if args.output != "dir":
         return args.func(args)
-    if args.config_of is not None:
-        args.config = args.config_of(args)  # validated before anything is computed
-        key, staged = args.config.key_dict(), not args.config.RESUMABLE
-    else:
-        key = {k: v for k, v in vars(args).items() if k not in _INTERNAL + _NOT_CONFIG}
-        staged = not args.resumable
+    args.config = args.config_of(args)  # validated before anything is computed
+    key, staged = args.config.key_dict(), not args.config.RESUMABLE
     with rundir.open_run(args.out, args.command, config=key, files=protocol.input_files(key), staged=staged) as rd:
         args.rundir = rd
-        if args.config_of is None:  # a command without a study Config writes into args.out
-            args.out = rd.work
         code = args.func(args)
         if code:
             raise _Failed(code)

@@ -39,6 +39,8 @@ the tasks that ``--workers`` / ``--scheduler`` spread.  With ``--scheduler`` the
 from __future__ import annotations
 
 import argparse
+import contextlib
+import functools
 import math
 import os
 import platform
@@ -49,16 +51,19 @@ import socket
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Mapping
+from typing import Callable, ClassVar, Iterable, Mapping
 
 import pandas as pd
 import yaml
 
+from hevptm.formulations.params import choice
+
 from . import engine as engines
 from . import io, progress, rundir
+from .protocol import StudyConfig, Summary
 
-__all__ = ["Study", "Run", "ReproduceError", "RunFailed", "register", "registry", "load_profiles", "add_reproduce_arguments",
-           "run_reproduce", "PROFILES_FILE", "PROFILES"]
+__all__ = ["Config", "run", "Study", "Run", "ReproduceError", "RunFailed", "register", "registry", "load_profiles",
+           "add_reproduce_arguments", "run_reproduce", "PROFILES_FILE", "PROFILES"]
 
 #: The profiles' runs and sizes (a file of ``data/``).
 PROFILES_FILE = "reproduce/profiles.yaml"
@@ -405,6 +410,31 @@ def run_one(runner: Callable[[list[str]], int], study: str, argv: list[str], out
 # the command
 
 
+@dataclass(frozen=True)
+class Config(StudyConfig):
+    """Options of ``hevptm reproduce`` (see :func:`add_reproduce_arguments`): the profile, the studies
+    of it to run (``only``; default all) and the profiles file (default ``data/reproduce/profiles.yaml``).
+    ``workers`` and ``scheduler`` say where the runs compute (the engine), not what they compute."""
+
+    COMMAND: ClassVar[str] = "reproduce"
+    RESUMABLE: ClassVar[bool] = True
+    RUN_OPTIONS: ClassVar[tuple] = ("workers", "scheduler", "quiet")
+    profile: str = choice(PROFILES, "the sizes of the runs", default="quick")
+    only: tuple | None = None
+    profiles: str | None = None
+    workers: int | None = None
+    scheduler: str | None = None
+    quiet: bool = False
+
+    def command_line(self, out) -> str:
+        """The ``hevptm reproduce`` command line of this configuration writing into ``out``."""
+        argv = ["reproduce", "--profile", self.profile] + (["--only", *self.only] if self.only else []) + \
+            (["--profiles", self.profiles] if self.profiles else []) + \
+            (["--workers", str(self.workers)] if self.workers is not None else []) + \
+            (["--scheduler", self.scheduler] if self.scheduler else []) + ["--out", str(out)]
+        return "hevptm " + " ".join(argv)
+
+
 def add_reproduce_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--profile", choices=PROFILES, default="quick",
                         help="quick: the same pipeline with small sizes (minutes); full: the README's figures "
@@ -447,19 +477,39 @@ def numbers_of(records: Mapping[str, dict]) -> dict:
     return dict(sorted(out.items()))
 
 
+def run(config: Config, rd: rundir.RunDir, engine: engines.Engine, runner: Callable[[list[str]], int] | None = None,
+        options_of: Callable[[str], set] | None = None) -> Summary:
+    """The profile of ``config`` into ``rd`` on ``engine`` (the study protocol,
+    :mod:`~hevptm.studies.protocol`); ``runner`` and ``options_of`` as :func:`run_reproduce`, by
+    default the command line's (:func:`hevptm.studies.cli.main`, :func:`~hevptm.studies.cli.command_options`)."""
+    if runner is None or options_of is None:
+        from . import cli  # the command line imports this module: its entry point is imported when a run starts
+        runner, options_of = runner or cli.main, options_of or cli.command_options
+    return Summary(run_reproduce(config, rd, runner, options_of, config.command_line(rd.path), engine))
+
+
+def runner_of(runner: Callable[[list[str]], int], options_of: Callable[[str], set]) -> Callable:
+    """:func:`run` with the command line's ``runner`` and ``options_of`` bound (the CLI's table)."""
+    return functools.partial(run, runner=runner, options_of=options_of)
+
+
 def run_reproduce(args, rd: rundir.RunDir, runner: Callable[[list[str]], int], options_of: Callable[[str], set],
-                  command: str = "") -> dict:
+                  command: str = "", engine: engines.Engine | None = None) -> dict:
     """Run the profile ``args.profile`` into the open run directory ``rd``; write ``numbers.json``,
     ``report.md`` and ``timings.json``; return ``{"numbers", "runs", "missing", "wall_s"}``.
 
     Parameters
     ----------
+    args : Config or namespace
+        ``profile``, ``only``, ``profiles``, ``quiet`` (and ``workers``, ``scheduler`` without ``engine``).
     runner : callable
         ``runner(argv) -> exit code`` runs one ``hevptm`` command (the CLI's ``main``).
     options_of : callable
         ``options_of(command) -> set`` of its option names without dashes (from the CLI's parser).
     command : str
         This run's own command line, for the report.
+    engine : Engine, optional
+        Where the runs compute (default: the engine of ``args.workers`` / ``args.scheduler``).
     """
     profiles = load_profiles(args.profiles, options_of=options_of)
     runs = profiles.get(args.profile, [])
@@ -493,7 +543,8 @@ def run_reproduce(args, rd: rundir.RunDir, runner: Callable[[list[str]], int], o
         t = rec["timings"]
         progress.say(f"reproduce: {unit} " + ("reused" if reused else f"done in {t['wall_s']:.0f} s"), quiet=quiet)
 
-    with engines.from_args(args) as eng:
+    with contextlib.nullcontext(engine) if engine is not None else \
+            engines.from_args({"workers": args.workers, "scheduler": args.scheduler}) as eng:
         done = engines.run_units(rd, eng, units, save=lambda u, rec: _save_record(out, u, rec),
                                  load=lambda u: _load_record(out, u), desc="reproduce", quiet=quiet,
                                  on_start=started, on_done=finished)
