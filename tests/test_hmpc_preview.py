@@ -1,17 +1,21 @@
 """The H-MPC's speed preview (removed, degraded) and its shifted warm start."""
 
 import numpy as np
+import pandas as pd
 import pyomo.environ as pyo
 import pytest
 
 from hevptm.control.hmpc import HMPCController, shift_permutation
 from hevptm.control.preview import degrade_speed, preview_error_mps, speed_preview
 from hevptm.control.baseline import RuleBasedSplit
+from hevptm.formulations.ac_mpc import eta_preview
 from hevptm.formulations.cycles import load_trace
 from hevptm.formulations.params import ParameterError, load_ac_preview
 from hevptm.formulations.scenario import load_scenario
 from hevptm.sim.simulate import simulate
 from hevptm.solvers.ipopt_bridge import PersistentIpopt
+from hevptm.studies import cabin as cabin_study
+from hevptm.studies.cabin_preview import load_plan, run_preview
 from hevptm.studies.cli import main
 
 
@@ -96,3 +100,54 @@ def test_cabin_preview_refuses_bad_options_in_one_line(tmp_path, capsys):
     assert main(["cabin-preview", "--dt-sched", "0.1", "--out", str(tmp_path / "b")]) == 2
     assert "dt_sched_s" in capsys.readouterr().err
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_plan_preview_shows_the_plan_while_the_plant_drives_the_trace(monkeypatch):
+    """``preview="plan"``: the H-MPC is given the Stage I plan's speeds (not the driven ones), the
+    plant drives the as-driven trace, and the A/C it runs differs from the exact-preview run."""
+    sc = load_scenario()
+    tr = load_trace("udds", sc.plant.vehicle.speed_limit_mps).iloc[:80].reset_index(drop=True)
+    v = tr["v_mps"].to_numpy()
+    plan = np.clip(tr["v_mps"].rolling(15, center=True, min_periods=1).mean().to_numpy(), 0.0, None)
+    assert not np.allclose(plan, v)
+    seen = []
+
+    class Recording(HMPCController):
+        def __init__(self, preview, *args, **kwargs):
+            seen.append(None if preview is None else np.array(preview, dtype=float, copy=True))
+            super().__init__(preview, *args, **kwargs)
+            seen_ctrl.append(self)
+
+    seen_ctrl = []
+    monkeypatch.setattr(cabin_study, "HMPCController", Recording)
+    ts_plan, s_plan = run_preview(tr, preview="plan", plan=plan, scenario=sc)
+    ts_exact, s_exact = run_preview(tr, preview="exact", scenario=sc)
+    shown_plan, shown_exact = seen
+    np.testing.assert_array_equal(shown_plan, plan)       # the MPC receives the plan's speeds ...
+    assert not np.allclose(shown_plan, v)                 # ... not the driven ones
+    np.testing.assert_array_equal(shown_exact, v)
+    k = np.arange(len(v))
+    np.testing.assert_allclose(seen_ctrl[0].v_preview(k), eta_preview(plan))  # and schedules with them
+    # the plant drives the as-driven trace in both runs
+    np.testing.assert_array_equal(ts_plan["v_mps"].to_numpy(), ts_exact["v_mps"].to_numpy())
+    np.testing.assert_allclose(ts_plan["v_mps"].to_numpy()[:len(v)], v)
+    h = sc.controllers.ac_mpc.h_long_s
+    assert s_plan["preview"] == "plan" and s_exact["preview_error_mps"] == 0.0
+    assert s_plan["preview_error_mps"] == pytest.approx(preview_error_mps(plan, v, h)) and s_plan["preview_error_mps"] > 0.1
+    assert s_plan["failed_solves"] == 0 and s_exact["failed_solves"] == 0
+    # another preview, another A/C: the plan-preview run's compressor energy is not the exact one's
+    assert abs(s_plan["ac_energy_mj"] - s_exact["ac_energy_mj"]) > 1e-3 * s_exact["ac_energy_mj"]
+    assert not np.allclose(ts_plan["p_ac_w"].to_numpy(), ts_exact["p_ac_w"].to_numpy())
+
+
+def test_load_plan_reads_the_stage_i_command_as_the_plan(tmp_path):
+    t = np.arange(6.0)
+    v = np.array([0.0, 1.0, 2.0, 3.0, 3.0, 2.0])
+    cmd = np.array([0.0, 1.5, np.nan, 3.5, 3.0, 1.0])
+    path = tmp_path / "trace_eco.csv"
+    pd.DataFrame({"t_s": t, "v_mps": v, "v_cmd_mps": cmd}).to_csv(path, index=False)
+    trace, plan = load_plan(path)
+    np.testing.assert_array_equal(trace["v_mps"].to_numpy(), v)
+    np.testing.assert_array_equal(plan, [0.0, 1.5, 2.0, 3.5, 3.0, 1.0])  # a missing command: the driven speed
+    pd.DataFrame({"t_s": t, "v_mps": v}).to_csv(path, index=False)
+    assert load_plan(path)[1] is None
