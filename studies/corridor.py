@@ -98,9 +98,11 @@ import contextlib
 import itertools
 import time
 from dataclasses import asdict, dataclass, fields
+from typing import Mapping
 
 import pandas as pd
 
+from hevptm.control.ecodrive import EcoDriveParams
 from hevptm.control.information import INFO_LEVELS
 from hevptm.formulations.params import ParameterError
 from hevptm.sim.corridor_run import (
@@ -153,6 +155,7 @@ from .protocol import StudyConfig, Summary, execute
 __all__ = [
     "Config", "run", "CorridorConfig", "CorridorSettings", "CorridorRunFailed", "SavedStateError", "ScoringParams", "VehicleRun",
     "Study", "FleetResult", "load_settings", "check_inputs", "add_corridor_arguments", "run_corridor", "run_studies",
+    "studies_of",
     "release_schedule", "simulate_run", "simulate_batch", "baseline_run", "eco_run", "score_vehicle",
     "vehicle_record", "one_vehicle_traces", "score_trace", "scored_fields", "count_stops", "trace_1s", "trace_csv",
     "saving_summary", "vehicle_table", "fleet_timings", "RUN_COUNTER", "RUN_ERRORS", "PAPER",
@@ -211,7 +214,9 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
 class Config(StudyConfig):
     """Options of ``hevptm corridor``: the settings of :class:`CorridorConfig` (``None``: the
     default of ``data/corridor/study.yaml``), where ``comm_range_m``, ``twin_driver`` and ``info`` may
-    hold several values (one study per combination, :meth:`studies`), and the run's options."""
+    hold several values (one study per combination, :meth:`studies`), the controller's options that
+    differ from ``data/corridor/ecodrive.yaml`` (``ecodrive``: sorted ``(option, value)`` pairs of
+    :class:`~hevptm.control.ecodrive.EcoDriveParams`, e.g. a sweep's point), and the run's options."""
 
     COMMAND = "corridor"
     RESUMABLE = True
@@ -234,6 +239,7 @@ class Config(StudyConfig):
     controller: str | None = None
     battery: str | None = None
     info: tuple | None = None
+    ecodrive: tuple = ()
     retry_failed: bool = False
     no_plot: bool = False
     quiet: bool = False
@@ -256,6 +262,12 @@ class Config(StudyConfig):
         if any(len(set(getattr(self, n))) != len(getattr(self, n)) for n in self.MULTI_VALUED):
             *head, last = self.MULTI_VALUED
             raise ParameterError(f"{', '.join(head)} and {last} must not repeat a value")
+        known = {f.name for f in fields(EcoDriveParams)}
+        bad = [str(item) for item in self.ecodrive if not (isinstance(item, tuple) and len(item) == 2
+                                                            and item[0] in known)]
+        if bad:
+            raise ParameterError(f"ecodrive: expected (option, value) pairs of the controller's options "
+                                 f"({', '.join(sorted(known))}), got {', '.join(bad)}")
         self.studies()
 
     def studies(self) -> list[CorridorConfig]:
@@ -264,6 +276,46 @@ class Config(StudyConfig):
         kw = {f.name: getattr(self, f.name) for f in fields(CorridorConfig)}
         return [CorridorConfig(**dict(kw, twin_driver=drv, comm_range_m=r, info=info))
                 for drv, r, info in itertools.product(self.twin_driver, self.comm_range_m, self.info)]
+
+
+def studies_of(configs: Mapping[str, Config]) -> list[Study]:
+    """The corridor studies of named configurations, to be run in one run directory (on one engine,
+    :func:`~hevptm.studies.fleet.run_studies`: a baseline run wanted by several studies runs once).
+
+    A configuration with one twin driver, range and information level is the study of its name (the
+    folder in the run directory, ``""`` the directory itself); one with several is one study per
+    combination, in the folder ``<name>/<twin driver>_<range>m[_<info>]`` (``_<info>`` when it holds
+    several levels).  The settings are ``data/``'s with the configuration's controller options
+    (``ecodrive``); every study is checked (:func:`~hevptm.studies.corridor_config.check_inputs`).
+    """
+    base: dict = {}       # data/'s settings, per direction
+    variants: dict = {}   # with each configuration's controller options (one object per set of options)
+    out = []
+    for name, config in configs.items():
+        cfgs = config.studies()
+        direction = cfgs[0].direction
+        if direction not in base:
+            base[direction] = load_settings(direction=direction)
+        if (direction, config.ecodrive) not in variants:
+            variants[direction, config.ecodrive] = base[direction].with_ecodrive(**dict(config.ecodrive))
+        st_settings = variants[direction, config.ecodrive]
+        several_infos = len({c.info for c in cfgs}) > 1
+        for c in cfgs:
+            check_inputs(c, st_settings)
+            combo = f"{c.twin_driver}_{c.comm_range_m:g}m" + (f"_{c.info}" if several_infos else "")
+            folder = "/".join(x for x in (name, combo if len(cfgs) > 1 else "") if x)
+            out.append(Study(folder, c, st_settings))
+    return out
+
+
+def run_configs(rd: rundir.RunDir, configs: Mapping[str, Config], engine, *, retry_failed: bool = False,
+                quiet: bool = False) -> tuple[list[Study], FleetResult]:
+    """Compute (or reuse) the vehicles of the corridor studies of named configurations
+    (:func:`studies_of`) in ``rd``, as units on one engine (:func:`~hevptm.studies.fleet.run_studies`;
+    ``engine``: an open engine or a callable opening one when something is to be computed);
+    returns the studies and their records.  The corridor study and a sweep's points run so."""
+    studies = studies_of(configs)
+    return studies, run_studies(rd, studies, engine, retry_failed=retry_failed, quiet=quiet)
 
 
 def run_corridor(args, out_dir, engine: engines.Engine | None = None) -> Summary:
@@ -312,24 +364,18 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     """The corridor study in ``rd`` on ``engine`` (the study protocol, :mod:`~hevptm.studies.protocol`;
     see :func:`run_corridor`)."""
     t_wall = time.perf_counter()
-    cfgs = config.studies()
     opts = dict(no_plot=config.no_plot, retry_failed=config.retry_failed, quiet=config.quiet)
     make = lambda: contextlib.nullcontext(engine)  # noqa: E731
-    settings = load_settings(direction=cfgs[0].direction)
-    for cfg in cfgs:
-        check_inputs(cfg, settings)
+    studies = studies_of({"": config})
     out = rd.path
-    multi = len(cfgs) > 1
-    several_infos = len({c.info for c in cfgs}) > 1
-    studies = [Study((f"{c.twin_driver}_{c.comm_range_m:g}m" + (f"_{c.info}" if several_infos else "")) if multi else "",
-                     c, settings) for c in cfgs]
-    arguments = [asdict(c) for c in cfgs]
+    multi = len(studies) > 1
+    arguments = [asdict(st.cfg) for st in studies]
     # the README's promise: a directory of other arguments is refused, not replaced
     rd.check_arguments(arguments[0] if not multi else {"studies": arguments}, what="corridor study")
     fleet = run_studies(rd, studies, make, retry_failed=opts["retry_failed"], quiet=opts["quiet"])
     summaries, files = [], []
     for st in studies:
-        s, f = write_study(rd, st, fleet.records[st.name], opts["no_plot"], settings.scenario.updated(battery=st.cfg.battery))
+        s, f = write_study(rd, st, fleet.records[st.name], opts["no_plot"], st.settings.scenario.updated(battery=st.cfg.battery))
         summaries.append(s)
         files += f
         say_summary(s, st.name, opts["quiet"])

@@ -24,9 +24,10 @@ unknown key, an empty or repeated list, or a key in both sections is refused wit
 values; its figure is the mean saving over all its vehicles and seeds, with the 95 % interval of
 a two-stage bootstrap over seeds and vehicles (:mod:`hevptm.studies.uncertainty`).
 
-Every vehicle of every (scenario, seed) is a unit of the run directory
+Every (scenario, seed) is a corridor study of its :class:`hevptm.studies.corridor.Config` (the
+study protocol; :func:`point_config`), and every vehicle of it a unit of the run directory
 (``scenarios/<scenario>/seed=<s>/vehicles/veh_XXX.json`` and its traces), computed as tasks by
-:func:`hevptm.studies.corridor.run_studies` on one engine: the baseline run of a batch does not
+:func:`hevptm.studies.corridor.run_configs` on one engine: the baseline run of a batch does not
 depend on the communication range or the controller options, so scenarios that differ only in
 those share it (it runs once).  A re-run reuses every unit whose key matches — also after an edit
 of the spec that keeps some scenarios (``seed: [0, 1, 2, 3]`` after ``[0, 1, 2]`` computes only
@@ -269,26 +270,36 @@ def _fmt(v) -> str:
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
-def scenarios(spec: SweepSpec, settings: cs.CorridorSettings) -> list[Scenario]:
-    """The spec's scenarios with one corridor study per seed (settings checked: range vs stopping
-    distance)."""
+def point_config(settings: dict) -> cs.Config:
+    """The corridor study's configuration (:class:`hevptm.studies.corridor.Config`, the study protocol)
+    of one point of the grid, ``{key: value}`` of the spec (controller options ``ecodrive.<option>``)."""
+    cfg_kw, eco = _split(settings)
+    return cs.Config(**cfg_kw, ecodrive=tuple(sorted(eco.items())))
+
+
+def point_configs(spec: SweepSpec) -> list[tuple[str, dict, dict]]:
+    """The spec's scenarios as corridor configurations: ``(name, swept values, {folder: Config})``,
+    one configuration per seed (:func:`point_config`), in the order of the grid."""
     seeds = spec.grid.get("seed", [spec.fixed.get("seed", cs.CorridorConfig.defaults().seed)])
     others = spec.params
-    out = []
-    variants: dict[tuple, cs.CorridorSettings] = {}
+    named = []
     for combo in itertools.product(*(spec.grid[k] for k in others)):
         values = dict(zip(others, combo))
         name = ",".join(f"{k}={_fmt(v)}" for k, v in values.items()) or "all"
-        studies = []
-        for seed in seeds:
-            cfg_kw, eco = _split({**spec.fixed, **values, "seed": seed})
-            cfg = cs.CorridorConfig.defaults(**cfg_kw)
-            key = tuple(sorted(eco.items()))
-            st_settings = variants.setdefault(key, settings.with_ecodrive(**eco))
-            cs.check_inputs(cfg, st_settings)
-            studies.append(cs.Study(f"scenarios/{name}/seed={seed}", cfg, st_settings))
-        out.append(Scenario(name, values, tuple(studies)))
-    return out
+        named.append((name, values, {f"scenarios/{name}/seed={seed}": point_config({**spec.fixed, **values, "seed": seed})
+                                     for seed in seeds}))
+    return named
+
+
+def scenarios(spec: SweepSpec, studies: list | None = None) -> list[Scenario]:
+    """The spec's scenarios with one corridor study per seed: of ``studies`` (by folder) or, by default,
+    :func:`~hevptm.studies.corridor.studies_of` the point configurations (settings checked: range
+    against the stopping distance)."""
+    named = point_configs(spec)
+    if studies is None:
+        studies = cs.studies_of({f: c for _, _, per_seed in named for f, c in per_seed.items()})
+    by_folder = {st.name: st for st in studies}
+    return [Scenario(name, values, tuple(by_folder[f] for f in per_seed)) for name, values, per_seed in named]
 
 
 # --------------------------------------------------------------------------------------------
@@ -410,18 +421,18 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     t_wall = time.perf_counter()
     spec = load_spec(config.spec)
     quiet = config.quiet
-    first = cs.CorridorConfig.defaults(**_split({**spec.fixed, **{k: v[0] for k, v in spec.grid.items()}})[0])
-    settings = cs.load_settings(direction=first.direction)
-    scens = scenarios(spec, settings)
-    studies = [st for sc in scens for st in sc.studies]
-    if len({st.cfg.direction for st in studies}) > 1:
+    named = point_configs(spec)
+    configs = {f: c for _, _, per_seed in named for f, c in per_seed.items()}
+    if len({c.direction for c in configs.values()}) > 1:
         raise ParameterError("--spec: direction must be the same in every scenario (sweep it in separate specs)")
     out = rd.path
     # a narrower spec reuses the scenarios it keeps (README); the replacement is announced
     rd.check_arguments(dict(study=spec.study, fixed=spec.fixed, grid=spec.grid), refuse=False, what="sweep")
-    progress.say(f"sweep: {len(scens)} scenario(s) x {len(scens[0].studies)} seed(s), {len(studies)} corridor "
+    progress.say(f"sweep: {len(named)} scenario(s) x {len(named[0][2])} seed(s), {len(configs)} corridor "
                  f"stud(ies) -> {out}", quiet=quiet)
-    fleet = cs.run_studies(rd, studies, engine, retry_failed=config.retry_failed, quiet=quiet)
+    # every point a corridor study of its Config (the study protocol), all on one engine
+    studies, fleet = cs.run_configs(rd, configs, engine, retry_failed=config.retry_failed, quiet=quiet)
+    scens = scenarios(spec, studies)
     files: list[Path] = []
     for st in studies:
         folder = st.folder(out)

@@ -236,7 +236,7 @@ def test_bad_sweep_specs_are_refused_before_anything_runs(tmp_path, capsys, grid
 def test_shipped_example_spec_is_valid():
     spec = sweep.load_spec(rundir.data_dir() / sweep.SPEC_EXAMPLE)
     assert spec.grid == {"comm_range_m": [200, 400, 600, 800], "seed": [0, 1, 2]} and spec.params == ["comm_range_m"]
-    scens = sweep.scenarios(spec, cs.load_settings())
+    scens = sweep.scenarios(spec)
     assert [sc.name for sc in scens] == [f"comm_range_m={r}" for r in (200, 400, 600, 800)]
     assert all(len(sc.studies) == 3 and sc.studies[0].cfg.n_vehicles == 10 for sc in scens)
 
