@@ -92,7 +92,7 @@ from .options import batteries_of, scenario_from_args
 from .progress import Steps
 from .protocol import Summary
 from .ranking import marginal_figures, rank_runs
-from .sequential import vehicle_traces
+from .sequential import vehicle_store, vehicle_traces
 
 __all__ = ["Config", "run", "add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive",
            "scenario_for", "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
@@ -211,7 +211,7 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
            + (f"from the run directory {where} ..." if where else "in SUMO ..."), progress)
     if not where:
         return None
-    with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as vrd:
+    with vehicle_store(where) as vrd:
         with engines.Engine() if engine is None else contextlib.nullcontext(engine) as eng:
             return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True)
 

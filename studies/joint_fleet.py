@@ -3,8 +3,11 @@
 Each of the first ``N`` vehicles of the corridor study (:func:`~hevptm.studies.corridor_config.release_schedule`
 of the study's defaults in ``data/corridor/study.yaml``: its batch's SUMO seed, its release time and
 lane) is one unit of the run: its eco vehicle and twin are driven through the corridor alone in the
-background traffic of that seed (:func:`~hevptm.studies.corridor.one_vehicle_traces`), and the joint
-study of :mod:`hevptm.studies.joint` runs on it as on the main study's vehicle — Stage I's windows,
+background traffic of that seed (:func:`~hevptm.studies.corridor.one_vehicle_traces`; the pair is a
+saved corridor vehicle, :func:`~hevptm.studies.sequential.saved_vehicles`, in ``traces/<vehicle_id>/``
+of the run or of the store ``--vehicle-run DIR`` other studies share, reused for the same seed,
+release, lane, data and code), and the joint study of :mod:`hevptm.studies.joint` runs on it as on
+the main study's vehicle — Stage I's windows,
 both sides' plans driven through SUMO in that vehicle's traffic, scored as driven on the plant.  The
 vehicle's files go to ``vehicles/<vehicle_id>/`` (``summary.json`` and the rest of a joint run);
 a vehicle whose study fails (a SUMO gridlock, an IPOPT failure, a task it cannot meet) is recorded
@@ -44,20 +47,20 @@ from hevptm.solvers.joint import JointSolveError
 from . import engine as engines
 from . import io, rundir
 from .corridor_config import CorridorConfig, release_schedule
-from .corridor_vehicle import one_vehicle_traces
 from .joint import corridor_case, run_joint
 from .options import batteries_of
 from .plots import plt, save_figure
 from .protocol import StudyConfig, Summary
+from .sequential import VehicleFailed, saved_vehicles, vehicle_store
 from .uncertainty import bootstrap_mean_ci
 
-__all__ = ["JointFleetConfig", "run", "joint_vehicle", "fleet_table", "fleet_summary", "VEHICLE_ERRORS"]
+__all__ = ["JointFleetConfig", "run", "joint_vehicle", "fleet_vehicles", "fleet_table", "fleet_summary", "VEHICLE_ERRORS"]
 
 #: Failures that end one vehicle's study (recorded; the fleet goes on).
 VEHICLE_ERRORS = RUN_ERRORS + (JointSolveError, ParameterError, SocWindowError, TerminalInfeasibleError,
                                InfeasibleDemandError)
 #: Joint options that do not change a vehicle's result (not part of its key).
-_NOT_KEY = ("quiet", "vehicles", "source", "seed", "release", "lane", "out")
+_NOT_KEY = ("quiet", "vehicles", "source", "seed", "release", "lane", "out", "vehicle_run")
 #: Relative tolerance of "the joint procedure loses" [-] (the study's dominance tolerance).
 LOSS_REL_TOL = 1e-6
 
@@ -73,15 +76,19 @@ class JointFleetConfig(StudyConfig):
         The first ``n_vehicles`` of the corridor study [-], in [1, the study's ``n_vehicles``].
     options : tuple of (name, value)
         The joint study's options (:func:`~hevptm.studies.joint.add_joint_arguments`), sorted.
+    vehicle_run : str, optional
+        A store of saved corridor vehicles (``--vehicle-run``) to reuse them from and save them in;
+        default this run's directory.
     quiet : bool
     """
 
     COMMAND: ClassVar[str] = "joint"
     RESUMABLE: ClassVar[bool] = True
-    RUN_OPTIONS: ClassVar[tuple] = ("quiet",)
+    RUN_OPTIONS: ClassVar[tuple] = ("quiet", "vehicle_run")
 
     n_vehicles: int = 1                 # the first N vehicles of the corridor study (checked in _check)
     options: tuple = ()
+    vehicle_run: str | None = None
     quiet: bool = False
 
     def field_label(self, name: str) -> str:
@@ -107,7 +114,8 @@ class JointFleetConfig(StudyConfig):
             raise ParameterError("--duration: a fleet run takes each vehicle's whole trip; leave --duration out")
         opts = tuple(sorted((k, v) for k, v in a.items() if k not in _NOT_KEY and not callable(v)
                             and k not in ("func", "output", "resumable", "check", "rundir", "command")))
-        return cls(**dict(dict(n_vehicles=int(n), options=opts, quiet=bool(a.get("quiet", False))), **overrides))
+        return cls(**dict(dict(n_vehicles=int(n), options=opts, vehicle_run=a.get("vehicle_run"),
+                               quiet=bool(a.get("quiet", False))), **overrides))
 
     @property
     def joint_options(self) -> dict:
@@ -118,20 +126,39 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: " + " ".join(str(exc).split())
 
 
-def joint_vehicle(meta: dict, options: dict, out_dir: str) -> dict:
-    """Task: the joint study of one corridor vehicle, its files written to ``out_dir``.
+def joint_vehicle(meta: dict, options: dict, out_dir: str, traces) -> dict:
+    """Task: the joint study of one corridor vehicle on its saved ``traces`` (its SUMO pair,
+    :func:`~hevptm.studies.sequential.saved_vehicles`), its files written to ``out_dir``.
 
     Returns ``{"vehicle": meta, "failed": False, "summary": ...}``, or ``failed`` True with the one-line
-    ``error`` when the vehicle's SUMO runs or its study fail (:data:`VEHICLE_ERRORS`)."""
+    ``error`` when the vehicle's SUMO runs (``traces`` a :class:`~hevptm.studies.sequential.VehicleFailed`)
+    or its study fail (:data:`VEHICLE_ERRORS`)."""
+    if isinstance(traces, VehicleFailed):
+        return {"vehicle": meta, "failed": True, "error": str(traces)}
     seed, release_s, lane = int(meta["sumo_seed"]), float(meta["release_s"]), int(meta["lane"])
     try:
-        traces = one_vehicle_traces(seed, release_s, lane)
         case = corridor_case(seed, release_s, lane, traces=traces)
         s = run_joint(dict(options, source="corridor", seed=seed, release=release_s, lane=lane, quiet=True),
                       out_dir, case=case, progress=False)
     except VEHICLE_ERRORS as exc:
         return {"vehicle": meta, "failed": True, "error": _one_line(exc)}
     return {"vehicle": meta, "failed": False, "summary": s}
+
+
+def fleet_vehicles(rd: rundir.RunDir, n_vehicles: int, engine: engines.Engine, vehicle_run: str | None = None,
+                   quiet: bool = False) -> dict:
+    """The first ``n_vehicles`` of the corridor study, each its SUMO pair saved as a corridor vehicle
+    in ``traces/<vehicle_id>/`` of ``rd`` or of the store ``vehicle_run``
+    (:func:`~hevptm.studies.sequential.saved_vehicles`: reused for the same seed, release, lane, data
+    and code; a vehicle whose SUMO runs fail is saved as failed); ``{vehicle_id: (meta, traces)}``.
+    The joint fleet and the reference study take their vehicles so."""
+    schedule = release_schedule(CorridorConfig.defaults()).iloc[:n_vehicles]
+    metas = {r.vehicle_id: {"vehicle_id": r.vehicle_id, "sumo_seed": int(r.sumo_seed), "release_s": float(r.release_s),
+                            "lane": int(r.lane)} for r in schedule.itertuples()}
+    with vehicle_store(vehicle_run, rd) as store:
+        traces = saved_vehicles(store, {f"traces/{vid}": (m["sumo_seed"], m["release_s"], m["lane"])
+                                        for vid, m in metas.items()}, engine, quiet=quiet, record_failures=True)
+    return {vid: (m, traces[f"traces/{vid}"]) for vid, m in metas.items()}
 
 
 # ------------------------------------------------------------------------------------ the table
@@ -282,13 +309,11 @@ def run(config: JointFleetConfig, rd: rundir.RunDir, engine: engines.Engine) -> 
     root = rd.work
     opts = config.joint_options
     batteries = batteries_of(opts.get("battery", "both"))
-    schedule = release_schedule(CorridorConfig.defaults()).iloc[:config.n_vehicles]
     units = []
-    for r in schedule.itertuples():
-        meta = {"vehicle_id": r.vehicle_id, "sumo_seed": int(r.sumo_seed), "release_s": float(r.release_s),
-                "lane": int(r.lane)}
-        name = f"vehicles/{r.vehicle_id}"
-        units.append(engines.Unit(name, rd.unit_key(name, meta, opts), joint_vehicle, (meta, opts, str(root / name))))
+    for vid, (meta, traces) in fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet).items():
+        name = f"vehicles/{vid}"
+        units.append(engines.Unit(name, rd.unit_key(name, meta, opts), joint_vehicle,
+                                  (meta, opts, str(root / name), traces)))
 
     def done(name, rec, reused):
         if config.quiet:

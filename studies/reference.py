@@ -2,7 +2,9 @@
 
 For each of the first ``--vehicles`` vehicles of the corridor study (:func:`~hevptm.studies.corridor_config.release_schedule`;
 its eco vehicle driven through SUMO alone in its batch's background traffic, as ``hevptm joint
---source corridor --vehicles N`` drives it), the joint study's corridor task is built
+--source corridor --vehicles N`` drives it: the same saved corridor vehicle,
+:func:`~hevptm.studies.joint_fleet.fleet_vehicles`, in ``traces/<vehicle_id>/`` of the run or of
+the store ``--vehicle-run DIR`` the studies share), the joint study's corridor task is built
 (:func:`~hevptm.studies.joint.corridor_case`: Stage I's green windows) and the sequential chain's
 Stage I (on the blocks) and Stage II (the H-MPC in closed loop) are solved on the whole trip.  Every
 link between two consecutive stop bars is then one **approach**: from the last second before the
@@ -65,12 +67,13 @@ from hevptm.solvers.reference_dp import GRID_NAMES, ReferenceInfeasibleError, lo
 
 from . import engine as engines
 from . import io, rundir
-from .corridor_config import CorridorConfig, release_schedule
-from .corridor_vehicle import one_vehicle_traces
+from .corridor_config import CorridorConfig
 from .joint import JointCase, corridor_case, scenario_for, stage2_ac
+from .joint_fleet import fleet_vehicles
 from .options import add_battery_argument, batteries_of, integer, scenario_from_args
 from .plots import plt, save_figure
 from .protocol import StudyConfig, Summary
+from .sequential import VehicleFailed
 from .uncertainty import bootstrap_mean_ci
 
 __all__ = ["add_reference_arguments", "Config", "run", "approach_task", "approach_rows", "METHODS"]
@@ -100,6 +103,11 @@ def add_reference_arguments(parser: argparse.ArgumentParser) -> argparse.Argumen
     parser.add_argument("--soc-tol", type=float, default=None,
                         help="terminal SOC tolerance [%%] (default data/prius.yaml: accounting.soc_tol_pct)")
     parser.add_argument("--no-coordinated", action="store_true", help="skip the coordinated chain")
+    parser.add_argument("--vehicle-run", default=None, metavar="DIR",
+                        help="a store of saved corridor vehicles (a run directory of `hevptm sequential`, e.g. one "
+                             "`hevptm joint --vehicles N --vehicle-run DIR` used): each vehicle's SUMO runs are reused "
+                             "from it if they were made with the same seed, release, lane, data and code, and saved "
+                             "there otherwise (default: this run's directory)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figure")
     parser.add_argument("--quiet", action="store_true", help="no progress lines")
     return parser
@@ -112,7 +120,7 @@ class Config(StudyConfig):
     COMMAND: ClassVar[str] = "reference"
     RESUMABLE: ClassVar[bool] = True
     ARGS: ClassVar[dict] = {"vehicles": "n_vehicles", "soc_tol": "soc_tol_pct"}
-    RUN_OPTIONS: ClassVar[tuple] = ("no_plot", "quiet")
+    RUN_OPTIONS: ClassVar[tuple] = ("no_plot", "quiet", "vehicle_run")
 
     n_vehicles: int = 2                 # the first N vehicles of the corridor study (checked in _check)
     battery: str = choice(("eq3", "physical", "both"), "battery model(s) of the plant", default="both")
@@ -120,6 +128,7 @@ class Config(StudyConfig):
     max_approaches: int | None = None
     soc_tol_pct: float | None = None
     no_coordinated: bool = False
+    vehicle_run: str | None = None
     no_plot: bool = False
     quiet: bool = False
 
@@ -283,11 +292,14 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
     return rows
 
 
-def vehicle_rows(meta: dict, config: Config) -> dict:
-    """Task: one corridor vehicle's approaches (its SUMO runs, the trip's Stage I and II, every approach)."""
+def vehicle_rows(meta: dict, config: Config, traces) -> dict:
+    """Task: one corridor vehicle's approaches on its saved ``traces`` (its SUMO pair,
+    :func:`~hevptm.studies.joint_fleet.fleet_vehicles`): the trip's Stage I and II, every approach."""
+    if isinstance(traces, VehicleFailed):
+        return {"vehicle": meta, "rows": [], "error": str(traces)}
     seed, rel, lane = int(meta["sumo_seed"]), float(meta["release_s"]), int(meta["lane"])
     try:
-        case = corridor_case(seed, rel, lane, traces=one_vehicle_traces(seed, rel, lane))
+        case = corridor_case(seed, rel, lane, traces=traces)
         rows = approach_rows(case, scenario_from_args({"battery": "eq3"}), config, meta)
     except VEHICLE_ERRORS as exc:
         return {"vehicle": meta, "rows": [], "error": f"{type(exc).__name__}: {' '.join(str(exc).split())}"}
@@ -376,17 +388,15 @@ def plot(t: pd.DataFrame, config: Config, path) -> None:
 def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     """Run (or resume) the study in ``rd``; returns the summary written to ``summary.json``."""
     root = rd.work
-    schedule = release_schedule(CorridorConfig.defaults()).iloc[:config.n_vehicles]
+    vehicles = fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet)  # both batteries' SUMO pair
     key = {k: v for k, v in config.key_parts().items() if k != "n_vehicles"}   # a larger N reuses the vehicles done
     units = []
     for b in config.batteries:   # battery by battery: a stopped run keeps every finished battery's vehicles
         one = config.replace(battery=b)
-        for r in schedule.itertuples():
-            meta = {"vehicle_id": r.vehicle_id, "sumo_seed": int(r.sumo_seed), "release_s": float(r.release_s),
-                    "lane": int(r.lane)}
-            name = f"vehicles/{r.vehicle_id}/{b}"
+        for vid, (meta, traces) in vehicles.items():
+            name = f"vehicles/{vid}/{b}"
             units.append(engines.Unit(name, rd.unit_key(name, meta, dict(key, battery=b)), vehicle_rows,
-                                      (meta, one)))
+                                      (meta, one, traces)))
 
     def save(name, rec):
         return [io.write_json(root / name / "rows.json", rec)]

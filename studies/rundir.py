@@ -366,11 +366,16 @@ class RunDir:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError as exc:
             holder = os.pread(fd, 200, 0).decode("utf-8", "replace").strip() or "another process"
-            os.close(fd)
-            if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
-                raise RunDirError(f"{self.option} {self.path} is in use by another run ({holder}); wait for it to "
-                                  f"finish or choose another {self.option}") from exc
-            raise
+            busy = exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES)
+            if not (busy and self.reopen):
+                os.close(fd)
+                if busy:
+                    raise RunDirError(f"{self.option} {self.path} is in use by another run ({holder}); wait for it "
+                                      f"to finish or choose another {self.option}") from exc
+                raise
+            # a store of units another study is using (--vehicle-run): wait for it, then reuse what it saved
+            print(f"  {self.option} {self.path} is in use ({holder}); waiting for it", flush=True)
+            fcntl.flock(fd, fcntl.LOCK_EX)
         self._lock_fd = fd
         try:
             os.ftruncate(fd, 0)
@@ -689,7 +694,8 @@ def open_run(path, command: str, config: Mapping | None = None, files: Iterable[
         The option's name for messages.
     reopen : bool
         Open the (resumable) run directory of ``command`` for another study, to reuse or add units
-        (``joint --vehicle-run``): it keeps the configuration its own run recorded.
+        (``--vehicle-run``): it keeps the configuration its own run recorded, and waits while
+        another run holds it (then reuses what that run saved).
 
     Opening a directory this process already has open for the same command returns the open
     :class:`RunDir` (so a study function can open the directory its command opened).

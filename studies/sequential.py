@@ -36,6 +36,7 @@ import contextlib
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 import pandas as pd
@@ -46,6 +47,7 @@ from hevptm.formulations.vehicle import trace_traction
 from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
 from hevptm.control.hmpc import HMPCController
+from hevptm.sim.corridor_run import RUN_ERRORS
 from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
@@ -153,35 +155,111 @@ def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, en
     Saved with the vehicle's record and its stop-bar crossings (what ``joint --source corridor``
     plans on); always returned as read back from the files (:func:`load_vehicle_traces`), so a
     fresh and a resumed run continue from the same numbers."""
+    return saved_vehicles(rd, {"": (seed, release_s, lane)}, eng, quiet=quiet)[""]
+
+
+class VehicleFailed(str):
+    """A saved corridor vehicle whose SUMO runs failed (its one-line reason): deterministic for its
+    configuration, so it is saved and reused like traces (:func:`saved_vehicles` with ``record_failures``)."""
+
+
+#: The file of a saved failure (:class:`VehicleFailed`) in a vehicle's folder.
+FAILED_FILE = "vehicle_failed.json"
+
+
+def vehicle_task(seed: int, release_s: float, lane: int, record_failures: bool = False):
+    """Task: :func:`~hevptm.studies.corridor_vehicle.one_vehicle_traces`; with ``record_failures`` a
+    failed SUMO run (:data:`~hevptm.sim.corridor_run.RUN_ERRORS`) is returned as :class:`VehicleFailed`."""
+    if not record_failures:
+        return one_vehicle_traces(seed, release_s, lane)
+    try:
+        return one_vehicle_traces(seed, release_s, lane)
+    except RUN_ERRORS as exc:
+        return VehicleFailed(f"{type(exc).__name__}: " + " ".join(str(exc).split()))
+
+
+def saved_vehicles(rd: rundir.RunDir, vehicles: Mapping[str, tuple], eng: engines.Engine, quiet: bool = False,
+                   record_failures: bool = False) -> dict:
+    """Corridor vehicles as units of the run directory ``rd``, one SUMO pair (eco run and twin) each.
+
+    Parameters
+    ----------
+    rd : RunDir
+        The run directory that stores them (a study's own, or the ``--vehicle-run`` store another
+        study made).
+    vehicles : mapping
+        ``{folder: (seed, release_s, lane)}``: where each is saved in ``rd`` (``""``: the directory
+        itself, the main study's vehicle; ``"traces/veh_000"``: a fleet's) and its SUMO seed [-],
+        release time [s] and entry lane.  A unit is keyed by its folder, seed, release and lane, the
+        data files and the code: reused only for the configuration that made it.
+    eng : Engine
+        Where the SUMO pairs run (one task each, in parallel on a cluster).
+    record_failures : bool
+        A vehicle whose SUMO runs fail is saved and returned as :class:`VehicleFailed` (a fleet goes
+        on); otherwise the failure is raised.
+
+    Returns
+    -------
+    dict
+        ``{folder: (baseline_trace, eco_trace, info)}`` as read back from the files
+        (:func:`load_vehicle_traces`), or a :class:`VehicleFailed`.
+    """
     out = rd.path
 
     def save(name, traces) -> list[Path]:
+        d = out / vehicles_folder[name]
+        if isinstance(traces, VehicleFailed):
+            return [io.write_json(d / FAILED_FILE, {"failed": str(traces)})]
         base, eco, info = traces
-        return [io.write_csv(out / TRACE_FILES["baseline"], base, float_format=None),
-                io.write_csv(out / TRACE_FILES["eco"], eco, float_format=None),
-                io.write_json(out / TRACE_FILES["record"], {k: v for k, v in info.items() if not isinstance(v, list)}),
-                io.write_json(out / TRACE_FILES["crossings"], info["crossings"])]
+        return [io.write_csv(d / TRACE_FILES["baseline"], base, float_format=None),
+                io.write_csv(d / TRACE_FILES["eco"], eco, float_format=None),
+                io.write_json(d / TRACE_FILES["record"], {k: v for k, v in info.items() if not isinstance(v, list)}),
+                io.write_json(d / TRACE_FILES["crossings"], info["crossings"])]
 
     def load(name):
+        d = out / vehicles_folder[name]
         try:
-            return load_vehicle_traces(out)
-        except (FileNotFoundError, io.ResultFileError) as exc:
-            print(f"  {getattr(exc, 'filename', None) or exc.args[0].split(';')[0]}: unreadable; recomputing the "
-                  "traces", flush=True)
+            if record_failures and (d / FAILED_FILE).is_file():
+                return VehicleFailed(io.read_json(d / FAILED_FILE, "saved vehicle failure")["failed"])
+            return load_vehicle_traces(d)
+        except (FileNotFoundError, io.ResultFileError, KeyError, TypeError) as exc:
+            where = getattr(exc, "filename", None) or (exc.args[0].split(";")[0] if exc.args else d)
+            print(f"  {where}: unreadable; recomputing the traces", flush=True)
             return None
 
+    def say(name, message):  # the main study's vehicle always says where its traces come from
+        if not (quiet and vehicles_folder[name]):
+            print(message, flush=True)
+
     def started(name, stale):
-        print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
-              flush=True)
+        seed, release_s, lane = vehicles[vehicles_folder[name]]
+        say(name, f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})")
 
     def finished(name, traces, reused):
+        seed, release_s, lane = vehicles[vehicles_folder[name]]
         if reused:
-            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
+            say(name, f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from "
+                      f"{out / vehicles_folder[name]}")
 
-    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
-                        (seed, release_s, lane))
-    return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
-                             on_done=finished)["traces"]
+    vehicles_folder = {(f"{folder}/traces" if folder else "traces"): folder for folder in vehicles}
+    units = [engines.Unit(name, rd.unit_key(name, *vehicles[folder]), vehicle_task,
+                          (*vehicles[folder], record_failures) if record_failures else vehicles[folder])
+             for name, folder in vehicles_folder.items()]
+    done = engines.run_units(rd, eng, units, save, load, desc="corridor traces", quiet=quiet, on_start=started,
+                             on_done=finished)
+    return {folder: done[name] for name, folder in vehicles_folder.items()}
+
+
+@contextlib.contextmanager
+def vehicle_store(where, rd: rundir.RunDir | None = None):
+    """The run directory that stores corridor vehicles (:func:`saved_vehicles`): ``where``, a
+    ``--vehicle-run`` directory (of ``hevptm sequential``, made if absent; another study using it is
+    waited for), or, without it, ``rd`` (a study's own directory)."""
+    if not where:
+        yield rd
+        return
+    with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as store:
+        yield store
 
 
 def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:

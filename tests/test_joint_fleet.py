@@ -7,8 +7,10 @@ import numpy as np
 import pytest
 
 from hevptm.formulations.params import ParameterError
+from hevptm.sim.sumo import GridlockError
 from hevptm.studies import engine as engines
-from hevptm.studies import io, joint_fleet, rundir
+from hevptm.studies import io, joint_fleet, reference, rundir, sequential
+from test_protocol import _fake
 
 
 def _battery(seq, joint, plan="refined", coord=None, decomposition=None, own=None):
@@ -55,8 +57,10 @@ def test_table_and_summary_count_losses_failures_and_the_coordinated_share():
 
 def test_fleet_run_records_a_failed_vehicle_goes_on_and_resumes(tmp_path, monkeypatch):
     calls = []
+    monkeypatch.setattr(sequential, "one_vehicle_traces", _fake_sumo([]))
 
-    def fake(meta, options, out_dir):
+    def fake(meta, options, out_dir, traces):
+        assert traces[2]["seed"] == meta["sumo_seed"] and traces[2]["release_s"] == meta["release_s"]
         calls.append(meta["vehicle_id"])
         i = int(meta["vehicle_id"][-3:])
         if i == 1:
@@ -87,3 +91,50 @@ def test_fleet_config_refuses_what_the_corridor_study_does_not_have():
     a = joint_fleet.JointFleetConfig.from_args({"source": "corridor", "vehicles": 2, "battery": "eq3", "seed": 5})
     b = joint_fleet.JointFleetConfig.from_args({"source": "corridor", "vehicles": 7, "battery": "eq3", "seed": 9})
     assert a.options == b.options   # a vehicle's key does not depend on N nor on the main vehicle's options
+
+
+def _fake_sumo(calls, gridlock=()):
+    """The corridor vehicle's SUMO pair without SUMO (counted); the releases in ``gridlock`` fail."""
+    pair = _fake(calls)
+
+    def one_vehicle_traces(seed, release_s, lane, engine=None):
+        if release_s in gridlock:
+            calls.append((seed, release_s, lane))
+            raise GridlockError(f"SUMO gridlock at t = {release_s + 100:g} s")
+        return pair(seed, release_s, lane)
+    return one_vehicle_traces
+
+
+def test_fleet_vehicles_are_saved_with_their_crossings_and_shared_through_a_store(tmp_path, monkeypatch):
+    calls = []
+    schedule = joint_fleet.release_schedule(joint_fleet.CorridorConfig.defaults()).iloc[:3]
+    failing = float(schedule["release_s"].iloc[1])
+    monkeypatch.setattr(sequential, "one_vehicle_traces", _fake_sumo(calls, gridlock=(failing,)))
+    store = tmp_path / "store"
+    with rundir.open_run(tmp_path / "fleet", "joint") as rd:
+        first = joint_fleet.fleet_vehicles(rd, 3, engines.Engine(), vehicle_run=str(store), quiet=True)
+    expected = [(int(r.sumo_seed), float(r.release_s), int(r.lane)) for r in schedule.itertuples()]
+    assert calls == expected and list(first) == list(schedule["vehicle_id"])
+    assert isinstance(first["veh_001"][1], sequential.VehicleFailed) and "GridlockError" in first["veh_001"][1]
+    saved = io.read_json(store / "traces" / "veh_000" / sequential.TRACE_FILES["crossings"])
+    assert [c["tls_id"] for c in saved] == ["I1", "I2", "I1"]
+    # another study (the reference) on the same store: no SUMO run, the failure too is reused
+    with rundir.open_run(tmp_path / "ref", "reference") as rd:
+        again = joint_fleet.fleet_vehicles(rd, 3, engines.Engine(), vehicle_run=str(store), quiet=True)
+    assert calls == expected
+    assert again["veh_001"][1] == first["veh_001"][1]
+    assert np.array_equal(again["veh_002"][1][1]["v_mps"].to_numpy(), first["veh_002"][1][1]["v_mps"].to_numpy())
+    rec = reference.vehicle_rows(again["veh_001"][0], reference.Config(n_vehicles=3), again["veh_001"][1])
+    assert rec["rows"] == [] and "GridlockError" in rec["error"]
+    # only for the configuration that made it: a vehicle saved with other data (here: another release) is run again
+    units = io.read_json(store / rundir.META_DIR / "units.json")
+    units["traces/veh_002/traces"]["key"] = "0" * 64
+    io.write_json(store / rundir.META_DIR / "units.json", units)
+    with rundir.open_run(tmp_path / "ref", "reference") as rd:
+        joint_fleet.fleet_vehicles(rd, 3, engines.Engine(), vehicle_run=str(store), quiet=True)
+    assert calls == expected + [expected[2]]
+    # without a store each study keeps its vehicles in its own directory
+    with rundir.open_run(tmp_path / "own", "joint") as rd:
+        joint_fleet.fleet_vehicles(rd, 1, engines.Engine(), quiet=True)
+    assert (tmp_path / "own" / "traces" / "veh_000" / sequential.TRACE_FILES["eco"]).is_file()
+    assert calls[-1] == expected[0]
