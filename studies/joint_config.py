@@ -76,7 +76,9 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--vehicle-run", default=None, metavar="SEQ_DIR",
                         help="corridor: a run directory of `hevptm sequential` (e.g. a demo's OUT/sequential) whose "
                              "saved vehicle (traces and crossings) is reused if it was made with the same seed, "
-                             "release, lane, data and code, and where it is saved otherwise")
+                             "release, lane, data and code, and where it is saved otherwise; with --vehicles, the "
+                             "store of the fleet's vehicles (traces/<vehicle_id>/, shared with `hevptm reference "
+                             "--vehicle-run`)")
     parser.add_argument("--vehicles", type=integer, default=None,
                         help="corridor: the first N vehicles of the corridor study (data/corridor/study.yaml: its seed, "
                              "release times and lanes), one resumable unit each, and the fleet summary "

@@ -191,6 +191,15 @@ JOINT_FIELDS = ("sequential_energy_mj", "joint_energy_mj", "coupled_energy_mj", 
                 "sequential_gap_marginal_pct", "joint_replay_ok", "joint.soc_end_pct", "sequential.soc_end_pct",
                 "joint.comfort_max_excess_c", "planned.sequential_gap_pct")
 
+JOINT_FLEET_FIELDS = ("vehicles", "gap_pct.mean", "planned_gap_pct.mean", "decomposition_best_gap_pct.mean",
+                      "vehicles_joint_loses", "vehicles_returned_sequential", "coordinated_share_pooled_pct")
+ATTRIBUTION_FIELDS = ("energy_mj", "saving_pct", "increment_pct_points", "ci95_lo", "ci95_hi")
+PREVIEW_FIELDS = ("preview_error_mps", "ac_energy_mj", "ac_energy_saving_pct", "mean_cabin_after_cooldown_c",
+                  "comfort_violation_after_cooldown_c_s", "failed_solves")
+REFERENCE_FIELDS = ("rows", "grid_error_pct.mean", "sequential_to_reference_pct.mean", "joint_to_reference_pct.mean",
+                    "coordinated_to_reference_pct.mean", "sequential_beats_reference", "joint_beats_reference",
+                    "coordinated_beats_reference")
+
 
 def _extract_simulate(d: Path) -> dict:
     return _pick(io.read_json(d / "summary.json", "simulate summary"), SIMULATE_FIELDS)
@@ -226,10 +235,46 @@ def _extract_solvers(d: Path) -> dict:
 
 
 def _extract_joint(d: Path) -> dict:
+    if (d / "fleet_summary.json").is_file():   # joint --source corridor --vehicles N
+        s = io.read_json(d / "fleet_summary.json", "joint fleet summary")
+        out = _pick(s, ("vehicles", "failed"))
+        for b, r in sorted(s["batteries"].items()):
+            out.update(_pick(r, JOINT_FLEET_FIELDS, prefix=f"{b}."))
+        return out
     s = io.read_json(d / "summary.json", "joint summary")
     out = {}
     for b, r in sorted(s["batteries"].items()):
         out.update(_pick(r, JOINT_FIELDS, prefix=f"{b}."))
+    return out
+
+
+def _extract_information(d: Path) -> dict:
+    return _rows(io.read_csv(d / "ranges.csv", "corridor information levels"),
+                 lambda r: f"{r['twin_driver']}_{r['info']}", RANGE_FIELDS)
+
+
+def _extract_attribution(d: Path) -> dict:
+    out = _pick(io.read_json(d / "summary.json", "attribution summary"), ("vehicles", "dp_check_violations"))
+    out.update(_rows(io.read_csv(d / "steps.csv", "attribution steps"),
+                     lambda r: f"{_slug(r['set'])}.{r['battery']}.{r['twin_driver']}.{_slug(r['name'])}",
+                     ATTRIBUTION_FIELDS))
+    return out
+
+
+def _extract_cabin_preview(d: Path) -> dict:
+    s = io.read_json(d / "summary.json", "cabin-preview summary")
+    out = _pick(s, ("baseline_ac_energy_mj", "no_preview_between_pi_and_exact", "saving_split_pct_points.control_quality",
+                    "saving_split_pct_points.preview", "saving_split_pct_points.total"))
+    out.update(_rows(io.read_csv(d / "preview_curve.csv", "preview curve"), lambda r: _slug(r["run"]), PREVIEW_FIELDS))
+    return out
+
+
+def _extract_reference(d: Path) -> dict:
+    s = io.read_json(d / "summary.json", "reference summary")
+    out = _pick(s, ("approaches",))
+    out["failed_vehicles"] = len(s.get("failed_vehicles") or {})
+    for b, r in sorted(s["batteries"].items()):
+        out.update(_pick(r, REFERENCE_FIELDS, prefix=f"{b}."))
     return out
 
 
@@ -241,7 +286,15 @@ register(Study("ranges", "corridor", "The corridor study: communication ranges a
                tables=("ranges.md",), figures=("fig_ranges.png",)))
 register(Study("sweep", "sweep", "Sweeps", _extract_sweep, tables=("summary.md",), figures=("fig_*.png",)))
 register(Study("solvers", "solvers", "Solver comparison", _extract_solvers, tables=("table.md",)))
-register(Study("joint", "joint", "Joint vs sequential", _extract_joint, tables=("comparison.md",)))
+register(Study("joint", "joint", "Joint vs sequential", _extract_joint, tables=("comparison.md", "fleet.md")))
+register(Study("information", "corridor", "The corridor study: information levels and twin drivers",
+               _extract_information, tables=("ranges.md",), figures=("fig_ranges.png",)))
+register(Study("attribution", "attribution", "Where the saving comes from", _extract_attribution,
+               tables=("attribution.md",), figures=("fig_waterfall.png",)))
+register(Study("cabin_preview", "cabin-preview", "Stage II without, with and with a degraded speed preview",
+               _extract_cabin_preview, figures=("preview_curve.png",)))
+register(Study("reference", "reference", "A global reference on single approaches", _extract_reference,
+               tables=("reference.md",), figures=("reference.png",)))
 
 
 # --------------------------------------------------------------------------------------------
@@ -273,17 +326,19 @@ class Run:
     def command(self) -> str:
         return _REGISTRY[self.study].command
 
-    def argv(self, out: Path, extra: Iterable[str] = ()) -> list[str]:
-        """The command line (without ``hevptm``) that writes this run into ``out``."""
+    def argv(self, out: Path, extra: Iterable[str] = (), root: Path | None = None) -> list[str]:
+        """The command line (without ``hevptm``) that writes this run into ``out``; a value
+        ``@out/PATH`` names ``root / PATH`` (a folder of the reproduce run that several runs share,
+        e.g. the store of saved corridor vehicles; kept as written without ``root``, as in the key)."""
         argv = [self.command]
         for opt, value in self.options:
             flag = f"--{opt}"
             if value is True:
                 argv.append(flag)
             elif isinstance(value, (list, tuple)):
-                argv += [flag, *(_arg(v) for v in value)]
+                argv += [flag, *(_arg(v, root) for v in value)]
             else:
-                argv += [flag, _arg(value)]
+                argv += [flag, _arg(value, root)]
         return argv + list(extra) + ["--out", str(out)]
 
     def input_files(self) -> list[Path]:
@@ -291,7 +346,13 @@ class Run:
         return [Path(v) for v in vals if isinstance(v, str) and Path(v).is_file()]
 
 
-def _arg(v) -> str:
+#: A profile value naming a folder of the reproduce run's own directory (:meth:`Run.argv`).
+OUT_PREFIX = "@out/"
+
+
+def _arg(v, root: Path | None = None) -> str:
+    if isinstance(v, str) and v.startswith(OUT_PREFIX) and root is not None:
+        return str(Path(root) / v[len(OUT_PREFIX):])
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
@@ -529,8 +590,9 @@ def run_reproduce(args, rd: rundir.RunDir, runner: Callable[[list[str]], int], o
         d = out / r.study / r.name
         taken = options_of(r.command)
         extra = (["--quiet"] if "quiet" in taken else []) + (["--workers", "1"] if "workers" in taken else [])
-        argv = r.argv(d, extra)
-        key = rd.unit_key(r.unit, argv[:-2], [rundir.file_digest(f) for f in r.input_files()])
+        argv = r.argv(d, extra, root=out)
+        # keyed by the command as the profile writes it: a shared folder (@out/...) wherever the run directory is
+        key = rd.unit_key(r.unit, r.argv(d, extra)[:-2], [rundir.file_digest(f) for f in r.input_files()])
         keys[r.unit] = key
         if not only or r.study in only:
             units.append(engines.Unit(r.unit, key, run_one, (runner, r.study, argv, str(d))))

@@ -58,7 +58,7 @@ Using it in a study
 Only the process that opened the run (and holds the lock) calls :meth:`~RunDir.start_unit` and
 :meth:`~RunDir.finish_unit`; workers may write a unit's files (atomically) but must not.
 
-Why one module of about 720 lines: it is the one owner of an output directory's rules — the
+Why one module of about 730 lines: it is the one owner of an output directory's rules — the
 checks of a location, the lock, the marker, the staging, the unit index and the pruning act on
 the same state of :class:`RunDir` and depend on each other's order (a stage is committed before
 the marker is written; a unit is forgotten before it is rewritten); split, each half would need

@@ -41,9 +41,11 @@ def test_every_run_of_the_profile_is_a_finished_unit(quick):
     out, doc, stdout = quick
     units = sorted(r.unit for r in PROFILES["quick"])
     assert doc["profile"] == "quick" and doc["missing"] == [] and doc["runs"] == units
-    # every registered study has a run in both profiles
-    for prof in ("quick", "full"):
-        assert {r.study for r in PROFILES[prof]} == set(reproduce.registry()), prof
+    # every registered study has a run in the full profile; the quick profile runs those of them whose
+    # smallest run fits in it (the others are named in the profiles file's header)
+    assert {r.study for r in PROFILES["full"]} == set(reproduce.registry())
+    assert {r.study for r in PROFILES["quick"]} <= set(reproduce.registry())
+    assert {"information", "cabin_preview"} <= {r.study for r in PROFILES["quick"]}
     recorded = json.loads((out / ".hevptm" / "units.json").read_text())
     assert sorted(recorded) == units
     for u in units:
@@ -140,6 +142,23 @@ def test_quick_figures_within_the_ranges_the_studies_must_meet(quick):
     assert n["joint.udds-100s.eq3.joint_energy_mj"] <= n["joint.udds-100s.eq3.sequential_energy_mj"] * (1 + 1e-9)
     assert n["joint.udds-100s.eq3.sequential_gap_pct"] >= -1e-7
     assert n["joint.udds-100s.eq3.joint_replay_ok"] is True
+    # Information levels, one vehicle against ideal twins (seed 0, 500 m): full information saves more than
+    # none (README, 3 vehicles: full's lowest saving 21.3 % lies above none's highest 18.1 %), both save
+    # against the twin, and no eco vehicle crosses on red.
+    p = "information.ideal-none-full."
+    for info in ("none", "full"):
+        assert n[p + f"ideal_{info}.vehicles"] == 1 and n[p + f"ideal_{info}.failed_vehicles"] == 0
+        assert n[p + f"ideal_{info}.eco_red_crossings"] == 0 and n[p + f"ideal_{info}.mean_saving_pct"] > 0.0
+    assert n[p + "ideal_full.mean_saving_pct"] > n[p + "ideal_none.mean_saving_pct"]
+    # The preview curve on UDDS 0-125 s: every H-MPC run, with any preview or none, needs less A/C energy than
+    # the PI (README, whole UDDS: 10.7-12.7 %), without a failed solve, the cabin after the cool-down kept
+    # below T_UL (27 °C, data/scenario.yaml).
+    runs = {k.split(".")[2] for k in n if k.startswith("cabin_preview.udds-125s.h-mpc")}
+    assert len(runs) == 9
+    for r in runs:
+        q = f"cabin_preview.udds-125s.{r}."
+        assert n[q + "ac_energy_saving_pct"] > 0.0 and n[q + "failed_solves"] == 0
+        assert n[q + "mean_cabin_after_cooldown_c"] <= 27.0
 
 
 def test_a_rerun_reuses_every_unit_and_writes_the_same_numbers(quick):

@@ -5,11 +5,18 @@
 #
 # An option is the command's own (`hevptm COMMAND --help`), written without the leading dashes; a
 # list is several values of one option, `true` a flag.  A string value starting with `data/` names a
-# file of the installed data directory.  `--out`, `--quiet` and `--workers 1` are added by reproduce
-# (every run is one unit on reproduce's engine).  A run missing from a profile is not run in it.
+# file of the installed data directory, one starting with `@out/` a folder of the reproduce run's
+# own directory that several runs share (`@out/vehicles`: the store of saved corridor vehicles the
+# joint fleet and the reference study take their SUMO runs from; `@out/main/eq3`: the main study's
+# run directory, whose saved vehicle the joint study on the corridor reuses).  `--out`, `--quiet` and
+# `--workers 1` are added by reproduce (every run is one unit on reproduce's engine).  A run missing
+# from a profile is not run in it.
 #
 # quick: the same pipeline with small sizes (few vehicles, short cycles), a few minutes on 2 cores;
-#        the baselines and the main study are the full commands (they take seconds).
+#        the baselines and the main study are the full commands (they take seconds).  The studies
+#        whose smallest run needs more than a minute of CPU (attribution: eight steps of one vehicle,
+#        16.5 min; reference, the joint fleet and the joint study on the corridor: a SUMO pair, Stage I
+#        and the H-MPC on a whole trip, then the NLPs) are in full only: quick runs inside `make test`.
 # full:  the commands whose figures the README prints.
 quick:
   baseline:
@@ -60,6 +67,16 @@ quick:
       battery: {value: eq3, unit: "-", source: "chosen: Eq. (3) only (the README's table has both)"}
       no-decomposition: {value: true, unit: "-", source: "chosen: the frozen-coupling solves are skipped in the quick profile"}
       no-coordinated: {value: true, unit: "-", source: "chosen: the coordinated chain is skipped in the quick profile"}
+  information:
+    ideal-none-full:
+      vehicles: {value: 1, unit: "-", source: "chosen: one vehicle (one baseline and two eco SUMO runs) instead of 3"}
+      seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
+      comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
+      twin-driver: {value: ideal, unit: "-", source: "chosen: the ideal twins only of the README's ideal, calibrated, human"}
+      info: {value: [none, full], unit: "-", source: "chosen: no V2I and full information, the ends of the README's none, spat, full"}
+  cabin_preview:
+    udds-125s:
+      cycle: {value: data/reproduce/udds_0-125s.csv, unit: "-", source: "chosen: the first 125 s of UDDS (ending at rest; the cool-down ends at about 75 s) instead of the whole cycle"}
 full:
   baseline:
     udds-eq3:
@@ -123,3 +140,32 @@ full:
       duration: {value: 300, unit: s, source: "README, Joint vs sequential: hevptm joint --out DIR (UDDS 0-300 s, both batteries)"}
     udds-100s:
       duration: {value: 100, unit: s, source: "README, Joint vs sequential: hevptm joint --duration 100 --out DIR"}
+    corridor:
+      source: {value: corridor, unit: "-", source: "README, Joint vs sequential: hevptm joint --source corridor --out DIR (the corridor vehicle, as driven through SUMO)"}
+      vehicle-run: {value: "@out/main/eq3", unit: "-", source: "chosen: the main study's saved vehicle (the same seed, release and lane) instead of two more SUMO runs"}
+    fleet-20:
+      source: {value: corridor, unit: "-", source: "README, Over the corridor study's vehicles: hevptm joint --source corridor --vehicles 20"}
+      vehicles: {value: 20, unit: "-", source: "README, Over the corridor study's vehicles: --vehicles 20"}
+      battery: {value: eq3, unit: "-", source: "README, Over the corridor study's vehicles: --battery eq3"}
+      no-coordinated: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-coordinated"}
+      no-plot: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-plot"}
+      vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the reference study"}
+  information:
+    levels-twins:
+      vehicles: {value: 3, unit: "-", source: "README, Information levels: hevptm corridor --vehicles 3 --seed 0 --comm-range 500"}
+      seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
+      comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
+      twin-driver: {value: [ideal, calibrated, human], unit: "-", source: "README, Information levels: --twin-driver ideal calibrated human"}
+      info: {value: [none, spat, full], unit: "-", source: "README, Information levels: --info none spat full"}
+  attribution:
+    main-ideal-eq3:
+      vehicles: {value: 1, unit: "-", source: "README, Where the saving comes from: hevptm attribution --vehicles 1"}
+      twin-driver: {value: ideal, unit: "-", source: "README, Where the saving comes from: --twin-driver ideal"}
+      battery: {value: eq3, unit: "-", source: "README, Where the saving comes from: --battery eq3"}
+  cabin_preview:
+    udds:
+      cycle: {value: udds, unit: "-", source: "README, Stage II without, with and with a degraded speed preview: hevptm cabin-preview --cycle udds"}
+  reference:
+    vehicles-2:
+      vehicles: {value: 2, unit: "-", source: "README, A global reference on single approaches: hevptm reference --out DIR (2 vehicles, both batteries, coarse and fine grids)"}
+      vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the joint fleet"}
