@@ -42,7 +42,7 @@ from hevptm.sim.plan_follow import PlanDrive, drive_plan, plan_departure
 
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
 from .progress import Steps
-from .sequential import main_vehicle
+from .sequential import main_vehicle, traces_scenario
 
 __all__ = ["JointCase", "read_windows", "cycle_case", "corridor_case", "DrivenPlan", "speed_trace", "drive",
            "cooldown_end_s", "scenario_for", "check_comfort_reachable", "say", "DRIVEN_NOTE", "PLANNED_NOTE"]
@@ -99,14 +99,16 @@ def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, window
     check_range("duration", duration, 3, n - start, "s")
     win = trace.iloc[int(start):int(start) + int(duration)].reset_index(drop=True)
     win["t_s"] = np.arange(len(win), dtype=float)
-    task = DrivingTask.from_trace(win["v_mps"].to_numpy(), arrivals=tuple(windows))
+    grade = win["grade_pct"].to_numpy() if "grade_pct" in win.columns else None  # the road's, on the window
+    task = DrivingTask.from_trace(win["v_mps"].to_numpy(), arrivals=tuple(windows), grade_pct=grade)
     return JointCase(f"{cycle}[{start}:{start + duration}]", task, win,
                      {"source": "cycle", "cycle": str(cycle), "start_s": int(start), "duration_s": int(duration)})
 
 
 def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
-                  duration_s: int | None = None) -> JointCase:
-    """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
+                  duration_s: int | None = None, vehicle: str | None = None) -> JointCase:
+    """The main study's corridor vehicle: the same green windows, distance and time as Stage I
+    (its traces planned on ``vehicle``'s plant when they are computed here, ``traces`` None).
 
     ``seed``, ``release_s`` and ``lane`` default to :func:`~hevptm.studies.sequential.main_vehicle`'s.
 
@@ -121,7 +123,7 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     release_s = mv.release_s if release_s is None else release_s
     lane = mv.lane if lane is None else lane
     if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane)
+        traces = one_vehicle_traces(seed, release_s, lane, scenario=traces_scenario(vehicle))
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):

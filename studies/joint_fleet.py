@@ -51,7 +51,7 @@ from .joint import corridor_case, run_joint
 from .options import batteries_of
 from .plots import plt, save_figure
 from .protocol import StudyConfig, Summary
-from .sequential import VehicleFailed, saved_vehicles, vehicle_store
+from .sequential import VehicleFailed, saved_vehicles, traces_scenario, vehicle_store
 from .uncertainty import bootstrap_mean_ci
 
 __all__ = ["JointFleetConfig", "run", "joint_vehicle", "fleet_vehicles", "fleet_table", "fleet_summary", "VEHICLE_ERRORS"]
@@ -146,18 +146,20 @@ def joint_vehicle(meta: dict, options: dict, out_dir: str, traces) -> dict:
 
 
 def fleet_vehicles(rd: rundir.RunDir, n_vehicles: int, engine: engines.Engine, vehicle_run: str | None = None,
-                   quiet: bool = False) -> dict:
+                   quiet: bool = False, scenario=None) -> dict:
     """The first ``n_vehicles`` of the corridor study, each its SUMO pair saved as a corridor vehicle
     in ``traces/<vehicle_id>/`` of ``rd`` or of the store ``vehicle_run``
-    (:func:`~hevptm.studies.sequential.saved_vehicles`: reused for the same seed, release, lane, data
-    and code; a vehicle whose SUMO runs fail is saved as failed); ``{vehicle_id: (meta, traces)}``.
+    (:func:`~hevptm.studies.sequential.saved_vehicles`: reused for the same seed, release, lane,
+    ``scenario`` (the planner's plant, :func:`~hevptm.studies.sequential.traces_scenario`), data and
+    code; a vehicle whose SUMO runs fail is saved as failed); ``{vehicle_id: (meta, traces)}``.
     The joint fleet and the reference study take their vehicles so."""
     schedule = release_schedule(CorridorConfig.defaults()).iloc[:n_vehicles]
     metas = {r.vehicle_id: {"vehicle_id": r.vehicle_id, "sumo_seed": int(r.sumo_seed), "release_s": float(r.release_s),
                             "lane": int(r.lane)} for r in schedule.itertuples()}
     with vehicle_store(vehicle_run, rd) as store:
         traces = saved_vehicles(store, {f"traces/{vid}": (m["sumo_seed"], m["release_s"], m["lane"])
-                                        for vid, m in metas.items()}, engine, quiet=quiet, record_failures=True)
+                                        for vid, m in metas.items()}, engine, quiet=quiet, record_failures=True,
+                                scenario=scenario)
     return {vid: (m, traces[f"traces/{vid}"]) for vid, m in metas.items()}
 
 
@@ -310,7 +312,9 @@ def run(config: JointFleetConfig, rd: rundir.RunDir, engine: engines.Engine) -> 
     opts = config.joint_options
     batteries = batteries_of(opts.get("battery", "both"))
     units = []
-    for vid, (meta, traces) in fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet).items():
+    vehicles = fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet,
+                              scenario=traces_scenario(opts.get("vehicle")))
+    for vid, (meta, traces) in vehicles.items():
         name = f"vehicles/{vid}"
         units.append(engines.Unit(name, rd.unit_key(name, meta, opts), joint_vehicle,
                                   (meta, opts, str(root / name), traces)))
