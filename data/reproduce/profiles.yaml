@@ -69,7 +69,7 @@ quick:
       no-coordinated: {value: true, unit: "-", source: "chosen: the coordinated chain is skipped in the quick profile"}
   information:
     ideal-none-full:
-      vehicles: {value: 1, unit: "-", source: "chosen: one vehicle (one baseline and two eco SUMO runs) instead of 3"}
+      vehicles: {value: 1, unit: "-", source: "chosen: one vehicle (one baseline and two eco SUMO runs) instead of 50"}
       seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
       comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
       twin-driver: {value: ideal, unit: "-", source: "chosen: the ideal twins only of the README's ideal, calibrated, human"}
@@ -152,7 +152,7 @@ full:
       vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the reference study"}
   information:
     levels-twins:
-      vehicles: {value: 3, unit: "-", source: "README, Information levels: hevptm corridor --vehicles 3 --seed 0 --comm-range 500"}
+      vehicles: {value: 50, unit: "-", source: "README, Information levels: hevptm corridor --vehicles 50 --seed 0 --comm-range 500"}
       seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
       comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
       twin-driver: {value: [ideal, calibrated, human], unit: "-", source: "README, Information levels: --twin-driver ideal calibrated human"}
