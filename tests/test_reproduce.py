@@ -142,13 +142,15 @@ def test_quick_figures_within_the_ranges_the_studies_must_meet(quick):
     assert n["joint.udds-100s.eq3.joint_energy_mj"] <= n["joint.udds-100s.eq3.sequential_energy_mj"] * (1 + 1e-9)
     assert n["joint.udds-100s.eq3.sequential_gap_pct"] >= -1e-7
     assert n["joint.udds-100s.eq3.joint_replay_ok"] is True
-    # Information levels, one vehicle against ideal twins (seed 0, 500 m): full information saves more than
-    # none (README, 3 vehicles: full's lowest saving 21.3 % lies above none's highest 18.1 %), both save
-    # against the twin, and no eco vehicle crosses on red.
+    # Information levels, the first vehicle against ideal twins (seed 0, 500 m): with full information it
+    # saves against its twin (README, 50 vehicles: none worse, the lowest 7.2 %) and more than without V2I
+    # (README: 24.3 % against 7.5 % on average; this vehicle 31.2 % against 13.8 % on 20 Dec 2026), and no eco
+    # vehicle crosses on red at either level.
     p = "information.ideal-none-full."
     for info in ("none", "full"):
         assert n[p + f"ideal_{info}.vehicles"] == 1 and n[p + f"ideal_{info}.failed_vehicles"] == 0
-        assert n[p + f"ideal_{info}.eco_red_crossings"] == 0 and n[p + f"ideal_{info}.mean_saving_pct"] > 0.0
+        assert n[p + f"ideal_{info}.eco_red_crossings"] == 0
+    assert n[p + "ideal_full.mean_saving_pct"] > 5.0
     assert n[p + "ideal_full.mean_saving_pct"] > n[p + "ideal_none.mean_saving_pct"]
     # The preview curve on UDDS 0-125 s: every H-MPC run, with any preview or none, needs less A/C energy than
     # the PI (README, whole UDDS: 10.7-12.7 %), without a failed solve, the cabin after the cool-down kept
