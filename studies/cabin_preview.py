@@ -1,11 +1,18 @@
 """Stage II with its speed preview removed and degraded: how much of the A/C saving is the preview's.
 
 :func:`run_preview` is the entry point for one H-MPC run with a given preview (``hevptm
-attribution`` and other studies call it); :func:`run_preview_curve` runs, on one trace, the
+attribution`` and other studies call it).  ``hevptm cabin-preview`` (:class:`Config` and
+:func:`run`, the study protocol of :mod:`hevptm.studies.protocol`) runs, on one trace, the
 constant set-point PI baseline and the H-MPC with no preview, the exact preview, the Stage I plan
-as the preview (when a plan is given) and the exact preview degraded by each noise and lag level of
-``data/ac_mpc.yaml`` (section ``ac_preview``), every run scored by forward simulation on the same
-plant with the same comfort band (:func:`hevptm.studies.cabin.run_controller`).  It writes
+as the preview (when the trace CSV carries the plan, ``v_cmd_mps``) and the exact preview degraded
+by each noise and lag level of ``data/ac_mpc.yaml`` (section ``ac_preview``), every run scored by
+forward simulation on the same plant with the same comfort band
+(:func:`hevptm.studies.cabin.run_controller`).  Every run is a unit of the run directory
+(``runs/<id>/summary.json``: ``pi``, ``none``, ``exact``, ``plan``, ``noise_<σ>mps``,
+``lag_<L>s``; :func:`preview_variants`) and a task on the engine (``--workers``,
+``--scheduler``), keyed by the trace, the plan, the scenario and the run's options: a stopped run
+resumes from its finished units, a changed option recomputes what it changes.  Once every unit is
+done it writes
 
 * ``preview_curve.csv`` — one row per run: ``run, preview, noise_std_mps, lag_s,
   preview_error_mps`` (:func:`hevptm.control.preview.preview_error_mps` over the scheduling
@@ -14,11 +21,11 @@ plant with the same comfort band (:func:`hevptm.studies.cabin.run_controller`). 
 * ``preview_curve.png`` — A/C saving against preview error, the PI at 0 and the no-preview MPC as
   lines;
 * ``summary.json`` — the rows, the split of the exact-preview saving into control quality (PI →
-  no preview) and preview (no preview → exact), and whether the no-preview saving lies between.
+  no preview) and preview (no preview → exact), and whether the no-preview saving lies between
+  (:func:`curve_summary`).
 
 ``hevptm cabin --preview {none,exact,plan} [--preview-noise σ] [--preview-lag L]`` runs one
-preview; ``hevptm cabin-preview`` the curve (:class:`Config` and :func:`run`, the study protocol of
-:mod:`hevptm.studies.protocol`).
+preview.
 """
 
 from __future__ import annotations
@@ -35,11 +42,12 @@ from hevptm.formulations.params import ACPreviewParams, choice, load_ac_preview,
 from hevptm.formulations.scenario import Scenario, load_scenario
 
 from . import engine as engines
-from . import io, plots, rundir
+from . import io, plots, progress, rundir
 from .cabin import run_controller
 from .protocol import StudyConfig, Summary
 
-__all__ = ["Config", "run", "run_preview", "run_preview_curve", "plot_preview_curve", "CURVE_COLUMNS"]
+__all__ = ["Config", "run", "run_preview", "preview_variants", "preview_unit", "curve_summary", "plot_preview_curve",
+           "CURVE_COLUMNS"]
 
 CURVE_COLUMNS = ["run", "preview", "noise_std_mps", "lag_s", "preview_error_mps", "ac_energy_mj",
                  "ac_energy_saving_pct", "energy_equiv_mj", "mean_cabin_after_cooldown_c",
@@ -101,47 +109,60 @@ def _row(name: str, s: dict) -> dict:
     return {"run": name, **{k: s.get(k, np.nan) for k in CURVE_COLUMNS if k != "run"}}
 
 
-def run_preview_curve(trace: pd.DataFrame, out_dir, *, plan=None, scenario: Scenario | None = None,
-                      levels: ACPreviewParams | None = None, piloting: str = "nlp", sched_period_s: int = 1,
-                      plot: bool = True, progress: bool = True) -> dict:
-    """PI, and the H-MPC without, with and with degraded previews on ``trace`` (module notes);
-    writes ``preview_curve.csv``, ``preview_curve.png`` and ``summary.json`` into ``out_dir`` (all
-    at the end, so a failed run leaves none of them) and returns the summary."""
-    sc = scenario or load_scenario()
-    lv = levels or load_ac_preview()
-    out = Path(out_dir)
-    _, base = run_controller(trace, "constant", sc)
-    rows = [_row("PI (constant set-point)", {**base, "preview": "-", "ac_energy_saving_pct": 0.0, "failed_solves": 0})]
-    runs = [("H-MPC, no preview", {"preview": "none"}), ("H-MPC, exact preview", {"preview": "exact"})]
-    if plan is not None:
-        runs.append(("H-MPC, Stage I plan as preview", {"preview": "plan", "plan": plan}))
-    runs += [(f"H-MPC, exact + noise {s:g} m/s", {"preview": "exact", "noise_std_mps": s})
-             for s in lv.noise_std_levels_mps]
-    runs += [(f"H-MPC, exact + lag {lag:g} s", {"preview": "exact", "lag_s": lag}) for lag in lv.lag_levels_s]
-    summaries = {}
-    for name, kw in runs:
-        if progress:
-            print(f"  preview curve: {name}", flush=True)
-        _, s = run_preview(trace, scenario=sc, piloting=piloting, sched_period_s=sched_period_s, baseline=base,
-                           seed=lv.seed, noise_corr_s=lv.noise_corr_s, **kw)
-        summaries[name] = s
-        rows.append(_row(name, s))
+def preview_variants(levels: ACPreviewParams, with_plan: bool) -> list[tuple[str, str, dict]]:
+    """The runs of the curve, in its order: ``(unit id, row name, options)``; ``options`` are those
+    of :func:`run_preview` (``{"controller": "constant"}`` for the PI)."""
+    runs = [("pi", "PI (constant set-point)", {"controller": "constant"}),
+            ("none", "H-MPC, no preview", {"preview": "none"}),
+            ("exact", "H-MPC, exact preview", {"preview": "exact"})]
+    if with_plan:
+        runs.append(("plan", "H-MPC, Stage I plan as preview", {"preview": "plan"}))
+    runs += [(f"noise_{s:g}mps", f"H-MPC, exact + noise {s:g} m/s", {"preview": "exact", "noise_std_mps": float(s)})
+             for s in levels.noise_std_levels_mps]
+    runs += [(f"lag_{lag:g}s", f"H-MPC, exact + lag {lag:g} s", {"preview": "exact", "lag_s": float(lag)})
+             for lag in levels.lag_levels_s]
+    return runs
+
+
+def preview_unit(trace: pd.DataFrame, options: dict, *, plan=None, scenario: Scenario, piloting: str,
+                 sched_period_s: int, seed: int, noise_corr_s: float) -> dict:
+    """One run of the curve (a unit of ``hevptm cabin-preview``, a task on the engine): the PI
+    (``options == {"controller": "constant"}``) or :func:`run_preview` with ``options``; returns
+    its summary, the wall-clock entries under ``timings``."""
+    if options.get("controller") == "constant":
+        _, s = run_controller(trace, "constant", scenario)
+        s.update(preview="-", failed_solves=0)
+    else:
+        _, s = run_preview(trace, scenario=scenario, piloting=piloting, sched_period_s=sched_period_s, seed=seed,
+                           noise_corr_s=noise_corr_s, plan=plan if options.get("preview") == "plan" else None,
+                           **options)
+    timings = io.pop_timings(s)
+    return {"summary": s, "timings": timings}
+
+
+def curve_summary(summaries: dict[str, dict], names: dict[str, str], *, levels: ACPreviewParams, piloting: str,
+                  sched_period_s: int, dt_sched_s: float) -> tuple[pd.DataFrame, dict]:
+    """The curve table and ``summary.json`` from every run's summary (``summaries``: unit id ->
+    summary, with ``"pi"``, ``"none"`` and ``"exact"``; ``names``: unit id -> row name); savings
+    are against the PI's A/C energy."""
+    base = summaries["pi"]
+    rows = []
+    for uid, s in summaries.items():
+        s = dict(s)
+        s["ac_energy_saving_pct"] = 0.0 if uid == "pi" else 100.0 * (1.0 - s["ac_energy_mj"] / base["ac_energy_mj"])
+        rows.append(_row(names[uid], s))
     curve = pd.DataFrame(rows, columns=CURVE_COLUMNS)
-    s_none = summaries["H-MPC, no preview"]["ac_energy_saving_pct"]
-    s_exact = summaries["H-MPC, exact preview"]["ac_energy_saving_pct"]
+    saving = dict(zip(summaries, curve["ac_energy_saving_pct"]))
+    s_none, s_exact = float(saving["none"]), float(saving["exact"])
     summary = {
         "rows": curve.to_dict(orient="records"),
         "baseline_ac_energy_mj": base["ac_energy_mj"],
         "saving_split_pct_points": {"control_quality": s_none, "preview": s_exact - s_none, "total": s_exact},
         "no_preview_between_pi_and_exact": bool(0.0 <= s_none <= s_exact),
-        "noise_corr_s": lv.noise_corr_s, "seed": lv.seed, "piloting": piloting, "sched_period_s": sched_period_s,
-        "dt_sched_s": sc.controllers.ac_mpc.dt_sched_s,
+        "noise_corr_s": levels.noise_corr_s, "seed": levels.seed, "piloting": piloting,
+        "sched_period_s": sched_period_s, "dt_sched_s": dt_sched_s,
     }
-    io.write_csv(out / "preview_curve.csv", curve, float_format=None)
-    if plot:
-        plot_preview_curve(out / "preview_curve.png", curve)
-    io.write_json(out / "summary.json", summary)
-    return summary
+    return curve, summary
 
 
 def plot_preview_curve(path: Path, curve: pd.DataFrame) -> None:
@@ -181,14 +202,31 @@ def load_plan(path) -> tuple[pd.DataFrame, np.ndarray | None]:
 @dataclass(frozen=True)
 class Config(StudyConfig):
     """Options of ``hevptm cabin-preview`` (see :func:`add_preview_curve_arguments`); ``dt_sched``
-    ``None``: the value of ``data/ac_mpc.yaml``."""
+    ``None``: the value of ``data/ac_mpc.yaml``.  The cycle and the scheduling step are checked
+    when the configuration is built (a bad one is refused before anything is computed)."""
 
     COMMAND = "cabin-preview"
+    RESUMABLE = True
+    RUN_OPTIONS = ("no_plot", "quiet")
     cycle: str = "udds"
     piloting: str = choice(("nlp", "qp"), "H-MPC piloting layer", default="nlp")
     sched_period: int = param(1, 3600, "s", "scheduling update period", default=1)
     dt_sched: float | None = None
     no_plot: bool = False
+    quiet: bool = False
+
+    def _check(self) -> None:
+        self.inputs()
+
+    def inputs(self) -> tuple[pd.DataFrame, np.ndarray | None, Scenario]:
+        """The trace, the Stage I plan (``None`` unless the cycle is a CSV with ``v_cmd_mps``) and
+        the scenario of this configuration."""
+        sc = load_scenario().updated(dt_sched_s=self.dt_sched)
+        if str(self.cycle).lower().endswith(".csv"):
+            trace, plan = load_plan(self.cycle)
+        else:
+            trace, plan = load_trace(self.cycle, sc.plant.vehicle.speed_limit_mps), None
+        return trace, plan, sc
 
 
 def add_preview_curve_arguments(parser) -> None:
@@ -203,17 +241,55 @@ def add_preview_curve_arguments(parser) -> None:
                         help="scheduling update period [s] (default 1)")
     parser.add_argument("--dt-sched", type=float, default=None, help="scheduling model step [s] (default data/ac_mpc.yaml)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figure")
+    engines.add_engine_arguments(parser)
 
 
 def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
-    """``hevptm cabin-preview``: :func:`run_preview_curve` on ``config.cycle`` into ``rd.work`` (module
-    notes; the runs are serial, ``engine`` is not used)."""
-    sc = load_scenario().updated(dt_sched_s=config.dt_sched)
-    if str(config.cycle).lower().endswith(".csv"):
-        trace, plan = load_plan(config.cycle)
-    else:
-        trace, plan = load_trace(config.cycle, sc.plant.vehicle.speed_limit_mps), None
-    print(f"cabin-preview: {config.cycle}, {len(trace)} s, previews none/exact"
-          + ("/plan" if plan is not None else "") + " and degraded, beside the PI", flush=True)
-    return Summary(run_preview_curve(trace, rd.work, plan=plan, scenario=sc, piloting=config.piloting,
-                                     sched_period_s=config.sched_period, plot=not config.no_plot))
+    """``hevptm cabin-preview`` (module notes): every run of the curve is a unit ``runs/<id>`` of the
+    run directory and a task on ``engine``, keyed by the trace, the plan, the scenario and the
+    run's options (the PI's by the trace and the scenario alone); a stopped run resumes from the
+    finished units, a changed option recomputes the units it changes.  The curve's files are
+    written once every unit is done."""
+    trace, plan, sc = config.inputs()
+    lv = load_ac_preview()
+    variants = preview_variants(lv, plan is not None)
+    progress.say(f"cabin-preview: {config.cycle}, {len(trace)} s, previews none/exact"
+                 + ("/plan" if plan is not None else "") + " and degraded, beside the PI", quiet=config.quiet)
+    shared = {"scenario": sc, "piloting": config.piloting, "sched_period_s": config.sched_period, "seed": lv.seed,
+              "noise_corr_s": lv.noise_corr_s}
+    units = []
+    for uid, _, options in variants:
+        name = f"runs/{uid}"
+        if uid == "pi":
+            key = rd.unit_key(name, trace, sc, options)
+        else:
+            key = rd.unit_key(name, trace, plan if options["preview"] == "plan" else None, options, shared)
+        units.append(engines.Unit(name, key, preview_unit, (trace, options),
+                                  dict(shared, plan=plan if options.get("preview") == "plan" else None)))
+
+    def save(name, res):
+        return [io.write_json(rd.path / name / io.TIMINGS_FILE, res["timings"]),
+                io.write_json(rd.path / name / "summary.json", res["summary"])]
+
+    def load(name):
+        try:
+            return {"summary": io.read_json(rd.path / name / "summary.json", "saved preview run")}
+        except (FileNotFoundError, io.ResultFileError):
+            return None
+
+    def said(name, res, reused):
+        progress.say(f"  cabin-preview: {name} {'reused' if reused else 'done'}: A/C "
+                     f"{res['summary']['ac_energy_mj']:.4f} MJ", quiet=config.quiet)
+
+    done = engines.run_units(rd, engine, units, save, load, desc="cabin-preview", quiet=config.quiet, on_done=said)
+    curve, summary = curve_summary({uid: done[f"runs/{uid}"]["summary"] for uid, _, _ in variants},
+                                   {uid: label for uid, label, _ in variants}, levels=lv, piloting=config.piloting,
+                                   sched_period_s=config.sched_period, dt_sched_s=sc.controllers.ac_mpc.dt_sched_s)
+    files = [rd.path / f"runs/{uid}" / "summary.json" for uid, _, _ in variants]
+    files.append(io.write_csv(rd.path / "preview_curve.csv", curve, float_format=None))
+    if not config.no_plot:
+        plot_preview_curve(rd.path / "preview_curve.png", curve)
+        files.append(rd.path / "preview_curve.png")
+    files.append(io.write_json(rd.path / "summary.json", summary))
+    rd.prune(files, units=[u.name for u in units])
+    return Summary(summary)
