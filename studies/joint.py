@@ -88,11 +88,11 @@ from .joint_case import (DRIVEN_NOTE, PLANNED_NOTE, DrivenPlan, JointCase, check
                          corridor_case, cycle_case, drive, read_windows, say, scenario_for, speed_trace)
 from .joint_config import SOURCES, Config, add_joint_arguments
 from .joint_report import write_run
-from .options import batteries_of, scenario_from_args
+from .options import batteries_of, scenario_from_args, vehicle_battery
 from .progress import Steps
 from .protocol import Summary
 from .ranking import marginal_figures, rank_runs
-from .sequential import vehicle_traces
+from .sequential import traces_scenario, vehicle_store, vehicle_traces
 
 __all__ = ["Config", "run", "add_joint_arguments", "run_joint", "JointCase", "cycle_case", "corridor_case", "drive",
            "scenario_for", "stage2_ac", "cooldown_end_s", "check_comfort_reachable", "DrivenPlan", "DRIVEN_NOTE", "PLANNED_NOTE"]
@@ -211,15 +211,17 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
            + (f"from the run directory {where} ..." if where else "in SUMO ..."), progress)
     if not where:
         return None
-    with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as vrd:
+    with vehicle_store(where) as vrd:
         with engines.Engine() if engine is None else contextlib.nullcontext(engine) as eng:
-            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True)
+            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True,
+                                  scenario=traces_scenario(a["vehicle"]))
 
 
 def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine: engines.Engine | None = None) -> dict:
     out = Path(out_dir)
     t_start = time.perf_counter()
-    base = scenario_from_args(dict(a, battery="eq3"))  # comfort band from --t-ul, --cooldown-rate
+    # comfort band from --t-ul, --cooldown-rate; Stages I and II on the Prius's Eq. (3) plant, another vehicle's physical one
+    base = scenario_from_args(dict(a, battery=vehicle_battery(a["vehicle"])))
     a["soc_tol"] = terminal_soc_tol_pct(base.plant, a["soc_tol"])
     check_range("soc_tol", a["soc_tol"], 0.01, 5.0, "%")
     try:
@@ -242,7 +244,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
                               windows)
         elif a["source"] == "corridor":
             case = corridor_case(a["seed"], a["release"], a["lane"], traces=_corridor_traces(a, engine, progress),
-                                 duration_s=a["duration"])
+                                 duration_s=a["duration"], vehicle=a["vehicle"])
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)
@@ -269,7 +271,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
     stage2_s = time.perf_counter() - t0
     ac_cmds = {"w_bl_kgps": ac_ts["w_bl_kgps"].to_numpy(), "t_evap_sp_c": ac_ts["t_evap_sp_c"].to_numpy()}
     eta_seq = cab.eta_ac(step_kinematics(v1)[0], base_plant.cabin)
-    p_trac_seq = trace_traction(v1, base_plant.vehicle, base_plant.motor)["p_trac_w"]
+    p_trac_seq = trace_traction(v1, base_plant.vehicle, base_plant.motor, grade_rad=case.task.steps_grade_rad())["p_trac_w"]
     p_ac_seq = ac_ts["p_ac_w"].to_numpy()
     memo: dict = {}
     seq_drv = drive(v1, case, memo=memo, label="sequential", progress=progress)
@@ -296,7 +298,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
             to the trace's length)."""
             n = len(v)
             res_, sol_ = repair_and_replay(v, _fit(cmds["w_bl_kgps"], n), _fit(cmds["t_evap_sp_c"], n), scn,
-                                           dp_kwargs=dp_kw)
+                                           dp_kwargs=dp_kw, road=case.reference)
             return res_, _run_figures(res_, _fit(t_ul, n + 1), comfort, sol_.marginal_soc_value_j_per_pct(), k_cool,
                                       plant.accounting.soc_tol_pct)
 
@@ -477,7 +479,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
             "decomposition": decomposition,
             "joint_start": j_start, "joint_starts_tried": tried,
             "stage1_controller_energy_mj": (None if stage1_ctl is None else repair_and_replay(
-                *stage1_ctl, scn, dp_kwargs=dp_kw)[0].summary["energy_equiv_mj"]),
+                *stage1_ctl, scn, dp_kwargs=dp_kw, road=case.reference)[0].summary["energy_equiv_mj"]),
             "solve": {"stage1_iterations": s1.iterations, "stage1_s": s1.build_s + s1.solve_s, "stage2_s": stage2_s,
                       "stage2_failed_solves": ac_failed, "sequential_dp_s": seq_dp_s, "joint_iterations": jo.iterations,
                       "joint_build_s": jo.build_s, "joint_solve_s": jo.solve_s, "joint_dp_s": j_dp_s,

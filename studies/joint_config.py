@@ -10,9 +10,10 @@ import argparse
 from dataclasses import dataclass
 
 from hevptm.formulations.blocks.joint import MG_LOSS_FORMS
-from hevptm.formulations.params import choice
+from hevptm.formulations.params import ParameterError, choice
 
-from .options import add_battery_argument, add_comfort_arguments, add_cycle_argument, integer
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_vehicle_argument,
+                      batteries_of, check_vehicle_battery, integer, vehicle_battery)
 from .protocol import StudyConfig
 from .sequential import MAIN_VEHICLE_FILE, main_vehicle
 
@@ -48,11 +49,23 @@ class Config(StudyConfig):
     no_coordinated: bool = False
     no_plot: bool = False
     quiet: bool = False
-    battery: str = choice(("eq3", "physical", "both"), "battery model(s) of the plant", default="both")
+    battery: str | None = choice(("eq3", "physical", "both"), "battery model(s) of the plant (None: both for the "
+                                 "Prius, the vehicle's otherwise)", default=None)
+    vehicle: str | None = None
 
     def data_defaults(self) -> dict:
         mv = main_vehicle()
-        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
+        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane,
+                "battery": "both" if vehicle_battery(self.vehicle) == "eq3" else "physical"}
+
+    def _check(self) -> None:
+        for b in batteries_of(self.battery):
+            try:
+                check_vehicle_battery(self.vehicle, b)
+            except ParameterError as exc:
+                if self.battery != "both":
+                    raise
+                raise ParameterError(str(exc).replace("--battery eq3:", "--battery both (eq3 and physical):")) from None
 
 
 
@@ -76,7 +89,9 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
     parser.add_argument("--vehicle-run", default=None, metavar="SEQ_DIR",
                         help="corridor: a run directory of `hevptm sequential` (e.g. a demo's OUT/sequential) whose "
                              "saved vehicle (traces and crossings) is reused if it was made with the same seed, "
-                             "release, lane, data and code, and where it is saved otherwise")
+                             "release, lane, data and code, and where it is saved otherwise; with --vehicles, the "
+                             "store of the fleet's vehicles (traces/<vehicle_id>/, shared with `hevptm reference "
+                             "--vehicle-run`)")
     parser.add_argument("--vehicles", type=integer, default=None,
                         help="corridor: the first N vehicles of the corridor study (data/corridor/study.yaml: its seed, "
                              "release times and lanes), one resumable unit each, and the fleet summary "
@@ -98,5 +113,6 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
-    add_battery_argument(parser, allow_both=True)
+    add_battery_argument(parser, allow_both=True, by_vehicle=True)
+    add_vehicle_argument(parser)
     return parser

@@ -36,22 +36,25 @@ import contextlib
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 import pandas as pd
 
 from hevptm.formulations.params import BATTERY_MODELS, Validated, choice, load_section, param
 from hevptm.formulations.scenario import Scenario
-from hevptm.formulations.vehicle import trace_traction
+from hevptm.formulations.vehicle import trace_loads
 from hevptm.control.baseline import ConstantSetpointAC, ReplayAC, RuleBasedSplit
 from hevptm.solvers.dp import solve_dp
 from hevptm.control.hmpc import HMPCController
+from hevptm.sim.corridor_run import RUN_ERRORS
 from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
 from .corridor_vehicle import one_vehicle_traces, scored_fields
-from .options import add_battery_argument, integer, scenario_from_args
+from .options import (add_battery_argument, add_vehicle_argument, check_vehicle_battery, integer, scenario_from_args,
+                      vehicle_battery)
 from .protocol import StudyConfig, Summary, execute
 from .ranking import marginal_figures, rank_runs
 
@@ -93,17 +96,19 @@ class Config(StudyConfig):
     release: float | None = None
     lane: int | None = None
     piloting: str = choice(("nlp", "qp"), "A/C piloting layer", default="nlp")
-    battery: str = choice(BATTERY_MODELS, "battery model of the plant", default="eq3")
+    battery: str | None = choice(BATTERY_MODELS, "battery model of the plant (None: the plant's)", default=None)
+    vehicle: str | None = None
     quiet: bool = False
 
     def data_defaults(self) -> dict:
         mv = main_vehicle()
-        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
+        return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane, "battery": vehicle_battery(self.vehicle)}
 
     def _check(self) -> None:
-        self.vehicle()
+        self.main_vehicle()
+        check_vehicle_battery(self.vehicle, self.battery)
 
-    def vehicle(self) -> MainVehicle:
+    def main_vehicle(self) -> MainVehicle:
         """The corridor vehicle of the run (validated like ``data/``'s)."""
         return MainVehicle(self.seed, self.release, self.lane)
 
@@ -118,7 +123,8 @@ def add_sequential_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentPar
                    help=f"entry lane (default: data/{MAIN_VEHICLE_FILE}, main_vehicle.lane)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default=Config.default("piloting"),
                    help="A/C piloting layer (default %(default)s)")
-    add_battery_argument(p)
+    add_battery_argument(p, by_vehicle=True)
+    add_vehicle_argument(p)
     engines.add_engine_arguments(p)
     return p
 
@@ -145,43 +151,135 @@ def load_vehicle_traces(out: Path):
 
 
 def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine,
-                   quiet: bool = False):
+                   quiet: bool = False, scenario: Scenario | None = None):
     """The corridor vehicle's two traces, a unit of the run directory ``rd``
     (:func:`~hevptm.studies.engine.run_units`): reused when seed, release, lane, data and code are
     unchanged (recomputed if the saved files are missing, edited or corrupted), computed as one
     task (:func:`~hevptm.studies.corridor_vehicle.one_vehicle_traces`, both SUMO runs) otherwise.
     Saved with the vehicle's record and its stop-bar crossings (what ``joint --source corridor``
-    plans on); always returned as read back from the files (:func:`load_vehicle_traces`), so a
+    plans on).  ``scenario``: the plant of the eco vehicle's planner and of the record's scoring
+    (default ``data/``'s; a ``--vehicle``'s plant is part of the unit's key); always returned as read back from the files (:func:`load_vehicle_traces`), so a
     fresh and a resumed run continue from the same numbers."""
+    return saved_vehicles(rd, {"": (seed, release_s, lane)}, eng, quiet=quiet, scenario=scenario)[""]
+
+
+class VehicleFailed(str):
+    """A saved corridor vehicle whose SUMO runs failed (its one-line reason): deterministic for its
+    configuration, so it is saved and reused like traces (:func:`saved_vehicles` with ``record_failures``)."""
+
+
+#: The file of a saved failure (:class:`VehicleFailed`) in a vehicle's folder.
+FAILED_FILE = "vehicle_failed.json"
+
+
+def vehicle_task(seed: int, release_s: float, lane: int, record_failures: bool = False, **kwargs):
+    """Task: :func:`~hevptm.studies.corridor_vehicle.one_vehicle_traces` (``kwargs``: its
+    ``scenario``); with ``record_failures`` a failed SUMO run (:data:`~hevptm.sim.corridor_run.RUN_ERRORS`)
+    is returned as :class:`VehicleFailed`."""
+    if not record_failures:
+        return one_vehicle_traces(seed, release_s, lane, **kwargs)
+    try:
+        return one_vehicle_traces(seed, release_s, lane, **kwargs)
+    except RUN_ERRORS as exc:
+        return VehicleFailed(f"{type(exc).__name__}: " + " ".join(str(exc).split()))
+
+
+def saved_vehicles(rd: rundir.RunDir, vehicles: Mapping[str, tuple], eng: engines.Engine, quiet: bool = False,
+                   record_failures: bool = False, scenario: Scenario | None = None) -> dict:
+    """Corridor vehicles as units of the run directory ``rd``, one SUMO pair (eco run and twin) each.
+
+    Parameters
+    ----------
+    rd : RunDir
+        The run directory that stores them (a study's own, or the ``--vehicle-run`` store another
+        study made).
+    vehicles : mapping
+        ``{folder: (seed, release_s, lane)}``: where each is saved in ``rd`` (``""``: the directory
+        itself, the main study's vehicle; ``"traces/veh_000"``: a fleet's) and its SUMO seed [-],
+        release time [s] and entry lane.  A unit is keyed by its folder, seed, release and lane, the
+        data files and the code: reused only for the configuration that made it.
+    eng : Engine
+        Where the SUMO pairs run (one task each, in parallel on a cluster).
+    record_failures : bool
+        A vehicle whose SUMO runs fail is saved and returned as :class:`VehicleFailed` (a fleet goes
+        on); otherwise the failure is raised.
+    scenario : Scenario, optional
+        The plant of the eco vehicle's planner and of the record's scoring (:func:`traces_scenario`;
+        default ``data/``'s); another plant is part of the key.
+
+    Returns
+    -------
+    dict
+        ``{folder: (baseline_trace, eco_trace, info)}`` as read back from the files
+        (:func:`load_vehicle_traces`), or a :class:`VehicleFailed`.
+    """
     out = rd.path
 
     def save(name, traces) -> list[Path]:
+        d = out / vehicles_folder[name]
+        if isinstance(traces, VehicleFailed):
+            return [io.write_json(d / FAILED_FILE, {"failed": str(traces)})]
         base, eco, info = traces
-        return [io.write_csv(out / TRACE_FILES["baseline"], base, float_format=None),
-                io.write_csv(out / TRACE_FILES["eco"], eco, float_format=None),
-                io.write_json(out / TRACE_FILES["record"], {k: v for k, v in info.items() if not isinstance(v, list)}),
-                io.write_json(out / TRACE_FILES["crossings"], info["crossings"])]
+        return [io.write_csv(d / TRACE_FILES["baseline"], base, float_format=None),
+                io.write_csv(d / TRACE_FILES["eco"], eco, float_format=None),
+                io.write_json(d / TRACE_FILES["record"], {k: v for k, v in info.items() if not isinstance(v, list)}),
+                io.write_json(d / TRACE_FILES["crossings"], info["crossings"])]
 
     def load(name):
+        d = out / vehicles_folder[name]
         try:
-            return load_vehicle_traces(out)
-        except (FileNotFoundError, io.ResultFileError) as exc:
-            print(f"  {getattr(exc, 'filename', None) or exc.args[0].split(';')[0]}: unreadable; recomputing the "
-                  "traces", flush=True)
+            if record_failures and (d / FAILED_FILE).is_file():
+                return VehicleFailed(io.read_json(d / FAILED_FILE, "saved vehicle failure")["failed"])
+            return load_vehicle_traces(d)
+        except (FileNotFoundError, io.ResultFileError, KeyError, TypeError) as exc:
+            where = getattr(exc, "filename", None) or (exc.args[0].split(";")[0] if exc.args else d)
+            print(f"  {where}: unreadable; recomputing the traces", flush=True)
             return None
 
+    def say(name, message):  # the main study's vehicle always says where its traces come from
+        if not (quiet and vehicles_folder[name]):
+            print(message, flush=True)
+
     def started(name, stale):
-        print(f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})",
-              flush=True)
+        seed, release_s, lane = vehicles[vehicles_folder[name]]
+        say(name, f"corridor: one eco vehicle and its baseline twin (seed {seed}, release {release_s:g} s, lane {lane})")
 
     def finished(name, traces, reused):
+        seed, release_s, lane = vehicles[vehicles_folder[name]]
         if reused:
-            print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
+            say(name, f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from "
+                      f"{out / vehicles_folder[name]}")
 
-    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
-                        (seed, release_s, lane))
-    return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
-                             on_done=finished)["traces"]
+    vehicles_folder = {(f"{folder}/traces" if folder else "traces"): folder for folder in vehicles}
+    # the reference plant's key is (seed, release, lane); another plant is part of it
+    plant = () if scenario is None else (scenario,)
+    units = [engines.Unit(name, rd.unit_key(name, *vehicles[folder], *plant), vehicle_task,
+                          (*vehicles[folder], record_failures) if record_failures else vehicles[folder],
+                          {} if scenario is None else {"scenario": scenario})
+             for name, folder in vehicles_folder.items()]
+    done = engines.run_units(rd, eng, units, save, load, desc="corridor traces", quiet=quiet, on_start=started,
+                             on_done=finished)
+    return {folder: done[name] for name, folder in vehicles_folder.items()}
+
+
+@contextlib.contextmanager
+def vehicle_store(where, rd: rundir.RunDir | None = None):
+    """The run directory that stores corridor vehicles (:func:`saved_vehicles`): ``where``, a
+    ``--vehicle-run`` directory (of ``hevptm sequential``, made if absent; another study using it is
+    waited for), or, without it, ``rd`` (a study's own directory)."""
+    if not where:
+        yield rd
+        return
+    with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as store:
+        yield store
+
+
+def traces_scenario(vehicle: str | None) -> Scenario | None:
+    """The scenario the corridor vehicle's traces are planned and scored on for ``--vehicle``
+    ``vehicle`` (its plant, on its default battery): ``None`` for the reference plant (the
+    corridor's own, ``data/``).  ``sequential`` and ``joint --source corridor`` build it alike, so
+    one saves the traces the other reuses."""
+    return None if vehicle is None else scenario_from_args({"vehicle": vehicle})
 
 
 def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
@@ -189,10 +287,12 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     traces (:func:`vehicle_traces`), then the four cases (:func:`run_sequential`) in ``rd``."""
     # README: a re-run with other arguments recomputes what changed; say so
     rd.check_arguments(dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
-                            battery=config.battery), refuse=False, what="sequential study")
-    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet)
+                            battery=config.battery, vehicle=config.vehicle), refuse=False, what="sequential study")
+    sc = scenario_from_args({"battery": config.battery, "vehicle": config.vehicle})
+    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet,
+                                     scenario=traces_scenario(config.vehicle))
     record = {k: v for k, v in info.items() if k != "crossings"}
-    return Summary(run_sequential(base, eco, rd.path, scenario_from_args({"battery": config.battery}),
+    return Summary(run_sequential(base, eco, rd.path, sc,
                                   piloting=config.piloting, info=record, progress=not config.quiet, engine=engine))
 
 
@@ -238,7 +338,7 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, s
         extra = {"failed_solves": int((~log["sched_ok"].astype(bool) | ~log["pilot_ok"].astype(bool)).sum())}
     elif name == "sequential":
         prev = done["speed_cooling"].timeseries
-        loads = trace_traction(eco_trace["v_mps"].to_numpy(), plant.vehicle, plant.motor)
+        loads = trace_loads(eco_trace, plant)
         sol = solve_dp(loads["p_trac_w"], prev["p_ac_w"].to_numpy(), plant, soc0, **(dp_kwargs or {}))
         res = simulate(eco_trace, ReplayAC(prev), sol.controller(), scenario)
         np.testing.assert_allclose(res.timeseries["p_ac_w"], prev["p_ac_w"], rtol=1e-6, atol=1e-3,
@@ -248,7 +348,7 @@ def run_case(name: str, baseline_trace: pd.DataFrame, eco_trace: pd.DataFrame, s
         raise ValueError(f"unknown case '{name}'; cases are {CASES}")
     if name != "sequential":
         ts = res.timeseries
-        loads = trace_traction(ts["v_mps"].to_numpy(), plant.vehicle, plant.motor)
+        loads = trace_loads(baseline_trace if name == "baseline" else eco_trace, plant)
         sol = solve_dp(loads["p_trac_w"], ts["p_ac_w"].to_numpy(), plant, res.summary["soc_start_pct"],
                        **(dp_kwargs or {}))
     extra.update(marginal_figures(res.summary, sol.marginal_soc_value_j_per_pct()))
