@@ -75,7 +75,8 @@ from hevptm.formulations.scenario import load_scenario
 from hevptm.sim.replay import baseline_loads
 
 from . import io, plots
-from .options import add_battery_argument, add_cycle_argument
+from .options import (add_battery_argument, add_cycle_argument, add_vehicle_argument, check_vehicle_battery,
+                      vehicle_battery)
 from .protocol import StudyConfig, Summary, execute
 from .solver_cases import (
     COLUMNS,
@@ -110,11 +111,16 @@ class Config(StudyConfig):
     solvers: str | tuple | None = None
     convex_solver: str = "clarabel"
     mip_gap: float = 0.005
-    battery: str = "eq3"
+    battery: str | None = None     # None: the vehicle's (eq3 for the Prius)
+    vehicle: str | None = None
     quiet: bool = False
+
+    def data_defaults(self) -> dict:
+        return {"battery": vehicle_battery(self.vehicle)}
 
     def _check(self) -> None:
         self.options()
+        check_vehicle_battery(self.vehicle, self.battery)
 
     def options(self) -> Options:
         """The validated options of the run."""
@@ -229,12 +235,13 @@ def run(config: Config, rd, engine=None) -> Summary:
     returns the summary (``rows``, ``checks``, ``config``)."""
     opts = config.options()
     out = Path(rd.work)
-    scenario = load_scenario(opts.battery)
+    scenario = load_scenario(opts.battery, vehicle=config.vehicle)
     say = print if opts.progress else (lambda *a, **k: None)
     trace = None
     if "ac" in opts.stages or "split" in opts.stages:
         trace = load_trace(opts.cycle, scenario.plant.vehicle.speed_limit_mps)
-    io.write_json(out / "config.json", _config(opts))
+    io.write_json(out / "config.json", dict(_config(opts), **({} if config.vehicle is None else
+                                                              {"vehicle": config.vehicle})))
     cases: list[Case] = []
     shared: dict = {}
     if "speed" in opts.stages:
@@ -335,6 +342,7 @@ def add_solvers_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentP
     parser.add_argument("--convex-solver", default=c("convex_solver"), help="cvxpy solver of the convex power split: "
                         f"{', '.join(CONVEX_SOLVERS)} (default clarabel; must be installed)")
     parser.add_argument("--mip-gap", type=float, default=c("mip_gap"), help="MILP relative gap (default 0.005)")
-    add_battery_argument(parser)
+    add_battery_argument(parser, by_vehicle=True)
+    add_vehicle_argument(parser)
     parser.add_argument("--quiet", action="store_true", help="no progress output")
     return parser

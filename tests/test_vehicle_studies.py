@@ -1,4 +1,4 @@
-"""``--vehicle`` on the studies: ``sequential``, ``joint``, ``powersplit`` and ``cabin`` build their
+"""``--vehicle`` on the studies: ``sequential``, ``joint``, ``powersplit``, ``cabin`` and ``solvers`` build their
 plant from a FASTSim hybrid through their Config (part of every unit key), refuse ``--battery eq3``
 on another vehicle than the Prius in one line, and the joint study's cycle window keeps its grade."""
 
@@ -13,13 +13,13 @@ import pytest
 
 from hevptm.formulations.cycles import stop_and_go_trace
 from hevptm.formulations.params import ParameterError
-from hevptm.studies import cabin, engine as engines, joint, powersplit, protocol, rundir, sequential
+from hevptm.studies import cabin, engine as engines, joint, powersplit, protocol, rundir, sequential, solvers
 from test_protocol import _synthetic_corridor
 
-STUDIES = {"sequential": sequential, "joint": joint, "powersplit": powersplit, "cabin": cabin}
+STUDIES = {"sequential": sequential, "joint": joint, "powersplit": powersplit, "cabin": cabin, "solvers": solvers}
 #: the battery a study runs without --battery: the Prius's, and another vehicle's
 DEFAULT_BATTERY = {"sequential": ("eq3", "physical"), "joint": ("both", "physical"),
-                   "powersplit": ("eq3", "physical"), "cabin": ("eq3", "physical")}
+                   "powersplit": ("eq3", "physical"), "cabin": ("eq3", "physical"), "solvers": ("eq3", "physical")}
 EQ3_REFUSED = r"^--battery eq3: Eq\. \(3\) is identified on the Prius, not on 2021 Hyundai Sonata Hybrid Blue; " \
               r"use --battery physical$"
 
