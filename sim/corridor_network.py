@@ -255,10 +255,23 @@ class CorridorFiles:
         SUMO network (``.net.xml``), including the fixed-time signal plans.
     routes : pathlib.Path
         Background demand, vehicle types and eco routes (``.rou.xml``).
+    eco_routes_file : pathlib.Path or None
+        On a user's network: the eco vehicles' type and route, loaded after ``routes``
+        (:func:`hevptm.sim.network.network_files`); None on the built-in corridor.
+    eco_route : hevptm.sim.network.EcoRoute or None
+        On a user's network: the eco route, its signals, geometry and elevation; None on the
+        built-in corridor.
     """
 
     net: Path
     routes: Path
+    eco_routes_file: Path | None = None
+    eco_route: object = None
+
+    @property
+    def on_network(self) -> bool:
+        """Whether these are a user's network (``--net``), not the built-in corridor."""
+        return self.eco_route is not None
 
 
 def corridor_files(plain_dir: Path | str = CORRIDOR_DIR, cache_dir: Path | str | None = None) -> CorridorFiles:

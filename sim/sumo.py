@@ -48,6 +48,8 @@ from .corridor_network import (
     default_cache_dir,
     sumo_binary,
 )
+from .network import ECO_ROUTE_ID as NETWORK_ECO_ROUTE
+from .network import ECO_TYPE_ID as NETWORK_ECO_TYPE
 from .sumo_records import DriverParams, EcoState, GridlockCriteria, GridlockError, SimulationTimeLimitError
 
 __all__ = [
@@ -66,6 +68,9 @@ ECO_TYPE = "eco"
 SAFE_SPEED_MODE = 31
 #: Lane-change mode 0: an eco vehicle keeps the lane it was released on.
 NO_LANE_CHANGE_MODE = 0
+#: Lane-change mode 1 (strategic changes only): on a user's network an eco route may turn, so an eco
+#: vehicle (and its twin) changes lane where its route requires it and nowhere else.
+STRATEGIC_LANE_CHANGE_MODE = 1
 #: SUMO's turn-signal bits (``vehicle.getSignals``).
 _BLINKER_RIGHT, _BLINKER_LEFT = 1, 2
 
@@ -148,14 +153,19 @@ class CorridorSimulation:
             raise ValueError(f"demand_scale must be > 0, got {demand_scale}")
         if not speed_tolerance_mps > 0:
             raise ValueError(f"speed_tolerance_mps must be > 0 m/s, got {speed_tolerance_mps}")
-        unknown = set(watch_directions) - set(ECO_ROUTES)
+        self.files = files if files is not None else corridor_files()
+        net = self.files.on_network
+        #: eco route id by direction (on a user's network: its one eco route, direction "eb")
+        self.eco_routes = {"eb": NETWORK_ECO_ROUTE} if net else dict(ECO_ROUTES)
+        self.eco_type = NETWORK_ECO_TYPE if net else ECO_TYPE
+        self.lane_change_mode = STRATEGIC_LANE_CHANGE_MODE if net else NO_LANE_CHANGE_MODE
+        unknown = set(watch_directions) - set(self.eco_routes)
         if unknown:
-            raise ValueError(f"watch_directions must be among {sorted(ECO_ROUTES)}, got {sorted(unknown)}")
+            raise ValueError(f"watch_directions must be among {sorted(self.eco_routes)}, got {sorted(unknown)}")
         self.seed = int(seed)
         self.max_time_s = float(max_time_s)
         self.step_s = float(step_s)
         self.demand_scale = float(demand_scale)
-        self.files = files if files is not None else corridor_files()
         self.gridlock = gridlock
         self.speed_tolerance_mps = float(speed_tolerance_mps)
         self.watch_directions = tuple(watch_directions)
@@ -195,7 +205,7 @@ class CorridorSimulation:
         cmd = [
             sumo_binary("sumo"),
             "--net-file", str(self.files.net),
-            "--route-files", str(self.files.routes),
+            "--route-files", ",".join(str(f) for f in (self.files.routes, self.files.eco_routes_file) if f),
             "--step-length", f"{self.step_s}",
             "--seed", str(self.seed),
             "--scale", f"{self.demand_scale}",
@@ -287,7 +297,7 @@ class CorridorSimulation:
                 track.inserted_s = now
                 track.progress_t = now
                 t.vehicle.setSpeedMode(vid, SAFE_SPEED_MODE)
-                t.vehicle.setLaneChangeMode(vid, NO_LANE_CHANGE_MODE)
+                t.vehicle.setLaneChangeMode(vid, self.lane_change_mode)
                 if track.driver is not None:
                     t.vehicle.setImperfection(vid, track.driver.sigma)
                     t.vehicle.setActionStepLength(vid, track.driver.action_step_s, True)
@@ -355,7 +365,7 @@ class CorridorSimulation:
         t = self._t
         route_edges = set()
         for d in self.watch_directions:
-            route_edges.update(t.route.getEdges(ECO_ROUTES[d]))
+            route_edges.update(t.route.getEdges(self.eco_routes[d]))
         for tls in t.trafficlight.getIDList():
             for k, links in enumerate(t.trafficlight.getControlledLinks(tls)):
                 for in_lane, out_lane, via in links:
@@ -427,10 +437,13 @@ class CorridorSimulation:
             Driver-model settings applied at insertion; default the ``eco`` vehicle type's
             (no imperfection).
         """
-        if direction not in ECO_ROUTES:
-            raise ValueError(f"direction must be one of {sorted(ECO_ROUTES)}, got {direction!r}")
-        if lane not in (0, 1):
+        if direction not in self.eco_routes:
+            raise ValueError(f"direction must be one of {sorted(self.eco_routes)}, got {direction!r}")
+        if not self.files.on_network and lane not in (0, 1):
             raise ValueError(f"lane must be 0 or 1 (two arterial lanes), got {lane!r}")
+        if self.files.on_network and lane not in range(self.files.eco_route.entry_lanes):
+            raise ValueError(f"lane must be in 0-{self.files.eco_route.entry_lanes - 1} (the lanes of the eco route's "
+                             f"first edge), got {lane!r}")
         now = self.time_s
         if not math.isfinite(depart_s) or depart_s < now - 1e-9:
             raise ValueError(f"depart_s must be >= the current time {now:.1f} s, got {depart_s}")
@@ -440,10 +453,10 @@ class CorridorSimulation:
         if vehicle_id in self._eco:
             raise ValueError(f"vehicle_id {vehicle_id!r} is already used")
         self._t.vehicle.add(
-            vehicle_id, ECO_ROUTES[direction], typeID=ECO_TYPE, depart=f"{depart_s:.3f}",
+            vehicle_id, self.eco_routes[direction], typeID=self.eco_type, depart=f"{depart_s:.3f}",
             departLane=str(lane), departPos="base", departSpeed="max",
         )
-        self._eco[vehicle_id] = _EcoTrack(ECO_ROUTES[direction], lane, float(depart_s), driver)
+        self._eco[vehicle_id] = _EcoTrack(self.eco_routes[direction], lane, float(depart_s), driver)
 
     def eco_ids(self) -> list[str]:
         """Ids of eco vehicles currently driving."""
@@ -678,6 +691,10 @@ class CorridorSimulation:
         if not nxt:
             raise TrafficError(f"vehicle {vehicle_id!r} has no traffic light ahead")
         dist, speed = float(nxt[0][2]), v.getSpeed(vehicle_id)
+        if self.files.on_network:  # the free speed of this approach: the route's, scaled by its speed limit
+            bar = self.approach_lanes(vehicle_id)
+            limit = self._t.lane.getMaxSpeed(bar[-1]) if bar else self.files.eco_route.speed_limit_mps
+            p = p.replace(free_speed_mps=p.free_speed_mps * limit / self.files.eco_route.speed_limit_mps)
         adjacent = self.bsms_adjacent(vehicle_id) if p.lane_change_gain_veh < LANE_CHANGES_OFF_VEH else []
         return predict_queue(self.time_s, dist, speed, self.bsms_ahead(vehicle_id), self.spat_for_vehicle(vehicle_id),
                              p, adjacent=adjacent)

@@ -98,6 +98,7 @@ import contextlib
 import itertools
 import time
 from dataclasses import asdict, dataclass, fields
+from pathlib import Path
 
 import pandas as pd
 
@@ -199,12 +200,53 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
                              f"prediction), spat (SPaT, no queue prediction), none (no V2I: the signal's colour within "
                              f"the sight distance, data/corridor/ecodrive.yaml) (default {d.info}); several: one "
                              f"study each")
+    add_network_arguments(parser)
     add_battery_argument(parser)
     parser.add_argument("--retry-failed", action="store_true",
                         help="simulate again the vehicles that failed (gridlock) in an earlier run in --out")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     engines.add_engine_arguments(parser)
     return parser
+
+
+def add_network_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add ``--net/--routes/--eco-route/--eco-from/--eco-to`` (a user's network, :mod:`hevptm.sim.network`)."""
+    g = parser.add_argument_group("a user's network (instead of the built-in corridor)")
+    g.add_argument("--net", default=None, metavar="NET.net.xml",
+                   help="SUMO network with fixed-time (static) signals; needs --routes and the eco route")
+    g.add_argument("--routes", default=None, metavar="ROUTES.rou.xml",
+                   help="background demand on --net (flows, trips or vehicles, with their vehicle types)")
+    g.add_argument("--eco-route", default=None, metavar='"EDGE EDGE ..."',
+                   help="the eco vehicles' route: its edges in order, with at least one signal on it")
+    g.add_argument("--eco-from", default=None, metavar="EDGE",
+                   help="instead of --eco-route: first edge (with --eco-to; SUMO's shortest path between them)")
+    g.add_argument("--eco-to", default=None, metavar="EDGE", help="last edge of the eco route (with --eco-from)")
+    return parser
+
+
+#: The options of a user's network, as :func:`~hevptm.studies.corridor_config.load_settings` takes them.
+NETWORK_OPTIONS = ("net", "routes", "eco_route", "eco_from", "eco_to")
+
+
+def network_of(config) -> dict | None:
+    """The user's network of a configuration with the :data:`NETWORK_OPTIONS` fields (None: the
+    built-in corridor); the pairing of the options is checked (one line naming the option)."""
+    given = {k: getattr(config, k) for k in NETWORK_OPTIONS if getattr(config, k) is not None}
+    if not given:
+        return None
+    if "net" not in given:
+        raise ParameterError(f"--{sorted(given)[0].replace('_', '-')} needs --net (a user's network)")
+    if "routes" not in given:
+        raise ParameterError("--net needs --routes (the background demand on that network)")
+    if "eco_route" not in given and not ("eco_from" in given and "eco_to" in given):
+        raise ParameterError("--net needs the eco route: --eco-route \"EDGE EDGE ...\" or --eco-from EDGE --eco-to EDGE")
+    if "eco_route" in given and ("eco_from" in given or "eco_to" in given):
+        raise ParameterError("--eco-route: give the route's edges or --eco-from/--eco-to, not both")
+    for k in ("net", "routes"):
+        if not Path(str(given[k])).expanduser().is_file():
+            raise ParameterError(f"--{k}: file {given[k]} not found")
+    return {k: (str(Path(str(v)).expanduser().resolve()) if k in ("net", "routes") else
+                (" ".join(v) if isinstance(v, (list, tuple)) else str(v))) for k, v in given.items()}
 
 
 @dataclass(frozen=True)
@@ -234,6 +276,11 @@ class Config(StudyConfig):
     controller: str | None = None
     battery: str | None = None
     info: tuple | None = None
+    net: str | None = None
+    routes: str | None = None
+    eco_route: str | None = None
+    eco_from: str | None = None
+    eco_to: str | None = None
     retry_failed: bool = False
     no_plot: bool = False
     quiet: bool = False
@@ -256,7 +303,13 @@ class Config(StudyConfig):
         if any(len(set(getattr(self, n))) != len(getattr(self, n)) for n in self.MULTI_VALUED):
             *head, last = self.MULTI_VALUED
             raise ParameterError(f"{', '.join(head)} and {last} must not repeat a value")
+        network_of(self)
         self.studies()
+
+    def key_dict(self) -> dict:
+        """The configuration of the run directory (the network options only when given, so that the
+        built-in corridor's is what it was)."""
+        return {k: v for k, v in super().key_dict().items() if k not in NETWORK_OPTIONS or v is not None}
 
     def studies(self) -> list[CorridorConfig]:
         """One :class:`CorridorConfig` per twin driver, communication range and information level
@@ -315,7 +368,8 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     cfgs = config.studies()
     opts = dict(no_plot=config.no_plot, retry_failed=config.retry_failed, quiet=config.quiet)
     make = lambda: contextlib.nullcontext(engine)  # noqa: E731
-    settings = load_settings(direction=cfgs[0].direction)
+    network = network_of(config)
+    settings = load_settings(direction=cfgs[0].direction, network=network)
     for cfg in cfgs:
         check_inputs(cfg, settings)
     out = rd.path
@@ -325,7 +379,8 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
                      c, settings) for c in cfgs]
     arguments = [asdict(c) for c in cfgs]
     # the README's promise: a directory of other arguments is refused, not replaced
-    rd.check_arguments(arguments[0] if not multi else {"studies": arguments}, what="corridor study")
+    checked = arguments[0] if not multi else {"studies": arguments}
+    rd.check_arguments(dict(checked, network=network) if network else checked, what="corridor study")
     fleet = run_studies(rd, studies, make, retry_failed=opts["retry_failed"], quiet=opts["quiet"])
     summaries, files = [], []
     for st in studies:

@@ -30,6 +30,7 @@ from hevptm.formulations.speed_profile import DrivingLimits, min_stopping_distan
 from hevptm.control.ecodrive import EcoDriveParams, load_ecodrive_params
 from hevptm.control.information import INFO_LEVELS, InformationParams, load_information_params
 from hevptm.sim.corridor_network import CORRIDOR_DIR, CorridorFiles, TrafficError, corridor_files, route_speed_limit_mps
+from hevptm.sim.network import jam_spacing_m, load_network_params, network_files, read_eco_route
 from hevptm.sim.sumo import DriverParams
 
 __all__ = ["STUDY_FILE", "CALIBRATION_FILE", "TWIN_DRIVERS", "DESIGNS", "CONTROLLERS", "ATTEMPT_SEED_STRIDE", "CorridorRunFailed",
@@ -222,16 +223,46 @@ def _twin_drivers(doc: dict, f: Path) -> dict:
     return drivers
 
 
+def _network_settings(network: dict, queue: QueueModelParams, direction: str):
+    """The files, speed limit and queue constants of a study on a user's network (``network``: ``net``,
+    ``routes``, ``eco_route`` or ``eco_from``/``eco_to``, as the command line gives them).
+
+    The queue constants calibrated on the built-in corridor are carried over: the jam spacing is the
+    demand's vehicle types' (length + minimum gap), the free speed the calibrated one scaled by the
+    route's speed limit over the built-in corridor's (per approach, by its limit:
+    :meth:`hevptm.sim.sumo.CorridorSimulation.predict_queue`)."""
+    if direction != "eb":
+        raise ParameterError("--direction applies to the built-in corridor only; with --net the eco route sets it "
+                             "(leave --direction at eb)")
+    params = load_network_params()
+    route = read_eco_route(network["net"], network.get("eco_route"), network.get("eco_from"), network.get("eco_to"),
+                           params)
+    files = network_files(network["net"], network["routes"], route)
+    calibrated_limit = route_speed_limit_mps("eb", CORRIDOR_DIR)
+    queue = queue.replace(jam_spacing_m=jam_spacing_m(files.routes, params),
+                          free_speed_mps=queue.free_speed_mps * route.speed_limit_mps / calibrated_limit)
+    return files, route.speed_limit_mps, queue
+
+
 def load_settings(study_file: str | Path | None = None, plain_dir: Path | str = CORRIDOR_DIR,
-                  files: CorridorFiles | None = None, direction: str = "eb") -> CorridorSettings:
-    """Build :class:`CorridorSettings` from ``data/`` (or the files given)."""
+                  files: CorridorFiles | None = None, direction: str = "eb",
+                  network: dict | None = None) -> CorridorSettings:
+    """Build :class:`CorridorSettings` from ``data/`` (or the files given).
+
+    ``network``: a user's network instead of the built-in corridor, ``{"net", "routes", "eco_route"}``
+    or ``{"net", "routes", "eco_from", "eco_to"}`` (paths and edge ids; see :mod:`hevptm.sim.network`);
+    a network the study cannot use raises :class:`~hevptm.sim.network.NetworkError`."""
     f = Path(study_file) if study_file else data_path(STUDY_FILE)
     doc = read_param_file(f)
-    v_lim = route_speed_limit_mps(direction, plain_dir)
+    queue = load_queue_params()
+    if network:
+        files, v_lim, queue = _network_settings(network, queue, direction)
+    else:
+        v_lim = route_speed_limit_mps(direction, plain_dir)
     lim = read_limit_defaults()
     return CorridorSettings(
         ecodrive=load_ecodrive_params(),
-        queue=load_queue_params(),
+        queue=queue,
         limits=DrivingLimits(v_lim, lim["a_max_mps2"], lim["b_max_mps2"], lim["j_max_mps3"], lim["min_cruise_frac"]),
         scenario=load_scenario(),
         twin_drivers=_twin_drivers(doc, f),
@@ -254,6 +285,13 @@ def check_inputs(cfg: CorridorConfig, settings: CorridorSettings) -> None:
                              "python -m hevptm.studies.twin_calibration fits and writes it")
     lim = settings.limits
     d_min = min_stopping_distance_m(settings.speed_limit_mps, lim.b_max_mps2, lim.j_max_mps3)
+    route = getattr(settings.files, "eco_route", None)
+    if route is not None and route.first_stop_bar_m() < d_min:
+        first = route.signals[0]
+        raise ParameterError(
+            f"--eco-route: the route reaches its first signal ({first.tls_id}) after {first.stop_bar_m:.1f} m, shorter "
+            f"than the stopping distance at its speed limit, {d_min:.1f} m ({settings.speed_limit_mps:g} m/s); start "
+            "the route further upstream")
     sight = settings.information.sight_distance_m
     if cfg.info == "none" and sight < d_min:
         raise ParameterError(

@@ -42,12 +42,14 @@ VEHICLE_COLUMNS = [
 OVERRIDE_COLUMNS = ["vehicle_id", "t_start_s", "t_end_s", "duration_s", "max_deficit_mps", "tls_id"]
 
 
-def score_vehicle(meta: dict, eco_result, base_result, scoring: ScoringParams, scenario: Scenario) -> dict:
+def score_vehicle(meta: dict, eco_result, base_result, scoring: ScoringParams, scenario: Scenario,
+                  route=None) -> dict:
     """Task: one vehicle's record from the results of its eco and baseline runs (see
-    :func:`vehicle_record`); the traces come back as CSV text (``trace_csv``) for the caller
-    to save, byte for byte what was scored."""
+    :func:`vehicle_record`; ``route``: the eco route of a user's network, for the grade); the traces
+    come back as CSV text (``trace_csv``) for the caller to save, byte for byte what was scored."""
     vid = meta["vehicle_id"]
-    rec = vehicle_record(meta, eco_result[0][vid], base_result[0][vid], None, scoring, scenario, as_saved=True)
+    rec = vehicle_record(meta, eco_result[0][vid], base_result[0][vid], None, scoring, scenario, as_saved=True,
+                         route=route)
     rec.pop("traces")
     return rec
 
@@ -71,15 +73,25 @@ def count_stops(v_mps, stop_mps: float, go_mps: float) -> int:
     return n
 
 
-def trace_1s(traj: pd.DataFrame) -> pd.DataFrame:
+def trace_1s(traj: pd.DataFrame, route=None) -> pd.DataFrame:
     """1-s trace of a 0.1-s trajectory, for scoring and saving.
+
+    Parameters
+    ----------
+    traj : pandas.DataFrame
+        The 0.1-s trajectory (``t_s, pos_m, v_mps, v_cmd_mps, override``).
+    route : hevptm.sim.network.EcoRoute, optional
+        The eco route of a user's network: the trace then carries its ``grade_pct`` at the
+        trace's positions (:meth:`~hevptm.sim.network.EcoRoute.grade_pct`); None (the built-in
+        corridor, flat): no grade column.
 
     Returns
     -------
     pandas.DataFrame
         ``t_s`` (from 0) [s] and ``v_mps`` [m/s] from :func:`resample_trace` (linear), plus
         ``t_abs_s`` (simulation time) [s], ``pos_m`` [m], ``v_cmd_mps`` (command at that second,
-        NaN when SUMO drives) [m/s] and ``override`` (any override in the following second).
+        NaN when SUMO drives) [m/s], ``override`` (any override in the following second) and, on a
+        user's network, ``grade_pct`` [%].
     """
     t = traj["t_s"].to_numpy(float)
     tr = resample_trace(t, traj["v_mps"].to_numpy(float))
@@ -91,6 +103,8 @@ def trace_1s(traj: pd.DataFrame) -> pd.DataFrame:
     sec = np.floor((t - t[0]) + 1e-6).astype(int)
     ov = pd.Series(traj["override"].to_numpy(bool)).groupby(sec).any()
     tr["override"] = ov.reindex(range(len(tr)), fill_value=False).to_numpy().astype(int)
+    if route is not None:
+        tr["grade_pct"] = np.round(route.grade_pct(tr["pos_m"].to_numpy(float)), 4)
     return tr
 
 
@@ -100,7 +114,10 @@ def trace_csv(trace: pd.DataFrame) -> str:
 
 
 def baseline_replay(trace: pd.DataFrame, scenario: Scenario):
-    return simulate(trace[["t_s", "v_mps"]], ConstantSetpointAC.from_scenario(scenario),
+    """The plant simulation of a 1-s trace (with its ``grade_pct`` if it carries one) under the
+    constant set-point A/C and the rule-based split of ``scenario``."""
+    cols = ["t_s", "v_mps"] + [c for c in ("grade_pct",) if c in trace.columns]
+    return simulate(trace[cols], ConstantSetpointAC.from_scenario(scenario),
                     RuleBasedSplit.from_scenario(scenario), scenario)
 
 
@@ -145,7 +162,7 @@ def scored_fields(sb: dict, se: dict) -> dict:
 
 
 def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path | None,
-                   scoring: ScoringParams, scenario: Scenario, as_saved: bool | None = None) -> dict:
+                   scoring: ScoringParams, scenario: Scenario, as_saved: bool | None = None, route=None) -> dict:
     """Resample, save (or render), read back and score one vehicle's pair of traces; its record.
 
     Parameters
@@ -163,6 +180,8 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
     as_saved : bool, optional
         Score the traces as parsed back from their CSV text (default: when ``out_dir`` is
         given); otherwise the in-memory 1-s traces are scored and returned.
+    route : hevptm.sim.network.EcoRoute, optional
+        The eco route of a user's network: the traces carry its grade (:func:`trace_1s`).
 
     Returns
     -------
@@ -176,7 +195,7 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
     as_saved = out_dir is not None if as_saved is None else bool(as_saved)
     traces, texts = {}, {}
     for run in (base, eco):
-        tr = trace_1s(run.trajectory)
+        tr = trace_1s(run.trajectory, route)
         text = trace_csv(tr)
         if out_dir is not None:
             io.atomic_write_text(Path(out_dir) / "traces" / f"{vid}_{run.mode}.csv", text)

@@ -295,7 +295,7 @@ class _Fleet:
         if not errors:
             meta = dict(v.meta, sumo_seed=v.seed, attempt=v.attempt)
             self.eng.submit(score_vehicle, meta, v.eco, v.base, v.study.settings.scoring, self._scenario(v.study),
-                            key=f"score-{_fp(v.unit, v.key)}-{v.attempt}", meta={"kind": "score", "vehicle": v},
+                            getattr(v.study.settings.files, "eco_route", None), key=f"score-{_fp(v.unit, v.key)}-{v.attempt}", meta={"kind": "score", "vehicle": v},
                             priority=1)
             self.pb.total += 1
             self.pb.refresh()
