@@ -115,10 +115,8 @@ def simulate_run(sumo_seed: int, releases, eco_ids, cfg, settings) -> tuple[dict
     watch = eco or ids
     with CorridorSimulation(seed=int(sumo_seed), max_time_s=cap, demand_scale=cfg.demand_scale,
                             files=settings.files, watch_directions=(cfg.direction,)) as sim:
-        entry = settings.files.eco_route.entry_lanes if sim.files.on_network else 2
         for vid, rel, lane in releases:
-            lane = min(lane, entry - 1)  # a user's route may start on a one-lane edge
-            sim.release_eco(vid, rel, lane=lane, direction=cfg.direction, driver=None if vid in driven else twin)
+            sim.release_eco(vid, rel, lane=sim.entry_lane(lane), direction=cfg.direction, driver=None if vid in driven else twin)
         driver = (EcoDriver(information_view(sim, cfg.info, settings.information),
                             planning_range_m(cfg.info, cfg.comm_range_m, settings.information), settings.ecodrive,
                             settings.queue, settings.limits, settings.scenario.plant, info=cfg.info)

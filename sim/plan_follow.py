@@ -264,7 +264,7 @@ def drive_plan(v_mps, *, seed: int, release_s: float, lane: int, eco: EcoDrivePa
     cap = max_time_s if max_time_s is not None else float(release_s) + plan.duration_s + 600.0
     with CorridorSimulation(seed=int(seed), max_time_s=cap, demand_scale=demand_scale, files=files,
                             watch_directions=(direction,)) as sim:
-        sim.release_eco(vehicle_id, float(release_s), lane=int(lane), direction=direction)
+        sim.release_eco(vehicle_id, float(release_s), lane=sim.entry_lane(int(lane)), direction=direction)
         follower = PlanFollower(sim, vehicle_id, plan, params, eco, limits, t0_s)
         sim.run_until(math.floor(float(release_s) / sim.step_s) * sim.step_s)
         while not sim.has_arrived(vehicle_id):

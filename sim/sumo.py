@@ -458,6 +458,11 @@ class CorridorSimulation:
         )
         self._eco[vehicle_id] = _EcoTrack(self.eco_routes[direction], lane, float(depart_s), driver)
 
+    def entry_lane(self, lane: int) -> int:
+        """The entry lane a study's lane (0 or 1) stands for: itself on the built-in corridor, the nearest
+        lane of the eco route's first edge on a user's network (which may have one lane)."""
+        return min(int(lane), self.files.eco_route.entry_lanes - 1) if self.files.on_network else int(lane)
+
     def eco_ids(self) -> list[str]:
         """Ids of eco vehicles currently driving."""
         return [v for v, tr in self._eco.items() if not math.isnan(tr.inserted_s) and math.isnan(tr.arrived_s)]

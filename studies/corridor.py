@@ -98,7 +98,6 @@ import contextlib
 import itertools
 import time
 from dataclasses import asdict, dataclass, fields
-from pathlib import Path
 
 import pandas as pd
 
@@ -129,7 +128,10 @@ from .corridor_config import (
     SavedStateError,
     ScoringParams,
     check_inputs,
+    NETWORK_OPTIONS,
+    NetworkOptions,
     load_settings,
+    network_of,
     release_schedule,
 )
 from .corridor_plots import plot_ranges
@@ -147,7 +149,7 @@ from .corridor_vehicle import (
     vehicle_record,
 )
 from .fleet import RUN_ERRORS, FleetResult, Study, fleet_timings, run_studies
-from .options import add_battery_argument, integer
+from .options import add_battery_argument, add_network_arguments, integer
 from .protocol import StudyConfig, Summary, execute
 
 #: The study's API (defined in the modules above, importable from here).
@@ -209,48 +211,8 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
     return parser
 
 
-def add_network_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    """Add ``--net/--routes/--eco-route/--eco-from/--eco-to`` (a user's network, :mod:`hevptm.sim.network`)."""
-    g = parser.add_argument_group("a user's network (instead of the built-in corridor)")
-    g.add_argument("--net", default=None, metavar="NET.net.xml",
-                   help="SUMO network with fixed-time (static) signals; needs --routes and the eco route")
-    g.add_argument("--routes", default=None, metavar="ROUTES.rou.xml",
-                   help="background demand on --net (flows, trips or vehicles, with their vehicle types)")
-    g.add_argument("--eco-route", default=None, metavar='"EDGE EDGE ..."',
-                   help="the eco vehicles' route: its edges in order, with at least one signal on it")
-    g.add_argument("--eco-from", default=None, metavar="EDGE",
-                   help="instead of --eco-route: first edge (with --eco-to; SUMO's shortest path between them)")
-    g.add_argument("--eco-to", default=None, metavar="EDGE", help="last edge of the eco route (with --eco-from)")
-    return parser
-
-
-#: The options of a user's network, as :func:`~hevptm.studies.corridor_config.load_settings` takes them.
-NETWORK_OPTIONS = ("net", "routes", "eco_route", "eco_from", "eco_to")
-
-
-def network_of(config) -> dict | None:
-    """The user's network of a configuration with the :data:`NETWORK_OPTIONS` fields (None: the
-    built-in corridor); the pairing of the options is checked (one line naming the option)."""
-    given = {k: getattr(config, k) for k in NETWORK_OPTIONS if getattr(config, k) is not None}
-    if not given:
-        return None
-    if "net" not in given:
-        raise ParameterError(f"--{sorted(given)[0].replace('_', '-')} needs --net (a user's network)")
-    if "routes" not in given:
-        raise ParameterError("--net needs --routes (the background demand on that network)")
-    if "eco_route" not in given and not ("eco_from" in given and "eco_to" in given):
-        raise ParameterError("--net needs the eco route: --eco-route \"EDGE EDGE ...\" or --eco-from EDGE --eco-to EDGE")
-    if "eco_route" in given and ("eco_from" in given or "eco_to" in given):
-        raise ParameterError("--eco-route: give the route's edges or --eco-from/--eco-to, not both")
-    for k in ("net", "routes"):
-        if not Path(str(given[k])).expanduser().is_file():
-            raise ParameterError(f"--{k}: file {given[k]} not found")
-    return {k: (str(Path(str(v)).expanduser().resolve()) if k in ("net", "routes") else
-                (" ".join(v) if isinstance(v, (list, tuple)) else str(v))) for k, v in given.items()}
-
-
 @dataclass(frozen=True)
-class Config(StudyConfig):
+class Config(NetworkOptions, StudyConfig):
     """Options of ``hevptm corridor``: the settings of :class:`CorridorConfig` (``None``: the
     default of ``data/corridor/study.yaml``), where ``comm_range_m``, ``twin_driver`` and ``info`` may
     hold several values (one study per combination, :meth:`studies`), and the run's options."""
@@ -276,11 +238,6 @@ class Config(StudyConfig):
     controller: str | None = None
     battery: str | None = None
     info: tuple | None = None
-    net: str | None = None
-    routes: str | None = None
-    eco_route: str | None = None
-    eco_from: str | None = None
-    eco_to: str | None = None
     retry_failed: bool = False
     no_plot: bool = False
     quiet: bool = False
@@ -303,13 +260,8 @@ class Config(StudyConfig):
         if any(len(set(getattr(self, n))) != len(getattr(self, n)) for n in self.MULTI_VALUED):
             *head, last = self.MULTI_VALUED
             raise ParameterError(f"{', '.join(head)} and {last} must not repeat a value")
-        network_of(self)
+        self.network()
         self.studies()
-
-    def key_dict(self) -> dict:
-        """The configuration of the run directory (the network options only when given, so that the
-        built-in corridor's is what it was)."""
-        return {k: v for k, v in super().key_dict().items() if k not in NETWORK_OPTIONS or v is not None}
 
     def studies(self) -> list[CorridorConfig]:
         """One :class:`CorridorConfig` per twin driver, communication range and information level
@@ -368,7 +320,7 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     cfgs = config.studies()
     opts = dict(no_plot=config.no_plot, retry_failed=config.retry_failed, quiet=config.quiet)
     make = lambda: contextlib.nullcontext(engine)  # noqa: E731
-    network = network_of(config)
+    network = config.network()
     settings = load_settings(direction=cfgs[0].direction, network=network)
     for cfg in cfgs:
         check_inputs(cfg, settings)

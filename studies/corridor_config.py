@@ -35,7 +35,7 @@ from hevptm.sim.sumo import DriverParams
 
 __all__ = ["STUDY_FILE", "CALIBRATION_FILE", "TWIN_DRIVERS", "DESIGNS", "CONTROLLERS", "ATTEMPT_SEED_STRIDE", "CorridorRunFailed",
            "SavedStateError", "CorridorConfig", "ScoringParams", "CorridorSettings", "load_settings", "check_inputs",
-           "release_schedule"]
+           "release_schedule", "NETWORK_OPTIONS", "NetworkOptions", "network_of"]
 
 #: Defaults of the study and the twins' drivers (inside the ``hevptm.data`` package).
 STUDY_FILE = "corridor/study.yaml"
@@ -325,3 +325,49 @@ def release_schedule(cfg: CorridorConfig) -> pd.DataFrame:
         rows.append(dict(vehicle_id=f"veh_{i:03d}", index=i, batch=b, slot=j, sumo_seed=cfg.sumo_seed(b),
                          release_s=round(rel, 1), lane=lane))
     return pd.DataFrame(rows)
+
+
+#: The options of a user's network, as :func:`~hevptm.studies.corridor_config.load_settings` takes them.
+NETWORK_OPTIONS = ("net", "routes", "eco_route", "eco_from", "eco_to")
+
+
+def network_of(config) -> dict | None:
+    """The user's network of a configuration with the :data:`NETWORK_OPTIONS` fields (None: the
+    built-in corridor); the pairing of the options is checked (one line naming the option)."""
+    given = {k: getattr(config, k) for k in NETWORK_OPTIONS if getattr(config, k) is not None}
+    if not given:
+        return None
+    if "net" not in given:
+        raise ParameterError(f"--{sorted(given)[0].replace('_', '-')} needs --net (a user's network)")
+    if "routes" not in given:
+        raise ParameterError("--net needs --routes (the background demand on that network)")
+    if "eco_route" not in given and not ("eco_from" in given and "eco_to" in given):
+        raise ParameterError("--net needs the eco route: --eco-route \"EDGE EDGE ...\" or --eco-from EDGE --eco-to EDGE")
+    if "eco_route" in given and ("eco_from" in given or "eco_to" in given):
+        raise ParameterError("--eco-route: give the route's edges or --eco-from/--eco-to, not both")
+    for k in ("net", "routes"):
+        if not Path(str(given[k])).expanduser().is_file():
+            raise ParameterError(f"--{k}: file {given[k]} not found")
+    return {k: (str(Path(str(v)).expanduser().resolve()) if k in ("net", "routes") else
+                (" ".join(v) if isinstance(v, (list, tuple)) else str(v))) for k, v in given.items()}
+
+
+@dataclass(frozen=True)
+class NetworkOptions:
+    """The options of a user's network (``--net/--routes/--eco-route/--eco-from/--eco-to``) of a
+    study's ``Config`` (put first among its bases): left ``None``, the built-in corridor, and the run
+    directory's configuration (:meth:`key_dict`) is the built-in corridor's as it was."""
+
+    net: str | None = None
+    routes: str | None = None
+    eco_route: str | None = None
+    eco_from: str | None = None
+    eco_to: str | None = None
+
+    def network(self) -> dict | None:
+        """The user's network (:func:`network_of`), None for the built-in corridor."""
+        return network_of(self)
+
+    def key_dict(self) -> dict:
+        """The configuration of the run directory, with the network options only when given."""
+        return {k: v for k, v in super().key_dict().items() if k not in NETWORK_OPTIONS or v is not None}

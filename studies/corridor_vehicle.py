@@ -229,7 +229,8 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
 
 def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = "eb",
                        comm_range_m: float | None = None, demand_scale: float | None = None,
-                       twin_driver: str | None = None, engine: engines.Engine | None = None):
+                       twin_driver: str | None = None, engine: engines.Engine | None = None,
+                       network: dict | None = None):
     """One eco vehicle and its twin, alone in the background traffic, at 1 s.
 
     Runs two corridor simulations with SUMO seed ``seed`` (eco and twin; two tasks on ``engine``
@@ -250,6 +251,10 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
         study's (``study.yaml``).
     engine : Engine, optional
         Where the two runs go (:mod:`hevptm.studies.engine`).
+    network : dict, optional
+        A user's network (``net``, ``routes``, ``eco_route`` or ``eco_from``/``eco_to``;
+        :func:`~hevptm.studies.corridor_config.load_settings`) instead of the built-in corridor; the
+        lane is then clipped to the lanes of the route's first edge and the traces carry its grade.
 
     Returns
     -------
@@ -269,7 +274,7 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
         if v is not None:
             over[k] = v
     cfg = CorridorConfig.defaults(**over)
-    settings = load_settings(direction=cfg.direction)
+    settings = load_settings(direction=cfg.direction, network=network)
     check_inputs(cfg, settings)
     rel = [("veh", float(release_s), int(lane))]
     if engine is None:
@@ -281,7 +286,8 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
         done = {t.key: t.result() for t in engine.as_completed()}
         eco, base = done[te.key], done[tb.key]
     meta = dict(vehicle_id="veh", batch=0, sumo_seed=int(seed), release_s=float(release_s), lane=int(lane))
-    rec = vehicle_record(meta, eco[0]["veh"], base[0]["veh"], None, settings.scoring, settings.scenario)
+    rec = vehicle_record(meta, eco[0]["veh"], base[0]["veh"], None, settings.scoring, settings.scenario,
+                         route=settings.files.eco_route)
     info = dict(rec["row"], crossings=rec["crossings"], overrides=rec["overrides"], plans=rec["plans"],
                 predictions=rec["predictions"])
     return rec["traces"]["baseline"], rec["traces"]["eco"], info

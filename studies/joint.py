@@ -104,9 +104,10 @@ from hevptm.solvers.joint import refine_fixed_modes, solve_joint, solve_stage1, 
 from . import engine as engines
 from . import rundir
 from .corridor import CorridorConfig, load_settings, one_vehicle_traces, trace_1s
+from .corridor_config import NetworkOptions
 from .joint_report import write_run
-from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, batteries_of, integer,
-                      scenario_from_args)
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_network_arguments,
+                      batteries_of, integer, scenario_from_args)
 from .progress import Steps
 from .protocol import StudyConfig, Summary
 from .ranking import marginal_figures, rank_runs
@@ -137,8 +138,9 @@ RELAXATION_NOTE = ("the relaxation (engine mode in [0, 1], perspective fuel mode
 
 
 @dataclass(frozen=True)
-class Config(StudyConfig):
-    """Options of ``hevptm joint`` (see :func:`add_joint_arguments`); ``None``: the value of
+class Config(NetworkOptions, StudyConfig):
+    """Options of ``hevptm joint`` (see :func:`add_joint_arguments`; ``--net/--routes/--eco-route``: the
+    corridor vehicle on a user's network, with ``--source corridor``); ``None``: the value of
     ``data/`` (the corridor vehicle: ``data/corridor/study.yaml``; ``soc_tol``: the plant's
     ``accounting.soc_tol_pct``; the comfort band: ``data/scenario.yaml``) or, for ``duration``,
     300 s of a cycle and the whole corridor trip."""
@@ -168,6 +170,10 @@ class Config(StudyConfig):
     def data_defaults(self) -> dict:
         mv = main_vehicle()
         return {"seed": mv.seed, "release": mv.release_s, "lane": mv.lane}
+
+    def _check(self) -> None:
+        if self.network() is not None and self.source != "corridor":
+            raise ParameterError("--net applies to --source corridor (the corridor vehicle on a user's network)")
 
 
 @dataclass
@@ -222,6 +228,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
+    add_network_arguments(parser)
     add_battery_argument(parser, allow_both=True)
     return parser
 
@@ -266,7 +273,7 @@ def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, window
 
 
 def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
-                  duration_s: int | None = None) -> JointCase:
+                  duration_s: int | None = None, network: dict | None = None) -> JointCase:
     """The main study's corridor vehicle: the same green windows, distance and time as Stage I.
 
     ``seed``, ``release_s`` and ``lane`` default to :func:`~hevptm.studies.sequential.main_vehicle`'s.
@@ -275,14 +282,15 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     stop-bar crossing recorded by :func:`hevptm.studies.corridor.one_vehicle_traces`); the stop-bar
     positions are where Stage I's as-driven trace crossed them (its distance at the crossing time,
     in the plant's convention), so that trace meets the task.  ``duration_s`` (default: the whole
-    trip) keeps the first seconds of the trip, with the stop bars crossed in them.
+    trip) keeps the first seconds of the trip, with the stop bars crossed in them.  ``network``: a
+    user's network (:func:`~hevptm.studies.corridor_config.network_of`) instead of the built-in corridor.
     """
     mv = main_vehicle()
     seed = mv.seed if seed is None else seed
     release_s = mv.release_s if release_s is None else release_s
     lane = mv.lane if lane is None else lane
     if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane)
+        traces = one_vehicle_traces(seed, release_s, lane, network=network)
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):
@@ -312,7 +320,8 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     return JointCase(f"corridor seed {seed} release {release_s:g} s lane {lane}{window}", task, ref,
                      {"source": "corridor", "seed": int(seed), "release_s": float(release_s), "lane": int(lane),
                       "t0_abs_s": float(t_abs[0]), "duration_s": len(v), "trip_s": n_trip,
-                      "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy()})
+                      "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy(),
+                      **({"network": network} if network else {})})
 
 
 @dataclass
@@ -354,14 +363,14 @@ def drive(v_mps, case: JointCase, memo: dict | None = None, label: str = "", pro
     if memo is not None and key in memo:
         return memo[key]
     cfg = CorridorConfig.defaults(n_vehicles=1, direction=case.info.get("direction", "eb"))
-    st = load_settings(direction=cfg.direction)
+    st = load_settings(direction=cfg.direction, network=case.info.get("network"))
     _print(f"driving the {label or 'speed'} plan through SUMO (seed {case.info['seed']}, release "
            f"{case.info['release_s']:g} s, lane {case.info['lane']}) ...", progress)
     d = drive_plan(v, seed=case.info["seed"], release_s=case.info["release_s"], lane=case.info["lane"],
                    eco=st.ecodrive, limits=st.limits, t0_s=case.info["t0_abs_s"], direction=cfg.direction,
                    max_time_s=case.info["release_s"] + cfg.trip_budget_s, demand_scale=cfg.demand_scale,
                    files=st.files)
-    tr = trace_1s(d.trajectory)
+    tr = trace_1s(d.trajectory, st.files.eco_route)
     dep = plan_departure(v, d, case.task.arrivals, tr["v_mps"].to_numpy(float))
     out = DrivenPlan(v, tr, dep, d)
     if memo is not None:
@@ -502,7 +511,7 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
 def study(config: Config, out_dir, engine: engines.Engine | None = None, case: JointCase | None = None,
           progress: bool = True) -> Summary:
     """The study of ``config`` written into ``out_dir`` (on ``case`` if given); see :func:`run_joint`."""
-    a = config.as_dict()
+    a = dict(config.as_dict(), network=config.network())
     corridor = (case.info.get("source") if case is not None else a["source"]) == "corridor"
     with Steps(_estimated_steps(a, corridor), "joint", quiet=bool(a["quiet"]) or not progress,
                prefix="  joint: ") as steps:
@@ -519,7 +528,8 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
         return None
     with rundir.open_run(where, "sequential", option="--vehicle-run", reopen=True) as vrd:
         with engines.Engine() if engine is None else contextlib.nullcontext(engine) as eng:
-            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True)
+            return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True,
+                                  network=a.get("network"))
 
 
 def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine: engines.Engine | None = None) -> dict:
@@ -548,7 +558,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
                               windows)
         elif a["source"] == "corridor":
             case = corridor_case(a["seed"], a["release"], a["lane"], traces=_corridor_traces(a, engine, progress),
-                                 duration_s=a["duration"])
+                                 duration_s=a["duration"], network=a.get("network"))
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)

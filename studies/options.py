@@ -21,7 +21,7 @@ from hevptm.formulations.vehicles import VEHICLE_HELP
 
 __all__ = ["add_cycle_argument", "add_ambient_arguments", "add_soc0_argument", "add_set_point_argument",
            "add_comfort_arguments",
-           "add_battery_argument", "add_vehicle_argument", "batteries_of", "int_at_least", "integer", "scenario_from_args"]
+           "add_battery_argument", "add_vehicle_argument", "add_network_arguments", "batteries_of", "int_at_least", "integer", "scenario_from_args"]
 
 
 class _DeprecatedAlias(argparse.Action):
@@ -183,3 +183,18 @@ def int_at_least(lo: int, hi: int | None = None, why: str = ""):
 
     parse.__name__ = f"integer {allowed}"
     return parse
+
+
+def add_network_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add ``--net/--routes/--eco-route/--eco-from/--eco-to`` (a user's network, :mod:`hevptm.sim.network`)."""
+    g = parser.add_argument_group("a user's network (instead of the built-in corridor)")
+    g.add_argument("--net", default=None, metavar="NET.net.xml",
+                   help="SUMO network with fixed-time (static) signals; needs --routes and the eco route")
+    g.add_argument("--routes", default=None, metavar="ROUTES.rou.xml",
+                   help="background demand on --net (flows, trips or vehicles, with their vehicle types)")
+    g.add_argument("--eco-route", default=None, metavar='"EDGE EDGE ..."',
+                   help="the eco vehicles' route: its edges in order, with at least one signal on it")
+    g.add_argument("--eco-from", default=None, metavar="EDGE",
+                   help="instead of --eco-route: first edge (with --eco-to; SUMO's shortest path between them)")
+    g.add_argument("--eco-to", default=None, metavar="EDGE", help="last edge of the eco route (with --eco-from)")
+    return parser

@@ -50,8 +50,9 @@ from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
+from .corridor_config import NetworkOptions
 from .corridor_vehicle import one_vehicle_traces, scored_fields
-from .options import add_battery_argument, integer, scenario_from_args
+from .options import add_battery_argument, add_network_arguments, integer, scenario_from_args
 from .protocol import StudyConfig, Summary, execute
 from .ranking import marginal_figures, rank_runs
 
@@ -82,9 +83,10 @@ def main_vehicle(path: str | Path | None = None) -> MainVehicle:
 
 
 @dataclass(frozen=True)
-class Config(StudyConfig):
+class Config(NetworkOptions, StudyConfig):
     """Options of ``hevptm sequential``: the corridor vehicle (``None``: :func:`main_vehicle`'s, from
-    ``data/corridor/study.yaml``), the H-MPC's piloting layer and the plant's battery model."""
+    ``data/corridor/study.yaml``), the H-MPC's piloting layer, the plant's battery model and a user's
+    network (``--net/--routes/--eco-route``; none: the built-in corridor)."""
 
     COMMAND = "sequential"
     RESUMABLE = True
@@ -102,6 +104,7 @@ class Config(StudyConfig):
 
     def _check(self) -> None:
         self.vehicle()
+        self.network()
 
     def vehicle(self) -> MainVehicle:
         """The corridor vehicle of the run (validated like ``data/``'s)."""
@@ -118,6 +121,7 @@ def add_sequential_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentPar
                    help=f"entry lane (default: data/{MAIN_VEHICLE_FILE}, main_vehicle.lane)")
     p.add_argument("--piloting", choices=("nlp", "qp"), default=Config.default("piloting"),
                    help="A/C piloting layer (default %(default)s)")
+    add_network_arguments(p)
     add_battery_argument(p)
     engines.add_engine_arguments(p)
     return p
@@ -145,14 +149,15 @@ def load_vehicle_traces(out: Path):
 
 
 def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine,
-                   quiet: bool = False):
+                   quiet: bool = False, network: dict | None = None):
     """The corridor vehicle's two traces, a unit of the run directory ``rd``
     (:func:`~hevptm.studies.engine.run_units`): reused when seed, release, lane, data and code are
     unchanged (recomputed if the saved files are missing, edited or corrupted), computed as one
     task (:func:`~hevptm.studies.corridor_vehicle.one_vehicle_traces`, both SUMO runs) otherwise.
     Saved with the vehicle's record and its stop-bar crossings (what ``joint --source corridor``
     plans on); always returned as read back from the files (:func:`load_vehicle_traces`), so a
-    fresh and a resumed run continue from the same numbers."""
+    fresh and a resumed run continue from the same numbers.  ``network``: a user's network
+    (:func:`~hevptm.studies.corridor_config.network_of`; its files count by content in the key)."""
     out = rd.path
 
     def save(name, traces) -> list[Path]:
@@ -178,8 +183,13 @@ def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, en
         if reused:
             print(f"corridor: traces of seed {seed}, release {release_s:g} s, lane {lane} loaded from {out}", flush=True)
 
-    unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
-                        (seed, release_s, lane))
+    if network is None:
+        unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane), one_vehicle_traces,
+                            (seed, release_s, lane))
+    else:
+        files = {k: Path(network[k]) for k in ("net", "routes")}  # counted by content
+        unit = engines.Unit("traces", rd.unit_key("traces", seed, release_s, lane, dict(network, **files)),
+                            one_vehicle_traces, (seed, release_s, lane), {"network": network})
     return engines.run_units(rd, eng, [unit], save, load, desc="corridor traces", quiet=quiet, on_start=started,
                              on_done=finished)["traces"]
 
@@ -188,9 +198,12 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     """The main study (the study protocol, :mod:`~hevptm.studies.protocol`): the corridor vehicle's
     traces (:func:`vehicle_traces`), then the four cases (:func:`run_sequential`) in ``rd``."""
     # README: a re-run with other arguments recomputes what changed; say so
-    rd.check_arguments(dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
-                            battery=config.battery), refuse=False, what="sequential study")
-    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet)
+    network = config.network()
+    arguments = dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
+                     battery=config.battery)
+    rd.check_arguments(dict(arguments, network=network) if network else arguments, refuse=False,
+                       what="sequential study")
+    base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet, network)
     record = {k: v for k, v in info.items() if k != "crossings"}
     return Summary(run_sequential(base, eco, rd.path, scenario_from_args({"battery": config.battery}),
                                   piloting=config.piloting, info=record, progress=not config.quiet, engine=engine))

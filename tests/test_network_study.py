@@ -189,3 +189,31 @@ def test_shortest_path_route_and_the_network_geometry(grid):
     first = root.find("edge[@id='left0A0']/lane")
     assert route.signals[0].stop_bar_m == pytest.approx(float(first.get("length")), abs=1e-3)
     assert route.signals[1].stop_bar_m > route.signals[0].stop_bar_m + 250.0
+
+
+def test_the_main_study_vehicle_on_a_user_network(grid):
+    net, routes = grid
+    network = dict(net=str(net), routes=str(routes), eco_route=ROUTE)
+    base, eco, info = cs.one_vehicle_traces(seed=2, release_s=150.0, lane=1, network=network)
+    assert "grade_pct" in eco and "grade_pct" in base
+    assert [c["tls_id"] for c in info["crossings"] if c["run"] == "eco"] == ["A0", "B0"]
+    assert info["eco_red_crossings"] == 0 and eco["pos_m"].iloc[-1] > 700.0
+
+
+def test_sequential_and_joint_take_the_network_options(grid):
+    from hevptm.studies import joint, sequential
+    net, routes = grid
+    opts = dict(net=str(net), routes=str(routes), eco_from="left0A0", eco_to="B0right0")
+    assert sequential.Config.from_args(opts).network()["eco_from"] == "left0A0"
+    assert joint.Config.from_args(dict(opts, source="corridor")).network()["net"] == str(Path(net).resolve())
+    with pytest.raises(ParameterError, match="--net applies to --source corridor"):
+        joint.Config.from_args(opts)
+    with pytest.raises(ParameterError, match="--eco-from needs --net"):
+        sequential.Config.from_args(dict(eco_from="left0A0"))
+    for command in ("sequential", "joint"):
+        ns = cli.build_parser().parse_args([command, "--net", str(net), "--routes", str(routes), "--eco-route", ROUTE,
+                                            "--out", "x"])
+        assert (ns.net, ns.routes, ns.eco_route) == (str(net), str(routes), ROUTE)
+    # without the options both keep the built-in corridor's configuration
+    assert not set(cs.NETWORK_OPTIONS) & set(sequential.Config.from_args({}).key_dict())
+    assert not set(cs.NETWORK_OPTIONS) & set(joint.Config.from_args({}).key_dict())
