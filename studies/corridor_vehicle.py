@@ -6,6 +6,7 @@ with the constant set-point A/C and the rule-based split of the scenario.
 
 from __future__ import annotations
 
+import dataclasses
 import io as _text_io
 import math
 from pathlib import Path
@@ -230,7 +231,7 @@ def vehicle_record(meta: dict, eco: VehicleRun, base: VehicleRun, out_dir: Path 
 def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = "eb",
                        comm_range_m: float | None = None, demand_scale: float | None = None,
                        twin_driver: str | None = None, engine: engines.Engine | None = None,
-                       network: dict | None = None):
+                       scenario: Scenario | None = None, network: dict | None = None):
     """One eco vehicle and its twin, alone in the background traffic, at 1 s.
 
     Runs two corridor simulations with SUMO seed ``seed`` (eco and twin; two tasks on ``engine``
@@ -251,6 +252,9 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
         study's (``study.yaml``).
     engine : Engine, optional
         Where the two runs go (:mod:`hevptm.studies.engine`).
+    scenario : Scenario, optional
+        The plant of the planner's fuel objective and of the scoring (default the study's,
+        ``data/``): e.g. a ``--vehicle``'s.
     network : dict, optional
         A user's network (``net``, ``routes``, ``eco_route`` or ``eco_from``/``eco_to``;
         :func:`~hevptm.studies.corridor_config.load_settings`) instead of the built-in corridor; the
@@ -275,6 +279,8 @@ def one_vehicle_traces(seed: int, release_s: float, lane: int, direction: str = 
             over[k] = v
     cfg = CorridorConfig.defaults(**over)
     settings = load_settings(direction=cfg.direction, network=network)
+    if scenario is not None:
+        settings = dataclasses.replace(settings, scenario=scenario)
     check_inputs(cfg, settings)
     rel = [("veh", float(release_s), int(lane))]
     if engine is None:
