@@ -14,13 +14,13 @@ import pandas as pd
 import pytest
 
 from hevptm.formulations.params import ParameterError
+from hevptm.formulations.scenario import load_scenario
 from hevptm.sim import corridor_run
 from hevptm.sim.corridor_network import sumo_binary
 from hevptm.sim.network import NetworkError, read_eco_route
 from hevptm.studies import corridor as cs
-from hevptm.studies import cli
+from hevptm.studies import cli, joint, sequential
 from hevptm.studies.corridor_vehicle import score_trace, trace_1s
-from hevptm.formulations.scenario import load_scenario
 
 ROUTE = "left0A0 A0B0 B0right0"
 DEMAND = """<routes>
@@ -201,7 +201,6 @@ def test_the_main_study_vehicle_on_a_user_network(grid):
 
 
 def test_sequential_and_joint_take_the_network_options(grid):
-    from hevptm.studies import joint, sequential
     net, routes = grid
     opts = dict(net=str(net), routes=str(routes), eco_from="left0A0", eco_to="B0right0")
     assert sequential.Config.from_args(opts).network()["eco_from"] == "left0A0"
