@@ -279,9 +279,10 @@ def data_dir() -> Path:
 
 
 #: Folders of ``data/`` that hold inputs named on the command line (sweep specs; ``hevptm reproduce``'s
-#: profiles, its short cycle and the numbers of its last full run), not study data: a run that uses one
-#: counts its content through its arguments, so they stay out of the data version.
-INPUT_DATA_DIRS = ("sweeps", "reproduce")
+#: profiles, its short cycle and the numbers of its last full run; the example networks of ``--net``), not
+#: study data: a run that uses one counts its content through its arguments, so they stay out of the data
+#: version.
+INPUT_DATA_DIRS = ("sweeps", "reproduce", "networks")
 
 
 def data_version() -> str:
