@@ -96,6 +96,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import itertools
+import json
 import time
 from dataclasses import asdict, dataclass, fields
 from typing import Mapping
@@ -130,7 +131,10 @@ from .corridor_config import (
     SavedStateError,
     ScoringParams,
     check_inputs,
+    NETWORK_OPTIONS,
+    NetworkOptions,
     load_settings,
+    network_of,
     release_schedule,
 )
 from .corridor_plots import plot_ranges
@@ -148,7 +152,7 @@ from .corridor_vehicle import (
     vehicle_record,
 )
 from .fleet import RUN_ERRORS, FleetResult, Study, fleet_timings, run_studies
-from .options import add_battery_argument, integer
+from .options import add_battery_argument, add_network_arguments, integer
 from .protocol import StudyConfig, Summary, execute
 
 #: The study's API (defined in the modules above, importable from here).
@@ -202,6 +206,7 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
                              f"prediction), spat (SPaT, no queue prediction), none (no V2I: the signal's colour within "
                              f"the sight distance, data/corridor/ecodrive.yaml) (default {d.info}); several: one "
                              f"study each")
+    add_network_arguments(parser)
     add_battery_argument(parser)
     parser.add_argument("--retry-failed", action="store_true",
                         help="simulate again the vehicles that failed (gridlock) in an earlier run in --out")
@@ -211,7 +216,7 @@ def add_corridor_arguments(parser: argparse.ArgumentParser) -> argparse.Argument
 
 
 @dataclass(frozen=True)
-class Config(StudyConfig):
+class Config(NetworkOptions, StudyConfig):
     """Options of ``hevptm corridor``: the settings of :class:`CorridorConfig` (``None``: the
     default of ``data/corridor/study.yaml``), where ``comm_range_m``, ``twin_driver`` and ``info`` may
     hold several values (one study per combination, :meth:`studies`), the controller's options that
@@ -268,6 +273,7 @@ class Config(StudyConfig):
         if bad:
             raise ParameterError(f"ecodrive: expected (option, value) pairs of the controller's options "
                                  f"({', '.join(sorted(known))}), got {', '.join(bad)}")
+        self.network()
         self.studies()
 
     def studies(self) -> list[CorridorConfig]:
@@ -294,11 +300,13 @@ def studies_of(configs: Mapping[str, Config]) -> list[Study]:
     for name, config in configs.items():
         cfgs = config.studies()
         direction = cfgs[0].direction
-        if direction not in base:
-            base[direction] = load_settings(direction=direction)
-        if (direction, config.ecodrive) not in variants:
-            variants[direction, config.ecodrive] = base[direction].with_ecodrive(**dict(config.ecodrive))
-        st_settings = variants[direction, config.ecodrive]
+        network = config.network()
+        where = (direction, json.dumps(network, sort_keys=True))  # the built-in corridor or a user's network
+        if where not in base:
+            base[where] = load_settings(direction=direction, network=network)
+        if (where, config.ecodrive) not in variants:
+            variants[where, config.ecodrive] = base[where].with_ecodrive(**dict(config.ecodrive))
+        st_settings = variants[where, config.ecodrive]
         several_infos = len({c.info for c in cfgs}) > 1
         for c in cfgs:
             check_inputs(c, st_settings)
@@ -371,7 +379,9 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     multi = len(studies) > 1
     arguments = [asdict(st.cfg) for st in studies]
     # the README's promise: a directory of other arguments is refused, not replaced
-    rd.check_arguments(arguments[0] if not multi else {"studies": arguments}, what="corridor study")
+    checked = arguments[0] if not multi else {"studies": arguments}
+    network = config.network()
+    rd.check_arguments(dict(checked, network=network) if network else checked, what="corridor study")
     fleet = run_studies(rd, studies, make, retry_failed=opts["retry_failed"], quiet=opts["quiet"])
     summaries, files = [], []
     for st in studies:

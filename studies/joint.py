@@ -196,7 +196,7 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
 def study(config: Config, out_dir, engine: engines.Engine | None = None, case: JointCase | None = None,
           progress: bool = True) -> Summary:
     """The study of ``config`` written into ``out_dir`` (on ``case`` if given); see :func:`run_joint`."""
-    a = config.as_dict()
+    a = dict(config.as_dict(), network=config.network())
     corridor = (case.info.get("source") if case is not None else a["source"]) == "corridor"
     with Steps(_estimated_steps(a, corridor), "joint", quiet=bool(a["quiet"]) or not progress,
                prefix="  joint: ") as steps:
@@ -214,7 +214,7 @@ def _corridor_traces(a: dict, engine: engines.Engine | None, progress: Steps):
     with vehicle_store(where) as vrd:
         with engines.Engine() if engine is None else contextlib.nullcontext(engine) as eng:
             return vehicle_traces(vrd, a["seed"], a["release"], a["lane"], eng, quiet=True,
-                                  scenario=traces_scenario(a["vehicle"]))
+                                  scenario=traces_scenario(a["vehicle"]), network=a.get("network"))
 
 
 def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine: engines.Engine | None = None) -> dict:
@@ -244,7 +244,7 @@ def _run_joint(a: dict, out_dir, case: JointCase | None, progress: Steps, engine
                               windows)
         elif a["source"] == "corridor":
             case = corridor_case(a["seed"], a["release"], a["lane"], traces=_corridor_traces(a, engine, progress),
-                                 duration_s=a["duration"], vehicle=a["vehicle"])
+                                 duration_s=a["duration"], vehicle=a["vehicle"], network=a.get("network"))
         else:
             raise ParameterError(f"source = {a['source']!r}; allowed {list(SOURCES)}")
     check_task(case.task)

@@ -106,7 +106,8 @@ def cycle_case(cycle: str, start: int, duration: int, plant: PlantParams, window
 
 
 def corridor_case(seed: int | None = None, release_s: float | None = None, lane: int | None = None, traces=None,
-                  duration_s: int | None = None, vehicle: str | None = None) -> JointCase:
+                  duration_s: int | None = None, vehicle: str | None = None,
+                  network: dict | None = None) -> JointCase:
     """The main study's corridor vehicle: the same green windows, distance and time as Stage I
     (its traces planned on ``vehicle``'s plant when they are computed here, ``traces`` None).
 
@@ -116,14 +117,15 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
     stop-bar crossing recorded by :func:`hevptm.studies.corridor.one_vehicle_traces`); the stop-bar
     positions are where Stage I's as-driven trace crossed them (its distance at the crossing time,
     in the plant's convention), so that trace meets the task.  ``duration_s`` (default: the whole
-    trip) keeps the first seconds of the trip, with the stop bars crossed in them.
+    trip) keeps the first seconds of the trip, with the stop bars crossed in them.  ``network``: a
+    user's network (:func:`~hevptm.studies.corridor_config.network_of`) instead of the built-in corridor.
     """
     mv = main_vehicle()
     seed = mv.seed if seed is None else seed
     release_s = mv.release_s if release_s is None else release_s
     lane = mv.lane if lane is None else lane
     if traces is None:
-        traces = one_vehicle_traces(seed, release_s, lane, scenario=traces_scenario(vehicle))
+        traces = one_vehicle_traces(seed, release_s, lane, scenario=traces_scenario(vehicle), network=network)
     base, eco, info = traces
     n_trip = len(eco)
     if duration_s not in (None, 0):
@@ -147,13 +149,15 @@ def corridor_case(seed: int | None = None, release_s: float | None = None, lane:
         lo_rel = min(max(float(lo) - t_abs[0], 0.0), t_rel)
         hi_rel = max(float(hi) - t_abs[0], t_rel)
         arrivals.append(Arrival(pos, lo_rel, min(hi_rel, float(len(v))), name=str(c["tls_id"])))
-    task = DrivingTask.from_trace(v, arrivals=arrivals)
+    grade = eco["grade_pct"].to_numpy(float) if "grade_pct" in eco.columns else None  # a user's network's road
+    task = DrivingTask.from_trace(v, arrivals=arrivals, grade_pct=grade)
     ref = eco[["t_s", "v_mps"]].copy()
     window = "" if len(v) == n_trip else f" [0:{len(v)}]"
     return JointCase(f"corridor seed {seed} release {release_s:g} s lane {lane}{window}", task, ref,
                      {"source": "corridor", "seed": int(seed), "release_s": float(release_s), "lane": int(lane),
                       "t0_abs_s": float(t_abs[0]), "duration_s": len(v), "trip_s": n_trip,
-                      "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy()})
+                      "windows": [a.__dict__ for a in arrivals], "baseline_trace": base[["t_s", "v_mps"]].copy(),
+                      **({"network": network} if network else {})})
 
 
 @dataclass
@@ -196,14 +200,14 @@ def drive(v_mps, case: JointCase, memo: dict | None = None, label: str = "", pro
     if memo is not None and key in memo:
         return memo[key]
     cfg = CorridorConfig.defaults(n_vehicles=1, direction=case.info.get("direction", "eb"))
-    st = load_settings(direction=cfg.direction)
+    st = load_settings(direction=cfg.direction, network=case.info.get("network"))
     say(f"driving the {label or 'speed'} plan through SUMO (seed {case.info['seed']}, release "
            f"{case.info['release_s']:g} s, lane {case.info['lane']}) ...", progress)
     d = drive_plan(v, seed=case.info["seed"], release_s=case.info["release_s"], lane=case.info["lane"],
                    eco=st.ecodrive, limits=st.limits, t0_s=case.info["t0_abs_s"], direction=cfg.direction,
                    max_time_s=case.info["release_s"] + cfg.trip_budget_s, demand_scale=cfg.demand_scale,
                    files=st.files)
-    tr = trace_1s(d.trajectory)
+    tr = trace_1s(d.trajectory, st.files.eco_route)
     dep = plan_departure(v, d, case.task.arrivals, tr["v_mps"].to_numpy(float))
     out = DrivenPlan(v, tr, dep, d)
     if memo is not None:

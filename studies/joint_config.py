@@ -12,8 +12,9 @@ from dataclasses import dataclass
 from hevptm.formulations.blocks.joint import MG_LOSS_FORMS
 from hevptm.formulations.params import ParameterError, choice
 
-from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_vehicle_argument,
-                      batteries_of, check_vehicle_battery, integer, vehicle_battery)
+from .corridor_config import NetworkOptions
+from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_network_arguments,
+                      add_vehicle_argument, batteries_of, check_vehicle_battery, integer, vehicle_battery)
 from .protocol import StudyConfig
 from .sequential import MAIN_VEHICLE_FILE, main_vehicle
 
@@ -23,8 +24,9 @@ SOURCES = ("cycle", "corridor")
 
 
 @dataclass(frozen=True)
-class Config(StudyConfig):
-    """Options of ``hevptm joint`` (see :func:`add_joint_arguments`); ``None``: the value of
+class Config(NetworkOptions, StudyConfig):
+    """Options of ``hevptm joint`` (see :func:`add_joint_arguments`; ``--net/--routes/--eco-route``: the
+    corridor vehicle on a user's network, with ``--source corridor``); ``None``: the value of
     ``data/`` (the corridor vehicle: ``data/corridor/study.yaml``; ``soc_tol``: the plant's
     ``accounting.soc_tol_pct``; the comfort band: ``data/scenario.yaml``) or, for ``duration``,
     300 s of a cycle and the whole corridor trip."""
@@ -59,6 +61,8 @@ class Config(StudyConfig):
                 "battery": "both" if vehicle_battery(self.vehicle) == "eq3" else "physical"}
 
     def _check(self) -> None:
+        if self.network() is not None and self.source != "corridor":
+            raise ParameterError("--net applies to --source corridor (the corridor vehicle on a user's network)")
         for b in batteries_of(self.battery):
             try:
                 check_vehicle_battery(self.vehicle, b)
@@ -113,6 +117,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
+    add_network_arguments(parser)
     add_battery_argument(parser, allow_both=True, by_vehicle=True)
     add_vehicle_argument(parser)
     return parser

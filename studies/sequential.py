@@ -52,8 +52,9 @@ from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
+from .corridor_config import NetworkOptions
 from .corridor_vehicle import one_vehicle_traces, scored_fields
-from .options import (add_battery_argument, add_vehicle_argument, check_vehicle_battery, integer, scenario_from_args,
+from .options import (add_battery_argument, add_network_arguments, add_vehicle_argument, check_vehicle_battery, integer, scenario_from_args,
                       vehicle_battery)
 from .protocol import StudyConfig, Summary, execute
 from .ranking import marginal_figures, rank_runs
@@ -85,7 +86,7 @@ def main_vehicle(path: str | Path | None = None) -> MainVehicle:
 
 
 @dataclass(frozen=True)
-class Config(StudyConfig):
+class Config(NetworkOptions, StudyConfig):
     """Options of ``hevptm sequential``: the corridor vehicle (``None``: :func:`main_vehicle`'s, from
     ``data/corridor/study.yaml``), the H-MPC's piloting layer and the plant's battery model."""
 
@@ -107,6 +108,7 @@ class Config(StudyConfig):
     def _check(self) -> None:
         self.main_vehicle()
         check_vehicle_battery(self.vehicle, self.battery)
+        self.network()
 
     def main_vehicle(self) -> MainVehicle:
         """The corridor vehicle of the run (validated like ``data/``'s)."""
@@ -125,6 +127,7 @@ def add_sequential_arguments(p: argparse.ArgumentParser) -> argparse.ArgumentPar
                    help="A/C piloting layer (default %(default)s)")
     add_battery_argument(p, by_vehicle=True)
     add_vehicle_argument(p)
+    add_network_arguments(p)
     engines.add_engine_arguments(p)
     return p
 
@@ -151,7 +154,7 @@ def load_vehicle_traces(out: Path):
 
 
 def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, eng: engines.Engine,
-                   quiet: bool = False, scenario: Scenario | None = None):
+                   quiet: bool = False, scenario: Scenario | None = None, network: dict | None = None):
     """The corridor vehicle's two traces, a unit of the run directory ``rd``
     (:func:`~hevptm.studies.engine.run_units`): reused when seed, release, lane, data and code are
     unchanged (recomputed if the saved files are missing, edited or corrupted), computed as one
@@ -160,7 +163,7 @@ def vehicle_traces(rd: rundir.RunDir, seed: int, release_s: float, lane: int, en
     plans on).  ``scenario``: the plant of the eco vehicle's planner and of the record's scoring
     (default ``data/``'s; a ``--vehicle``'s plant is part of the unit's key); always returned as read back from the files (:func:`load_vehicle_traces`), so a
     fresh and a resumed run continue from the same numbers."""
-    return saved_vehicles(rd, {"": (seed, release_s, lane)}, eng, quiet=quiet, scenario=scenario)[""]
+    return saved_vehicles(rd, {"": (seed, release_s, lane)}, eng, quiet=quiet, scenario=scenario, network=network)[""]
 
 
 class VehicleFailed(str):
@@ -185,7 +188,8 @@ def vehicle_task(seed: int, release_s: float, lane: int, record_failures: bool =
 
 
 def saved_vehicles(rd: rundir.RunDir, vehicles: Mapping[str, tuple], eng: engines.Engine, quiet: bool = False,
-                   record_failures: bool = False, scenario: Scenario | None = None) -> dict:
+                   record_failures: bool = False, scenario: Scenario | None = None,
+                   network: dict | None = None) -> dict:
     """Corridor vehicles as units of the run directory ``rd``, one SUMO pair (eco run and twin) each.
 
     Parameters
@@ -253,9 +257,12 @@ def saved_vehicles(rd: rundir.RunDir, vehicles: Mapping[str, tuple], eng: engine
     vehicles_folder = {(f"{folder}/traces" if folder else "traces"): folder for folder in vehicles}
     # the reference plant's key is (seed, release, lane); another plant is part of it
     plant = () if scenario is None else (scenario,)
-    units = [engines.Unit(name, rd.unit_key(name, *vehicles[folder], *plant), vehicle_task,
+    # a user's network (its files counted by content) is part of the key too
+    net = () if network is None else (dict(network, **{k: Path(network[k]) for k in ("net", "routes")}),)
+    kwargs = dict(({} if scenario is None else {"scenario": scenario}), **({} if network is None else {"network": network}))
+    units = [engines.Unit(name, rd.unit_key(name, *vehicles[folder], *plant, *net), vehicle_task,
                           (*vehicles[folder], record_failures) if record_failures else vehicles[folder],
-                          {} if scenario is None else {"scenario": scenario})
+                          kwargs)
              for name, folder in vehicles_folder.items()]
     done = engines.run_units(rd, eng, units, save, load, desc="corridor traces", quiet=quiet, on_start=started,
                              on_done=finished)
@@ -286,11 +293,14 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     """The main study (the study protocol, :mod:`~hevptm.studies.protocol`): the corridor vehicle's
     traces (:func:`vehicle_traces`), then the four cases (:func:`run_sequential`) in ``rd``."""
     # README: a re-run with other arguments recomputes what changed; say so
-    rd.check_arguments(dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
-                            battery=config.battery, vehicle=config.vehicle), refuse=False, what="sequential study")
+    network = config.network()
+    arguments = dict(seed=config.seed, release=config.release, lane=config.lane, piloting=config.piloting,
+                     battery=config.battery, vehicle=config.vehicle)
+    rd.check_arguments(dict(arguments, network=network) if network else arguments, refuse=False,
+                       what="sequential study")
     sc = scenario_from_args({"battery": config.battery, "vehicle": config.vehicle})
     base, eco, info = vehicle_traces(rd, config.seed, config.release, config.lane, engine, config.quiet,
-                                     scenario=traces_scenario(config.vehicle))
+                                     scenario=traces_scenario(config.vehicle), network=network)
     record = {k: v for k, v in info.items() if k != "crossings"}
     return Summary(run_sequential(base, eco, rd.path, sc,
                                   piloting=config.piloting, info=record, progress=not config.quiet, engine=engine))
