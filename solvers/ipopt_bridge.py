@@ -18,7 +18,7 @@ through CasADi's ``nlpsol`` (default, Ipopt 3.14.19) or ``cyipopt`` (Ipopt 3.14.
     Pyomo's persistent-solver interface for receding-horizon use: compile once with
     :meth:`~PersistentIpopt.set_instance`, re-solve after changing variable bounds.
 
-Why one module of about 740 lines: the two plugins are the two faces of one Pyomo interface —
+Why one module of about 760 lines: the two plugins are the two faces of one Pyomo interface —
 they share the run options, the tracking of the model's constants, the plugin set-up, the
 solution messages and the registration — and Pyomo's plugin machinery sees them together; the
 compilation and the IPOPT call already live in :mod:`~hevptm.solvers.ipopt_nlp` and
