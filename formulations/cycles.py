@@ -97,6 +97,12 @@ def validate_trace(df: pd.DataFrame, where: str = "trace", v_max_mps: float = 40
     return out.reset_index(drop=True)
 
 
+def step_distance_m(v_mps: np.ndarray) -> np.ndarray:
+    """Distance [m] of every 1-s step of a trace at its mean speed, ``(v_k + v_k+1) / 2 · Δt`` (the
+    last step at the last speed): the distance the grade of a step is taken over (module notes)."""
+    return 0.5 * (v_mps + np.append(v_mps[1:], v_mps[-1])) * DT_S
+
+
 def _grade_pct(df: pd.DataFrame, v_mps: np.ndarray, where: str) -> np.ndarray | None:
     """The ``grade_pct`` of every step from a ``grade_pct`` or ``z_m`` column (module notes); None if neither."""
     given = [c for c in GRADE_COLUMNS if c in df.columns]
@@ -114,7 +120,7 @@ def _grade_pct(df: pd.DataFrame, v_mps: np.ndarray, where: str) -> np.ndarray | 
         grade = x
     else:
         dz = np.append(np.diff(x), 0.0)
-        ds = 0.5 * (v_mps + np.append(v_mps[1:], v_mps[-1])) * DT_S
+        ds = step_distance_m(v_mps)
         moving = ds > 0.0
         still = ~moving & (dz != 0.0)
         if still.any():
@@ -157,10 +163,10 @@ def grade_along(reference: pd.DataFrame, v_mps) -> pd.DataFrame:
     if "grade_pct" not in reference.columns:
         return validate_trace(out, "grade_along")
     v_ref = reference["v_mps"].to_numpy(dtype=float)
-    ds_ref = 0.5 * (v_ref + np.append(v_ref[1:], v_ref[-1])) * DT_S
+    ds_ref = step_distance_m(v_ref)
     s_ref = np.concatenate([[0.0], np.cumsum(ds_ref)])
     z_ref = np.concatenate([[0.0], np.cumsum(reference["grade_pct"].to_numpy(dtype=float) / 100.0 * ds_ref)])
-    ds = 0.5 * (v + np.append(v[1:], v[-1])) * DT_S
+    ds = step_distance_m(v)
     s = np.concatenate([[0.0], np.cumsum(ds[:-1])])  # the position of every sample
     return validate_trace(out.assign(z_m=np.interp(s, s_ref, z_ref)), "grade_along", v_max_mps=max(40.0, v.max()))
 
