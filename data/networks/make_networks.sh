@@ -10,10 +10,13 @@ D=data/networks
 PY=.venv/bin/python
 # random trips over the whole network, 1440 per hour, seeded; randomTrips checks every trip with duarouter
 # (its default --validate) and replaces those without a route (extra options: $3...)
+# (duarouter's routes go to a temporary file: randomTrips writes them to ./routes.rou.xml otherwise)
 trips() {
     net=$1; out=$2; shift 2
-    $PY "$S/tools/randomTrips.py" -n "$net" -o "$out" --period 2.5 --seed 1 --begin 0 --end 3600 \
+    r=$(mktemp --suffix .rou.xml)
+    $PY "$S/tools/randomTrips.py" -n "$net" -o "$out" -r "$r" --period 2.5 --seed 1 --begin 0 --end 3600 \
         --fringe-factor 10 --min-distance 300 "$@" >/dev/null 2>&1
+    rm -f "$r"
 }
 
 # grid: 4 x 3 junctions 400 m apart, 250-m approaches on the fringe, 2 lanes, 50 km/h, signals guessed
