@@ -17,7 +17,9 @@
 #        whose smallest run needs more than a minute of CPU (attribution: eight steps of one vehicle,
 #        16.5 min; reference, the joint fleet and the joint study on the corridor: a SUMO pair, Stage I
 #        and the H-MPC on a whole trip, then the NLPs) are in full only: quick runs inside `make test`.
-# full:  the commands whose figures the README prints.
+# full:  the commands whose figures the README prints: the main study and the baselines (a minute; the
+#        joint study on the corridor reuses main/eq3's vehicle), then the longest runs first (the
+#        engine starts the runs in this order, so the long ones do not wait behind the short ones).
 quick:
   baseline:
     udds-eq3:
@@ -78,6 +80,11 @@ quick:
     udds-125s:
       cycle: {value: data/reproduce/udds_0-125s.csv, unit: "-", source: "chosen: the first 125 s of UDDS (ending at rest; the cool-down ends at about 75 s) instead of the whole cycle"}
 full:
+  main:
+    eq3:
+      battery: {value: eq3, unit: "-", source: "README, The main study: hevptm sequential --out DIR"}
+    physical:
+      battery: {value: physical, unit: "-", source: "README, The main study: hevptm sequential --battery physical"}
   baseline:
     udds-eq3:
       cycle: {value: udds, unit: "-", source: "README, Baselines and fuel economy: UDDS row"}
@@ -91,15 +98,34 @@ full:
     hwfet-physical:
       cycle: {value: hwfet, unit: "-", source: "README, Two battery models: --cycle hwfet"}
       battery: {value: physical, unit: "-", source: "README, Two battery models"}
-  main:
-    eq3:
-      battery: {value: eq3, unit: "-", source: "README, The main study: hevptm sequential --out DIR"}
-    physical:
-      battery: {value: physical, unit: "-", source: "README, The main study: hevptm sequential --battery physical"}
-  cabin:
-    hmpc:
-      cycle: {value: udds, unit: "-", source: "README, Stages: the H-MPC on UDDS"}
-      controller: {value: hmpc, unit: "-", source: "README, Stages: II-a/II-b, the H-MPC against the constant set-point"}
+  information:
+    levels-twins:
+      vehicles: {value: 50, unit: "-", source: "README, Information levels: hevptm corridor --vehicles 50 --seed 0 --comm-range 500"}
+      seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
+      comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
+      twin-driver: {value: [ideal, calibrated, human], unit: "-", source: "README, Information levels: --twin-driver ideal calibrated human"}
+      info: {value: [none, spat, full], unit: "-", source: "README, Information levels: --info none spat full"}
+  joint:
+    fleet-20:
+      source: {value: corridor, unit: "-", source: "README, Over the corridor study's vehicles: hevptm joint --source corridor --vehicles 20"}
+      vehicles: {value: 20, unit: "-", source: "README, Over the corridor study's vehicles: --vehicles 20"}
+      battery: {value: eq3, unit: "-", source: "README, Over the corridor study's vehicles: --battery eq3"}
+      no-coordinated: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-coordinated"}
+      no-plot: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-plot"}
+      vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the reference study"}
+    corridor:
+      source: {value: corridor, unit: "-", source: "README, Joint vs sequential: hevptm joint --source corridor --out DIR (the corridor vehicle, as driven through SUMO)"}
+      vehicle-run: {value: "@out/main/eq3", unit: "-", source: "chosen: the main study's saved vehicle (the same seed, release and lane) instead of two more SUMO runs"}
+    udds-300s:
+      duration: {value: 300, unit: s, source: "README, Joint vs sequential: hevptm joint --out DIR (UDDS 0-300 s, both batteries)"}
+    udds-100s:
+      duration: {value: 100, unit: s, source: "README, Joint vs sequential: hevptm joint --duration 100 --out DIR"}
+  ranges:
+    ideal-human:
+      vehicles: {value: 20, unit: "-", source: "README, The corridor study: hevptm corridor --vehicles 20 --seed 0"}
+      seed: {value: 0, unit: "-", source: "README, The corridor study: seed 0"}
+      comm-range: {value: [200, 300, 500, 800], unit: m, source: "README, The corridor study: --comm-range 200 300 500 800"}
+      twin-driver: {value: [ideal, human], unit: "-", source: "README, The corridor study: --twin-driver ideal human"}
   corridor:
     isolated:
       vehicles: {value: 50, unit: "-", source: "README, Designs: hevptm corridor --vehicles 50 --seed 0 --design isolated"}
@@ -117,15 +143,14 @@ full:
       vehicles: {value: 20, unit: "-", source: "README, Designs: the 20-vehicle rows"}
       seed: {value: 0, unit: "-", source: "README, Designs: seed 0"}
       design: {value: batched, unit: "-", source: "README, Designs"}
-  ranges:
-    ideal-human:
-      vehicles: {value: 20, unit: "-", source: "README, The corridor study: hevptm corridor --vehicles 20 --seed 0"}
-      seed: {value: 0, unit: "-", source: "README, The corridor study: seed 0"}
-      comm-range: {value: [200, 300, 500, 800], unit: m, source: "README, The corridor study: --comm-range 200 300 500 800"}
-      twin-driver: {value: [ideal, human], unit: "-", source: "README, The corridor study: --twin-driver ideal human"}
   sweep:
     comm_range:
       spec: {value: data/sweeps/comm_range.yaml, unit: "-", source: "README, Sweeps: the shipped example"}
+  attribution:
+    main-ideal-eq3:
+      vehicles: {value: 1, unit: "-", source: "README, Where the saving comes from: hevptm attribution --vehicles 1"}
+      twin-driver: {value: ideal, unit: "-", source: "README, Where the saving comes from: --twin-driver ideal"}
+      battery: {value: eq3, unit: "-", source: "README, Where the saving comes from: --battery eq3"}
   solvers:
     all-eq3:
       stage: {value: all, unit: "-", source: "README, Solver comparison: hevptm solvers --stage all --cycle udds"}
@@ -135,37 +160,14 @@ full:
       stage: {value: all, unit: "-", source: "README, Solver comparison: --battery physical"}
       cycle: {value: udds, unit: "-", source: "README, Solver comparison"}
       battery: {value: physical, unit: "-", source: "README, Solver comparison: the physical battery"}
-  joint:
-    udds-300s:
-      duration: {value: 300, unit: s, source: "README, Joint vs sequential: hevptm joint --out DIR (UDDS 0-300 s, both batteries)"}
-    udds-100s:
-      duration: {value: 100, unit: s, source: "README, Joint vs sequential: hevptm joint --duration 100 --out DIR"}
-    corridor:
-      source: {value: corridor, unit: "-", source: "README, Joint vs sequential: hevptm joint --source corridor --out DIR (the corridor vehicle, as driven through SUMO)"}
-      vehicle-run: {value: "@out/main/eq3", unit: "-", source: "chosen: the main study's saved vehicle (the same seed, release and lane) instead of two more SUMO runs"}
-    fleet-20:
-      source: {value: corridor, unit: "-", source: "README, Over the corridor study's vehicles: hevptm joint --source corridor --vehicles 20"}
-      vehicles: {value: 20, unit: "-", source: "README, Over the corridor study's vehicles: --vehicles 20"}
-      battery: {value: eq3, unit: "-", source: "README, Over the corridor study's vehicles: --battery eq3"}
-      no-coordinated: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-coordinated"}
-      no-plot: {value: true, unit: "-", source: "README, Over the corridor study's vehicles: --no-plot"}
-      vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the reference study"}
-  information:
-    levels-twins:
-      vehicles: {value: 50, unit: "-", source: "README, Information levels: hevptm corridor --vehicles 50 --seed 0 --comm-range 500"}
-      seed: {value: 0, unit: "-", source: "README, Information levels: seed 0"}
-      comm-range: {value: 500, unit: m, source: "README, Information levels: --comm-range 500"}
-      twin-driver: {value: [ideal, calibrated, human], unit: "-", source: "README, Information levels: --twin-driver ideal calibrated human"}
-      info: {value: [none, spat, full], unit: "-", source: "README, Information levels: --info none spat full"}
-  attribution:
-    main-ideal-eq3:
-      vehicles: {value: 1, unit: "-", source: "README, Where the saving comes from: hevptm attribution --vehicles 1"}
-      twin-driver: {value: ideal, unit: "-", source: "README, Where the saving comes from: --twin-driver ideal"}
-      battery: {value: eq3, unit: "-", source: "README, Where the saving comes from: --battery eq3"}
-  cabin_preview:
-    udds:
-      cycle: {value: udds, unit: "-", source: "README, Stage II without, with and with a degraded speed preview: hevptm cabin-preview --cycle udds"}
   reference:
     vehicles-2:
       vehicles: {value: 2, unit: "-", source: "README, A global reference on single approaches: hevptm reference --out DIR (2 vehicles, both batteries, coarse and fine grids)"}
       vehicle-run: {value: "@out/vehicles", unit: "-", source: "chosen: the store of saved corridor vehicles shared with the joint fleet"}
+  cabin_preview:
+    udds:
+      cycle: {value: udds, unit: "-", source: "README, Stage II without, with and with a degraded speed preview: hevptm cabin-preview --cycle udds"}
+  cabin:
+    hmpc:
+      cycle: {value: udds, unit: "-", source: "README, Stages: the H-MPC on UDDS"}
+      controller: {value: hmpc, unit: "-", source: "README, Stages: II-a/II-b, the H-MPC against the constant set-point"}
