@@ -69,7 +69,7 @@ from hevptm.formulations.speed_profile import (
 from .information import check_info
 from .speed_plan import HOLD_SPEED_MPS, plan_approach
 
-__all__ = ["EcoDriveParams", "load_ecodrive_params", "EcoDriver", "PLAN_COLUMNS", "CONTROL_MODES", "follow_cap_mps",
+__all__ = ["EcoDriveParams", "load_ecodrive_params", "EcoDriver", "approach_grade_rad", "PLAN_COLUMNS", "CONTROL_MODES", "follow_cap_mps",
            "shaped_command"]
 
 #: One row per plan made (``EcoDriver.plans``).
@@ -200,6 +200,16 @@ class _Vehicle:
     speed: float = 0.0                           # speed at this step [m/s]
 
 
+def approach_grade_rad(elevation_m, pos_m: float, d_stop_m: float) -> float:
+    """The approach's mean road grade [rad]: the rise of the road from route distance ``pos_m`` [m] to
+    the stop bar ``d_stop_m`` [m] ahead, over that distance (``elevation_m``: the road's elevation [m]
+    at route distances [m]); what Stage I's fit takes (:mod:`~hevptm.formulations.speed_profile`,
+    *Road grade*)."""
+    if d_stop_m <= 0.0:
+        return 0.0
+    return (float(elevation_m(pos_m + d_stop_m)) - float(elevation_m(pos_m))) / d_stop_m
+
+
 class EcoDriver:
     """Plans and commands the eco vehicles' speeds inside a running simulation.
 
@@ -224,6 +234,11 @@ class EcoDriver:
         and ``"none"`` have no queue prediction and do not; ``"none"`` re-plans when the colour it
         sees turns from green while the vehicle can still stop.  What the controller is told comes
         from ``sim`` (:func:`~hevptm.control.information.information_view`).
+    elevation_m : callable, optional
+        The road's elevation [m] at route distances [m] (a user's network with grade:
+        :meth:`hevptm.sim.network.EcoRoute.elevation_m`); each plan then takes the approach's mean
+        grade to the stop bar (:func:`approach_grade_rad`).  None (default): a flat road, the plans
+        of today.
 
     Attributes
     ----------
@@ -241,8 +256,9 @@ class EcoDriver:
     """
 
     def __init__(self, sim, comm_range_m: float, params: EcoDriveParams, queue_params: QueueModelParams,
-                 limits: DrivingLimits, plant: PlantParams, info: str = "full"):
+                 limits: DrivingLimits, plant: PlantParams, info: str = "full", elevation_m=None):
         self.sim = sim
+        self.elevation_m = elevation_m
         self.info = check_info(info)
         self.comm_range_m = float(comm_range_m)
         self.p = params
@@ -362,11 +378,13 @@ class EcoDriver:
             reach_tail = now + 2.0 * (st.dist_to_stop_m - x_tail) / v0 if v0 > 0.0 else math.inf
             stop_at = st.dist_to_stop_m - x_tail if reach_tail < pred.eco_release_s else st.dist_to_stop_m
             stop_at = max(stop_at, min(st.dist_to_stop_m, self.p.min_plan_dist_m))
+            grade = (0.0 if self.elevation_m is None else
+                     approach_grade_rad(self.elevation_m, st.pos_route_m, st.dist_to_stop_m))
             plan = plan_approach(v0, st.dist_to_stop_m, *windows[0],
                                  now, lim.v_limit_mps, h, lim.a_max_mps2, lim.b_max_mps2, lim.j_max_mps3,
                                  lim.min_cruise_frac, plant=self.plant, n_energy_samples=self.p.energy_samples,
                                  later_windows=windows[1:],
-                                 stop_dist_m=stop_at, relax_rolling_stops=True)
+                                 stop_dist_m=stop_at, relax_rolling_stops=True, grade_rad=grade)
         except (SpatHorizonError, ProfileInputError) as exc:  # depart/cruise, SUMO's checks keep it safe
             self.plans.setdefault(vid, []).append(dict(row, profile_type="none", message=f"no plan, departs: {exc}"))
             vs.plan = None

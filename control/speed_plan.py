@@ -22,7 +22,7 @@ import numpy as np
 import pyomo.environ as pyo
 
 from hevptm.formulations.params import PlantParams
-from hevptm.formulations.speed_fit import build_speed_fit_model, grid_start, set_speed_fit_data
+from hevptm.formulations.speed_fit import GRADE_MAX_RAD, build_speed_fit_model, grid_start, set_speed_fit_data
 from hevptm.formulations.speed_profile import (
     FIT_TYPES,
     DrivingLimits,
@@ -66,13 +66,17 @@ _FIT_CACHE: "OrderedDict[tuple, tuple[pyo.ConcreteModel, PersistentIpopt, PlantP
 _FIT_CACHE_SIZE = 64
 
 
-def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantParams, v0, d, t_arr, lim):
-    """The compiled fit model of this structure with the approach's data set (compiled on first use)."""
-    key = (profile_type, n_samples, bool(fix_vp), id(plant))
+def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantParams, v0, d, t_arr, lim,
+                  grade_rad: float = 0.0):
+    """The compiled fit model of this structure with the approach's data set (compiled on first use;
+    a graded approach has a model of its own, with the grade as data: a flat one keeps today's)."""
+    graded = grade_rad != 0.0
+    key = (profile_type, n_samples, bool(fix_vp), id(plant)) + (("graded",) if graded else ())
     hit = _FIT_CACHE.get(key)
     if hit is None:
         mdl = build_speed_fit_model(v0, d, t_arr, profile_type, lim.v_limit_mps, lim.a_max_mps2, lim.b_max_mps2,
-                                    lim.j_max_mps3, lim.min_cruise_frac, plant, n_samples, fix_vp)
+                                    lim.j_max_mps3, lim.min_cruise_frac, plant, n_samples, fix_vp,
+                                    grade_rad=grade_rad if graded else None)
         opt = PersistentIpopt(options=nlp_options("speed_fit"))
         opt.set_instance(mdl)
         hit = _FIT_CACHE[key] = (mdl, opt, plant)
@@ -80,7 +84,7 @@ def _fit_instance(profile_type: str, n_samples: int, fix_vp: bool, plant: PlantP
             _FIT_CACHE.popitem(last=False)
     else:
         _FIT_CACHE.move_to_end(key)
-        set_speed_fit_data(hit[0], v0, d, t_arr, lim, plant)
+        set_speed_fit_data(hit[0], v0, d, t_arr, lim, plant, grade_rad=grade_rad)
     return hit[0], hit[1]
 
 
@@ -90,11 +94,13 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
                     min_cruise_frac: float | None = None, *, plant: PlantParams,
                     n_energy_samples: int | None = None, fix_vp_to_mean: bool = False,
                     solver_options: dict | None = None, t_start_s: float = 0.0,
-                    message: str = "") -> SpeedPlan:
+                    message: str = "", grade_rad: float = 0.0) -> SpeedPlan:
     """Solve :func:`build_speed_fit_model` for one approach with IPOPT (``hevptm_ipopt_persistent``).
 
     Parameters are those of :func:`build_speed_fit_model`, plus ``solver_options`` (IPOPT options),
-    ``t_start_s`` (absolute time of the plan start [s]) and ``message`` (recorded in the plan).
+    ``t_start_s`` (absolute time of the plan start [s]), ``message`` (recorded in the plan) and
+    ``grade_rad``, the approach's mean road grade [rad] (default 0: flat;
+    :mod:`~hevptm.formulations.speed_profile`, *Road grade*).
 
     Returns
     -------
@@ -126,7 +132,7 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
     t_arr = check_value("t_arr_s", t_arr_s, 0.0, 3600.0, "s", lo_open=True)
     n_samples = n_energy_samples if n_energy_samples is not None else default_energy_samples(t_arr)
     t0 = time.perf_counter()
-    mdl, opt = _fit_instance(profile_type, n_samples, fix_vp_to_mean, plant, v0_mps, d_stop_m, t_arr, lim)
+    mdl, opt = _fit_instance(profile_type, n_samples, fix_vp_to_mean, plant, v0_mps, d_stop_m, t_arr, lim, grade_rad)
     res = opt.solve(load_solutions=False, warmstart=False, options=solver_options or None)
     solve_s = time.perf_counter() - t0
     cond = str(res.solver.termination_condition)
@@ -138,7 +144,7 @@ def solve_speed_fit(v0_mps: float, d_stop_m: float, t_arr_s: float, profile_type
     vp = closing_vp_mps(float(v0_mps), float(d_stop_m), t_arr, m, n)
     params = ProfileParams(float(v0_mps), vp, m, n, t_arr)
     plan = make_plan(profile_type, params, float(d_stop_m), lim, plant, n_energy_samples, t_start_s,
-                     cond, solve_s, message or f"{profile_type} fit by IPOPT")
+                     cond, solve_s, message or f"{profile_type} fit by IPOPT", grade_rad=grade_rad)
     if not plan.limits_ok:
         raise SpeedFitError("limits_violated", f"speed fit ({profile_type}): the polished optimum violates a "
                                                f"limit (accel {plan.max_accel_mps2:.4g}, decel "
@@ -153,7 +159,7 @@ def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_
                   min_cruise_frac: float | None = None, *, plant: PlantParams,
                   n_energy_samples: int | None = None, solver_options: dict | None = None,
                   later_windows: Sequence[tuple[float, float]] = (), stop_dist_m: float | None = None,
-                  relax_rolling_stops: bool = False) -> SpeedPlan:
+                  relax_rolling_stops: bool = False, grade_rad: float = 0.0) -> SpeedPlan:
     """Choose the profile type for an approach and plan it (paper §IV-A).
 
     Parameters
@@ -187,6 +193,10 @@ def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_
     relax_rolling_stops : bool
         Replace a stop that would still be rolling when the window opens by a slow-down below
         the minimum cruise speed (see Notes); default False: the paper's rule.
+    grade_rad : float
+        The approach's mean road grade to the stop bar [rad], in ``[-0.3, 0.3]``: the fits and the
+        plans' costs take it (:mod:`~hevptm.formulations.speed_profile`, *Road grade*); default 0
+        (flat; the plans are then exactly those of a road without grade).
 
     Returns
     -------
@@ -246,6 +256,7 @@ def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_
         raise ProfileInputError(f"window_end_s = {window_end_s} s is outside the allowed range [window_start_s = "
                                 f"{g0}, 1e9] s (the window must not end before it starts)")
     h = check_value("h_sat_s", h_sat_s, 0.0, 60.0, "s")
+    grade = check_value("grade_rad", grade_rad, -GRADE_MAX_RAD, GRADE_MAX_RAD, "rad")
     d_stop = d if stop_dist_m is None else check_value("stop_dist_m", stop_dist_m, 0.0, d, "m", lo_open=True)
     windows = [(g0, g1)]
     for k, (lo, hi) in enumerate(later_windows):
@@ -254,7 +265,7 @@ def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_
         windows.append((float(lo), float(hi)))
     common = dict(v_limit_mps=lim.v_limit_mps, a_max_mps2=lim.a_max_mps2, b_max_mps2=lim.b_max_mps2,
                   j_max_mps3=lim.j_max_mps3, min_cruise_frac=lim.min_cruise_frac, plant=plant,
-                  n_energy_samples=n_energy_samples, solver_options=solver_options, t_start_s=now)
+                  n_energy_samples=n_energy_samples, solver_options=solver_options, t_start_s=now, grade_rad=grade)
     t_c = d / v0 if v0 > 0.0 else math.inf
 
     def stop(reason: str, t_open: float) -> SpeedPlan:
@@ -262,14 +273,14 @@ def plan_approach(v0_mps: float, d_stop_m: float, window_start_s: float, window_
             t_hold = max(t_open, 1.0)
             hold = ProfileParams(0.0, 0.0, math.pi / t_hold, math.pi / t_hold, t_hold)
             return make_plan("stop", hold, d, lim, plant, n_energy_samples, now, "closed_form", 0.0,
-                             f"stop (hold at rest): {reason}", check_distance=False)
+                             f"stop (hold at rest): {reason}", check_distance=False, grade_rad=grade)
         params = stop_params(v0, d_stop, t_open if t_open > 0.0 else None)
         plan = make_plan("stop", params, d_stop, lim, plant, n_energy_samples, now, "closed_form", 0.0,
-                         f"stop: {reason}")
+                         f"stop: {reason}", grade_rad=grade)
         if not plan.limits_ok:
             return make_plan("stop", params, d_stop, lim, plant, n_energy_samples, now, "closed_form", 0.0,
                              f"stop: {reason}; the stop itself exceeds a limit (peak decel "
-                             f"{plan.max_decel_mps2:.2f} m/s^2, jerk {plan.max_jerk_mps3:.2f} m/s^3)")
+                             f"{plan.max_decel_mps2:.2f} m/s^2, jerk {plan.max_jerk_mps3:.2f} m/s^3)", grade_rad=grade)
         return plan
 
     reasons = []
@@ -300,14 +311,14 @@ def _plan_in_window(v0: float, d: float, t_lo: float, t_hi: float, t_c: float, h
                     common: dict, note: str, relax_rolling_stops: bool = False,
                     slow_cruise: bool = True, failed_s: list | None = None) -> tuple[SpeedPlan | None, str]:
     """Cruise, speed-up or slow-down plan arriving in ``[t_lo, t_hi]`` (from now), or None and why."""
-    plant, now = common["plant"], common["t_start_s"]
+    plant, now, grade = common["plant"], common["t_start_s"], common["grade_rad"]
     in_window = t_lo <= t_c <= t_hi
 
     def cruise(extra: str = "") -> SpeedPlan:
         params = ProfileParams(v0, v0, math.pi / t_c, math.pi / t_c, t_c)
         return make_plan("cruise", params, d, lim, plant, common["n_energy_samples"], now, "closed_form", 0.0,
                          f"cruise: arrival at the current speed ({t_c:.2f} s) is inside the window "
-                         f"[{t_lo:.2f}, {t_hi:.2f}] s{note}{extra}")
+                         f"[{t_lo:.2f}, {t_hi:.2f}] s{note}{extra}", grade_rad=grade)
 
     if v0 >= lim.v_min_mps and in_window:
         return cruise(), ""
@@ -320,7 +331,7 @@ def _plan_in_window(v0: float, d: float, t_lo: float, t_hi: float, t_c: float, h
         failures = []
         for i, t_arr in enumerate(candidates):
             t_arr = float(t_arr)
-            if grid_start(v0, d, t_arr, (v0, lim.v_limit_mps), lim, plant) is None:
+            if grid_start(v0, d, t_arr, (v0, lim.v_limit_mps), lim, plant, grade_rad=grade) is None:
                 failures.append(f"{t_arr:.2f} s (no feasible grid point)")
                 continue
             try:
@@ -348,7 +359,7 @@ def _plan_in_window(v0: float, d: float, t_lo: float, t_hi: float, t_c: float, h
         frac = min(v_floor / lim.v_limit_mps, lim.min_cruise_frac)
         relaxed = dict(common, min_cruise_frac=frac)
         lim_r = DrivingLimits(lim.v_limit_mps, lim.a_max_mps2, lim.b_max_mps2, lim.j_max_mps3, frac)
-        if grid_start(v0, d, t_lo, (lim_r.v_min_mps, v0), lim_r, plant) is None:
+        if grid_start(v0, d, t_lo, (lim_r.v_min_mps, v0), lim_r, plant, grade_rad=grade) is None:
             return None, f"{why}; no feasible slow_down grid point down to {v_floor:.2f} m/s"
         try:
             return solve_speed_fit(v0, d, t_lo, "slow_down", message=(
@@ -358,7 +369,7 @@ def _plan_in_window(v0: float, d: float, t_lo: float, t_hi: float, t_c: float, h
             if failed_s is not None:
                 failed_s[0] += err.solve_time_s
             return None, f"{why}; no feasible slow_down fit down to {v_floor:.2f} m/s ({err.status})"
-    if grid_start(v0, d, t_lo, (lim.v_min_mps, v0), lim, plant) is None:
+    if grid_start(v0, d, t_lo, (lim.v_min_mps, v0), lim, plant, grade_rad=grade) is None:
         return None, f"no feasible slow_down grid point for t_arr = {t_lo:.2f} s"
     try:
         return solve_speed_fit(v0, d, t_lo, "slow_down", message=f"slow_down: arrival at the current speed "

@@ -15,6 +15,7 @@ import math
 import numpy as np
 import pyomo.environ as pyo
 
+from .cycles import GRADE_MAX_PCT
 from .params import PlantParams, load_plant
 from .speed_profile import (
     DEFAULT_SMOOTH_W,
@@ -36,7 +37,10 @@ from .speed_profile import (
     smooth_traction_w,
 )
 
-__all__ = ["LATEX", "build_speed_fit_model", "set_speed_fit_data", "grid_start"]
+__all__ = ["LATEX", "build_speed_fit_model", "set_speed_fit_data", "grid_start", "GRADE_MAX_RAD"]
+
+#: Steepest mean approach grade a fit takes [rad] (the traces' limit, ``cycles.GRADE_MAX_PCT`` / 100).
+GRADE_MAX_RAD = GRADE_MAX_PCT / 100.0
 
 LATEX = r"""
 Decision variables $v_p$, $m$, $n$ (\texttt{vp}, \texttt{m}, \texttt{n}); the approach $(v_0, d_{stop}, t_{arr})$, the speed limit
@@ -76,27 +80,29 @@ subject to
 with the vehicle and engine physics of \texttt{formulations/vehicle.py} and \texttt{formulations/powertrain.py}:
 \[
 \begin{aligned}
-&P_{wh}(V,a) = \big(m_{eff}\,a + \tfrac12\rho_a C_d A\,V^2 + M g\,C_{rr}\big)\,V,\qquad m_{eff} = M + n_w J_w/r_w^2\\
+&P_{wh}(V,a) = \big(m_{eff}\,a + \tfrac12\rho_a C_d A\,V^2 + M g\,(C_{rr} + \bar\theta)\big)\,V,\qquad m_{eff} = M + n_w J_w/r_w^2\\
 &P_{trac}(P) = \frac{[P]^+}{\eta_t} + \big(P - [P]^+\big)\,\eta_t,\qquad [x]^+=\tfrac12\big(x+\sqrt{x^2+\epsilon^2}\big),\ \epsilon = \texttt{smooth\_w}
   \ (\text{20 W by default; in J for } E_{ke})
 \end{aligned}
 \]
 Symbols and data (\texttt{data/prius.yaml}): $M$ = \texttt{vehicle.mass\_kg}, $J_w$ = \texttt{wheel\_inertia\_kgm2},
 $n_w$ = \texttt{n\_wheels}, $r_w$ = \texttt{wheel\_radius\_m}, $C_d$ = \texttt{drag\_coef}, $A$ = \texttt{frontal\_area\_m2},
-$C_{rr}$ = \texttt{rr\_coef}, $\rho_a$ = \texttt{air\_density\_kgpm3}, $g$ = \texttt{gravity\_mps2}, $\eta_t$ = \texttt{trans\_eff},
+$C_{rr}$ = \texttt{rr\_coef}, $\bar\theta$ = the approach's mean road grade (data \texttt{grade}; a model built for a flat
+road has no \texttt{grade} and $\bar\theta = 0$), $\rho_a$ = \texttt{air\_density\_kgpm3}, $g$ = \texttt{gravity\_mps2}, $\eta_t$ = \texttt{trans\_eff},
 $a_1, a_2$ = \texttt{engine.fuel\_a1}, \texttt{engine.fuel\_a2\_per\_w} (the no-load term $a_0$ is left out: the engine stops
 when no traction is demanded); $\rho_c$ = minimum cruise fraction of the speed limit (0.7, paper \S IV-A).
 """
 
 
 def grid_start(v0: float, d: float, t_arr: float, vp_bounds: tuple[float, float], lim: DrivingLimits,
-                plant: PlantParams, n_grid: int = 25) -> tuple[float, float, float] | None:
+                plant: PlantParams, n_grid: int = 25, grade_rad: float = 0.0) -> tuple[float, float, float] | None:
     """Starting point ``(v_p, m, n)`` for IPOPT: the cheapest feasible profile on a grid.
 
     The grid spans ``t_p`` and ``t_q - t_p`` geometrically over ``[0.25 s, t_arr]`` (the bounds
     of ``m`` and ``n``); ``v_p`` closes the distance (:func:`closing_vp_mps`), and every
     constraint of the fit and the cost (:func:`approach_cost_j`, exact positive parts, 10 samples
-    per piece) are evaluated in closed form, vectorised.  None if no grid point is feasible.
+    per piece, on the approach's mean grade ``grade_rad`` [rad]) are evaluated in closed form,
+    vectorised.  None if no grid point is feasible.
     """
     durations = np.geomspace(0.25, t_arr, n_grid)
     t_p, t_2 = np.meshgrid(durations, durations, indexing="ij")
@@ -113,7 +119,7 @@ def grid_start(v0: float, d: float, t_arr: float, vp_bounds: tuple[float, float]
           & (prof.v_cruise_mps >= lim.v_min_mps) & (prof.v_cruise_mps <= lim.v_limit_mps))
     if not ok.any():
         return None
-    cost = np.where(ok, approach_cost_j(prof, plant, n_samples=MIN_ENERGY_SAMPLES), np.inf)
+    cost = np.where(ok, approach_cost_j(prof, plant, n_samples=MIN_ENERGY_SAMPLES, grade_rad=grade_rad), np.inf)
     k = int(np.argmin(cost))
     return float(vp[k]), float(m[k]), float(n[k])
 
@@ -138,7 +144,7 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
                           plant: PlantParams | None = None,
                           n_energy_samples: int | None = None,
                           fix_vp_to_mean: bool = False,
-                          smooth_w: float = DEFAULT_SMOOTH_W) -> pyo.ConcreteModel:
+                          smooth_w: float = DEFAULT_SMOOTH_W, grade_rad: float | None = None) -> pyo.ConcreteModel:
     """Pyomo NLP fitting the Eq. (4) parameters ``(v_p, m, n)`` for one approach.
 
     Parameters
@@ -164,6 +170,11 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
         Add the paper's ``v_p = d_stop / t_arr`` (see module notes).
     smooth_w : float
         Width of the smooth positive parts [W] (the kinetic-energy term uses it in [J]).
+    grade_rad : float, optional
+        The approach's mean road grade [rad], in ``[-0.3, 0.3]``
+        (:mod:`~hevptm.formulations.speed_profile`, *Road grade*): the model gets the data variable
+        ``grade`` (equal bounds, like the approach's other data).  None (default): a flat road, the
+        model without it.
 
     Returns
     -------
@@ -200,6 +211,9 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     mdl.n = pyo.Var(doc="angular rate n of piece 2 [rad/s]")
     prof = ProfileParams(mdl.v0, mdl.vp, mdl.m, mdl.n, mdl.t_arr)
     mdl.profile = prof
+    if grade_rad is not None:
+        mdl.grade = pyo.Var(initialize=0.0, doc="data: the approach's mean road grade [rad], fixed by equal bounds")
+    grade = mdl.grade if grade_rad is not None else 0.0
 
     mdl.t_p = pyo.Expression(expr=prof.t_p_s, doc="end of piece 1, pi/(2m) [s]")
     mdl.t_q = pyo.Expression(expr=prof.t_q_s, doc="start of cruise, t_p + pi/(2n) [s]")
@@ -212,7 +226,8 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
     mdl.S = pyo.Set(initialize=[key for key, *_ in samples], ordered=True,
                     doc="energy samples (piece, k): midpoints of pieces 1, 2 and the cruise piece 3")
     rows = {key: (v, a, dt) for key, v, a, dt in samples}
-    mdl.p_trac = pyo.Expression(mdl.S, rule=lambda b, *key: smooth_traction_w(rows[key][0], rows[key][1], plant, smooth_w),
+    mdl.p_trac = pyo.Expression(mdl.S, rule=lambda b, *key: smooth_traction_w(rows[key][0], rows[key][1], plant, smooth_w,
+                                                                               grade),
                                 doc="traction power at the energy samples [W]")
     mdl.fuel_j = pyo.Expression(expr=sum(smooth_fuel_w(mdl.p_trac[key], plant, smooth_w) * rows[key][2]
                                          for key in mdl.S),
@@ -240,18 +255,20 @@ def build_speed_fit_model(v0_mps: float = 10.0, d_stop_m: float = 300.0, t_arr_s
                              doc="marginal traction fuel + exit kinetic-energy fuel [kJ]")
     mdl.latex = LATEX
     set_speed_fit_data(mdl, v0_mps, d_stop_m, t_arr_s,
-                       DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac), plant)
+                       DrivingLimits(v_limit_mps, a_max_mps2, b_max_mps2, j_max_mps3, min_cruise_frac), plant,
+                       grade_rad=grade_rad or 0.0)
     return mdl
 
 
 def set_speed_fit_data(mdl: pyo.ConcreteModel, v0_mps: float, d_stop_m: float, t_arr_s: float,
-                       lim: DrivingLimits, plant: PlantParams) -> None:
+                       lim: DrivingLimits, plant: PlantParams, grade_rad: float = 0.0) -> None:
     """Put one approach's data into a :func:`build_speed_fit_model` model and start it on the grid.
 
     The data variables get equal bounds, the decision variables their bounds of
     :func:`build_speed_fit_model` and the starting point of :func:`grid_start` (or, with no
     feasible grid point, ``t_q = t_arr / 2`` with ``m = n``).  ``t_arr_s`` must keep the model's
-    number of energy samples meaningful (it was fixed when the model was built).
+    number of energy samples meaningful (it was fixed when the model was built).  ``grade_rad``: the
+    approach's mean grade [rad]; a model built flat (without ``grade``) takes only 0.
 
     Raises
     ------
@@ -261,6 +278,14 @@ def set_speed_fit_data(mdl: pyo.ConcreteModel, v0_mps: float, d_stop_m: float, t
     v0 = check_value("v0_mps", v0_mps, 0.0, lim.v_limit_mps, "m/s")
     d = check_value("d_stop_m", d_stop_m, 0.0, 1e5, "m", lo_open=True)
     t_arr = check_value("t_arr_s", t_arr_s, 0.0, 3600.0, "s", lo_open=True)
+    grade = check_value("grade_rad", grade_rad, -GRADE_MAX_RAD, GRADE_MAX_RAD, "rad")
+    if grade != 0.0 and not hasattr(mdl, "grade"):
+        raise ProfileInputError(f"grade_rad = {grade_rad} rad: this fit model was built for a flat road "
+                                "(build_speed_fit_model(..., grade_rad=...) makes one with a grade)")
+    if hasattr(mdl, "grade"):
+        mdl.grade.setlb(grade)
+        mdl.grade.setub(grade)
+        mdl.grade.set_value(grade)
     bounds = _fit_bounds(v0, t_arr, mdl.profile_type, lim)
     for name, value in (("v0", v0), ("d_stop", d), ("t_arr", t_arr), ("v_limit", lim.v_limit_mps),
                         ("v_min", lim.v_min_mps), ("a_max", lim.a_max_mps2), ("b_max", lim.b_max_mps2),
@@ -269,7 +294,7 @@ def set_speed_fit_data(mdl: pyo.ConcreteModel, v0_mps: float, d_stop_m: float, t
         var.setlb(value)
         var.setub(value)
         var.set_value(value)
-    start = grid_start(v0, d, t_arr, bounds["vp"], lim, plant)
+    start = grid_start(v0, d, t_arr, bounds["vp"], lim, plant, grade_rad=grade)
     if start is None:  # no feasible grid point: start at t_q = t_arr / 2 with m = n
         rate = 2.0 * math.pi / t_arr
         vp_lo, vp_hi = bounds["vp"]

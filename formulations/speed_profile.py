@@ -82,6 +82,19 @@ References
 M. Barth, S. Mandava, K. Boriboonsomsin, H. Xia, "Dynamic ECO-driving for arterial corridors",
 IEEE Forum on Integrated and Sustainable Transportation Systems, 2011.
 Paper: shared/reference/sequential-ptm-paper.tex, §IV-A, Eq. (4).
+
+Road grade
+----------
+On a graded road (a user's network with elevation) the fit takes the approach's **mean grade**
+``θ̄ = (z(s_bar) - z(s_0)) / d_stop`` [rad] (the rise of the route's smoothed elevation from the
+vehicle to the stop bar over that distance), passed to the one road-load function
+(:func:`hevptm.formulations.vehicle.wheel_power_w`) at every energy sample.  The profile's
+position at a sample is a function of the fitted parameters, so a grade varying along the approach
+would make the fit's data depend on its own solution; the mean grade keeps the fit's structure and
+charges the approach's potential energy exactly: the grade's work over the samples is
+``M g θ̄ Σ V_s Δt_s = M g θ̄ D = M g Δz`` at the distance closure ``D = d_stop`` (to the midpoint
+rule's error of ``D``).  The plant scores the driven trace on the grade placed by distance, as every
+policy.  A flat road is ``θ̄ = 0`` and leaves the fit as it was (the same model, the same numbers).
 """
 
 from __future__ import annotations
@@ -363,9 +376,10 @@ def _positive(x, smooth_w):
     return ops.smooth_pos(x, smooth_w)
 
 
-def smooth_traction_w(v_mps, a_mps2, plant: PlantParams, smooth_w):
-    """Traction power [W] at speed ``v`` [m/s] and acceleration ``a`` [m/s^2] (vehicle physics)."""
-    return traction_power_w(wheel_power_w(v_mps, a_mps2, plant.vehicle), plant.vehicle, smooth_w=smooth_w)
+def smooth_traction_w(v_mps, a_mps2, plant: PlantParams, smooth_w, grade_rad=0.0):
+    """Traction power [W] at speed ``v`` [m/s] and acceleration ``a`` [m/s^2] on the road grade
+    ``grade_rad`` [rad] (vehicle physics, the one road-load function; module notes, *Road grade*)."""
+    return traction_power_w(wheel_power_w(v_mps, a_mps2, plant.vehicle, grade_rad), plant.vehicle, smooth_w=smooth_w)
 
 
 def smooth_fuel_w(p_trac_w, plant: PlantParams, smooth_w):
@@ -396,7 +410,7 @@ def energy_samples(p: ProfileParams, n_samples: int | None = None):
 
 
 def segment_fuel_j(p: ProfileParams, plant: PlantParams, n_samples: int | None = None,
-                   smooth_w: float | None = None):
+                   smooth_w: float | None = None, grade_rad=0.0):
     """Marginal traction fuel energy [J] of the profile from 0 to ``t_arr``.
 
     Parameters
@@ -410,6 +424,8 @@ def segment_fuel_j(p: ProfileParams, plant: PlantParams, n_samples: int | None =
     smooth_w : float, optional
         Width [W] of the smooth positive parts; required for Pyomo expressions.  None (numbers
         only) uses exact positive parts.
+    grade_rad : float or Pyomo expression
+        The approach's mean road grade [rad] (module notes, *Road grade*); default 0 (flat).
 
     Notes
     -----
@@ -419,7 +435,7 @@ def segment_fuel_j(p: ProfileParams, plant: PlantParams, n_samples: int | None =
     ``on = 0``).  The midpoint rule in phase is the midpoint rule in time on each piece.
     The NLP evaluates the same sum with the traction powers as named expressions.
     """
-    return sum(smooth_fuel_w(smooth_traction_w(v, a, plant, smooth_w), plant, smooth_w) * dt
+    return sum(smooth_fuel_w(smooth_traction_w(v, a, plant, smooth_w, grade_rad), plant, smooth_w) * dt
                for _, v, a, dt in energy_samples(p, n_samples))
 
 
@@ -438,9 +454,10 @@ def exit_energy_fuel_j(p: ProfileParams, plant: PlantParams, smooth_w: float | N
 
 
 def approach_cost_j(p: ProfileParams, plant: PlantParams, n_samples: int | None = None,
-                    smooth_w: float | None = None):
-    """Stage I objective [J]: :func:`segment_fuel_j` + :func:`exit_energy_fuel_j`."""
-    return segment_fuel_j(p, plant, n_samples, smooth_w) + exit_energy_fuel_j(p, plant, smooth_w)
+                    smooth_w: float | None = None, grade_rad=0.0):
+    """Stage I objective [J]: :func:`segment_fuel_j` (on the approach's mean grade ``grade_rad``
+    [rad]) + :func:`exit_energy_fuel_j`."""
+    return segment_fuel_j(p, plant, n_samples, smooth_w, grade_rad) + exit_energy_fuel_j(p, plant, smooth_w)
 
 
 @dataclass(frozen=True)
@@ -548,8 +565,9 @@ def _time_grid(t_end_s: float, dt_s: float) -> np.ndarray:
 
 def make_plan(profile_type: str, params: ProfileParams, d_stop_m: float, lim: DrivingLimits,
                plant: PlantParams, n_samples: int | None, t_start_s: float, status: str, solve_time_s: float,
-               message: str, check_distance: bool = True) -> SpeedPlan:
-    """Sample, measure and check a numeric profile (closed forms throughout)."""
+               message: str, check_distance: bool = True, grade_rad: float = 0.0) -> SpeedPlan:
+    """Sample, measure and check a numeric profile (closed forms throughout; ``fuel_j`` on the
+    approach's mean grade ``grade_rad`` [rad])."""
     acc = float(peak_accel_mps2(params))
     j1, j2 = peak_jerks_mps3(params)
     jerk = max(abs(float(j1)), abs(float(j2)))
@@ -566,7 +584,7 @@ def make_plan(profile_type: str, params: ProfileParams, d_stop_m: float, lim: Dr
                      t_1s_s=t_1s, v_1s_mps=profile_speed(t_1s, params),
                      distance_m=dist, distance_error_m=dist - d_stop_m,
                      max_accel_mps2=max(acc, 0.0) + 0.0, max_decel_mps2=max(-acc, 0.0) + 0.0, max_jerk_mps3=jerk,
-                     fuel_j=float(segment_fuel_j(params, plant, n_samples)),
+                     fuel_j=float(segment_fuel_j(params, plant, n_samples, grade_rad=grade_rad)),
                      exit_fuel_j=float(exit_energy_fuel_j(params, plant)),
                      limits_ok=bool(ok), solver_status=status, solve_time_s=solve_time_s, message=message)
 

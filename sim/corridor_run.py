@@ -117,9 +117,11 @@ def simulate_run(sumo_seed: int, releases, eco_ids, cfg, settings) -> tuple[dict
                             files=settings.files, watch_directions=(cfg.direction,)) as sim:
         for vid, rel, lane in releases:
             sim.release_eco(vid, rel, lane=sim.entry_lane(lane), direction=cfg.direction, driver=None if vid in driven else twin)
+        route = getattr(settings.files, "eco_route", None)  # a user's network: its road's elevation for Stage I
         driver = (EcoDriver(information_view(sim, cfg.info, settings.information),
                             planning_range_m(cfg.info, cfg.comm_range_m, settings.information), settings.ecodrive,
-                            settings.queue, settings.limits, settings.scenario.plant, info=cfg.info)
+                            settings.queue, settings.limits, settings.scenario.plant, info=cfg.info,
+                            elevation_m=route.elevation_m if route is not None and route.has_grade else None)
                   if driven else None)
         first = min(r[1] for r in releases)
         sim.run_until(math.floor(first / sim.step_s) * sim.step_s)

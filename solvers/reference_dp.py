@@ -32,6 +32,16 @@ few per mille over the ±2 % the grid spans).  The jerk limit of the NLPs is **n
 would add the acceleration to the state): the reference is a relaxation of their constraint set,
 so on a converged grid no local method can beat it.
 
+Road grade: the task's grade of every step (:attr:`DrivingTask.grade_rad`, from the trace the task
+was cut from; flat when it has none) enters every transition's wheel power through the one road-load
+function (:func:`hevptm.formulations.vehicle.wheel_power_w`), as in the study's DP, the MILP and the
+blocks: it is the grade the task's reference trace meets at each second.  On a constant grade that
+is exact for any speed (the potential energy ``m g Δz`` of the approach is charged whatever the
+path); where the grade varies the reference's timing of the hills is the task's, and its plan is
+scored, like every method's, by the plant replay with the grade placed by distance
+(:func:`hevptm.sim.replay.repair_and_replay`, ``road``).  A flat task gives today's loads to the
+last bit (``rr + 0.0``).
+
 The optimum is global on this grid (exhaustive Bellman recursion over the states reachable from
 the start); it is scored like every other plan, by the plant replay of its speed with the held A/C
 commands and the power split repaired by the study's DP.  The backward pass is compiled (Numba,
@@ -282,7 +292,9 @@ def solve_reference(task: DrivingTask, plant: PlantParams, p_comp_w, p_bl_w, soc
         rows_acc.append(acc[ia, ib])
         rows_k.append(np.full(ia.size, k))
     vbar, acc, kk = (np.concatenate(x) for x in (rows_vbar, rows_acc, rows_k))
-    p_trac = split_braking(traction_power_w(wheel_power_w(vbar, acc, plant.vehicle), plant.vehicle), plant.motor)[0]
+    grade = task.steps_grade_rad()  # the task's grade of each step (0.0 on a flat task; module notes)
+    p_wheel = wheel_power_w(vbar, acc, plant.vehicle, grade[kk] if np.ndim(grade) else grade)
+    p_trac = split_braking(traction_power_w(p_wheel, plant.vehicle), plant.motor)[0]
     p_ac = p_comp[kk] / cab.eta_ac(vbar, plant.cabin) + p_bl[kk]
     h = grid.soc_step_pct
     ctl = control_set(p_trac, p_ac, plant, grid.n_pmg, check=False, grid="pmg", soc_pct=float(soc0_pct))

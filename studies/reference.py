@@ -35,6 +35,13 @@ fine reference by more than that is flagged (``beats_reference``) with the reaso
 (the reference relaxes the jerk limit, so the remaining causes are the grid's own: speeds on the
 grid, the lattice's end point, the SOC interpolation).
 
+Road grade: on a graded road (the case's reference trace carries ``grade_pct``, a user's network with
+elevation) each approach's task carries the road's grade along the trip's plan, step by step
+(:func:`approach_task`), which the joint NLP, the coordinated chain and the reference DP read through
+the one road-load function, and every method's plan is replayed on that road with the grade placed by
+distance (:func:`approach_road`); on a flat road (the built-in corridor) the tasks and the replays are
+today's.
+
 Outputs: ``approaches.csv`` (one row per approach and battery), ``summary.json`` (per battery and
 method the mean distance to the reference with its 95 % interval, the grid's convergence, the
 flags), ``reference.md`` and ``reference.png``; ``vehicles/<vehicle_id>/<battery>/rows.json`` are the
@@ -45,6 +52,7 @@ options).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -54,6 +62,7 @@ import numpy as np
 import pandas as pd
 
 from hevptm.formulations.battery import SocWindowError
+from hevptm.formulations.cycles import grade_along
 from hevptm.formulations.blocks.longitudinal import Arrival, DrivingTask, TaskInfeasibleError, check_task
 from hevptm.formulations.params import ParameterError, check_range, choice, terminal_soc_tol_pct
 from hevptm.formulations.powertrain import InfeasibleDemandError
@@ -76,7 +85,7 @@ from .protocol import StudyConfig, Summary
 from .sequential import VehicleFailed
 from .uncertainty import bootstrap_mean_ci
 
-__all__ = ["add_reference_arguments", "Config", "run", "approach_task", "approach_rows", "METHODS"]
+__all__ = ["add_reference_arguments", "Config", "run", "approach_task", "approach_road", "approach_rows", "METHODS"]
 
 #: The local methods compared with the reference.
 METHODS = ("sequential", "joint", "coordinated")
@@ -167,8 +176,10 @@ def approach_task(case: JointCase, v_plan, i: int) -> tuple[DrivingTask, int]:
     From the last node before the plan passes bar ``i`` to the first node after it passes bar
     ``i + 1``; the plan's speeds there are the start and end speeds; both bars' windows, shifted
     to the approach's clock, at whole seconds (as the models impose them) and cut to its span, are
-    its arrivals; the speed and driving limits are the trip's.  The plan's own slice meets the task
-    (checked)."""
+    its arrivals; the speed and driving limits are the trip's; on a graded road (the case's reference
+    trace has ``grade_pct``) its grade is the road's along the plan (placed by distance,
+    :func:`~hevptm.formulations.cycles.grade_along`), these steps of it.  The plan's own slice meets
+    the task (checked)."""
     v = np.asarray(v_plan, float)
     x = np.concatenate([[0.0], np.cumsum(step_kinematics(v)[0])])
     bars = case.task.arrivals
@@ -189,17 +200,30 @@ def approach_task(case: JointCase, v_plan, i: int) -> tuple[DrivingTask, int]:
     t = case.task
     task = DrivingTask.from_trace(seg, v_max_mps=t.v_max_mps, arrivals=tuple(arrivals), a_max_mps2=t.a_max_mps2,
                                   b_max_mps2=t.b_max_mps2, j_max_mps3=t.j_max_mps3)
+    if "grade_pct" in case.reference.columns:  # the road's grade along the plan (placed by distance), these steps
+        along = grade_along(case.reference, v)["grade_pct"].to_numpy(float)
+        task = dataclasses.replace(task, grade_rad=along[k_a:k_b + 1] / 100.0)
     check_task(task)
     return task, k_a
+
+
+def approach_road(task: DrivingTask, v_plan) -> pd.DataFrame | None:
+    """The road of an approach for the plant replay (:func:`~hevptm.sim.replay.repair_and_replay`'s
+    ``road``): the plan's 1-s trace with the task's grade, so that every method's speed is scored on
+    the grade placed by distance; None on a flat task (the replay's default, today's scoring)."""
+    if not task.grade_rad:
+        return None
+    return pd.DataFrame({"t_s": np.arange(task.duration_s, dtype=float), "v_mps": np.asarray(v_plan, float),
+                         "grade_pct": 100.0 * np.asarray(task.grade_rad)})
 
 
 def _why(exc: BaseException) -> str:
     return f"{type(exc).__name__}: " + " ".join(str(exc).split())
 
 
-def _score(scn, v, cmds, soc_tol):
+def _score(scn, v, cmds, soc_tol, road=None):
     res, sol = repair_and_replay(v, cmds["w_bl_kgps"][:len(v)], cmds["t_evap_sp_c"][:len(v)], scn,
-                                 dp_kwargs={"soc_tol_pct": soc_tol})
+                                 dp_kwargs={"soc_tol_pct": soc_tol}, road=road)
     s = res.summary
     ok = bool(s["feasible"] and abs(s["soc_end_pct"] - s["soc_start_pct"]) <= soc_tol + 1e-6)
     return res, float(s["energy_equiv_mj"]), ok, sol.marginal_soc_value_j_per_pct()
@@ -223,6 +247,7 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
             continue
         n = task.duration_s
         sl = slice(k_a, k_a + n)
+        road = approach_road(task, v1[sl])
         cmds = {c: ac_ts[c].to_numpy()[sl] for c in ("w_bl_kgps", "t_evap_sp_c")}
         p_comp = (ac_ts["p_comp_w"] * ac_ts["eta_ac"]).to_numpy()[sl]
         p_bl = ac_ts["p_bl_w"].to_numpy()[sl]
@@ -238,7 +263,7 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
             try:
                 t0 = time.perf_counter()
                 v_seq = v1[sl]   # Stage I's plan of the trip on this link (it meets the approach's task)
-                seq_res, e_seq, ok_seq, lam = _score(scn, v_seq, cmds, soc_tol)
+                seq_res, e_seq, ok_seq, lam = _score(scn, v_seq, cmds, soc_tol, road)
                 row.update(sequential_mj=e_seq, sequential_ok=ok_seq, sequential_s=time.perf_counter() - t0)
             except METHOD_ERRORS as exc:
                 rows.append(dict(row, error=f"sequential: {_why(exc)}"))
@@ -250,7 +275,7 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
                 hold_ac(m, seq_policy)
 
             def score3(policy):
-                return _score(scn, policy["v_mps"], cmds, soc_tol)[:3]
+                return _score(scn, policy["v_mps"], cmds, soc_tol, road)[:3]
 
             # joint NLP with the A/C held, then its fixed-mode refinement (a failed refinement keeps the NLP's plan)
             t0 = time.perf_counter()
@@ -274,7 +299,7 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
                 t0 = time.perf_counter()
                 try:
                     co = coordinate(sc, plant, seq_policy, seq_res, lam,
-                                    lambda p: _score(scn, p["v_mps"], cmds, soc_tol), stages=("speed",))
+                                    lambda p: _score(scn, p["v_mps"], cmds, soc_tol, road), stages=("speed",))
                     row.update(coordinated_mj=co.energy_mj, coordinated_rounds=co.n_rounds,
                                coordinated_converged=co.converged, coordinated_s=time.perf_counter() - t0)
                 except METHOD_ERRORS as exc:
@@ -282,7 +307,7 @@ def approach_rows(case: JointCase, base, config: Config, meta: dict) -> list[dic
             for g in config.grids:
                 try:
                     r = solve_reference(task, plant, p_comp, p_bl, scn.initial.soc_pct, load_grid(g), soc_tol)
-                    _, e_r, ok_r, _ = _score(scn, r.v_mps, cmds, soc_tol)
+                    _, e_r, ok_r, _ = _score(scn, r.v_mps, cmds, soc_tol, road)
                     row.update({f"reference_{g}_mj": e_r, f"reference_{g}_ok": ok_r,
                                 f"reference_{g}_dp_mj": r.value_j / 1e6, f"reference_{g}_s": r.solve_s,
                                 f"reference_{g}_states": r.states, f"reference_{g}_scale": r.scale})

@@ -19,6 +19,24 @@ controller options written ``ecodrive.<option>`` (:class:`~hevptm.control.ecodri
 e.g. ``ecodrive.cruise_speed_frac``).  Every value is validated as the study validates it; an
 unknown key, an empty or repeated list, or a key in both sections is refused with the key named.
 
+A user's network
+----------------
+``fixed`` may give a user's SUMO network instead of the built-in corridor, with the options of
+``hevptm corridor --net`` (:data:`~hevptm.studies.corridor_config.NETWORK_OPTIONS`)::
+
+    fixed:
+      net: ../networks/hilly/hilly.net.xml      # relative paths: from the spec file's folder
+      routes: ../networks/hilly/hilly.rou.xml
+      eco_from: "-1273"                         # or eco_route: "E1 E2 ..." (or a list of edges)
+      eco_to: "1262"
+
+Every point is then the network study of those options (the network is the base configuration of
+the sweep: the options may not be swept, one network per spec); the network, the demand and the eco
+route are checked as the corridor study checks them, before anything runs, and a network the study
+cannot use is refused in one line naming the spec's key (``fixed.eco_route``, ...).  As in the corridor
+study, the files count by their content in every vehicle's key: an edited demand file computes the
+vehicles again, an unchanged one reuses them.
+
 ``seed`` is special: its values are *replicates* — the same scenario on other background traffic
 (other SUMO seeds, other release times).  A **scenario** is a combination of the other swept
 values; its figure is the mean saving over all its vehicles and seeds, with the 95 % interval of
@@ -59,14 +77,14 @@ import math
 import time
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
-
-import math
+from types import SimpleNamespace
 
 import pandas as pd
 import yaml
 
 from hevptm.formulations.params import ParameterError
 from hevptm.control.ecodrive import EcoDriveParams, load_ecodrive_params
+from hevptm.sim.network import NetworkError
 
 from . import corridor as cs
 from . import engine as engines
@@ -154,14 +172,57 @@ class SweepSpec:
 
 
 def _known_keys() -> list[str]:
-    return [f.name for f in fields(cs.CorridorConfig)] + [ECODRIVE_PREFIX + f.name for f in fields(EcoDriveParams)]
+    return ([f.name for f in fields(cs.CorridorConfig)] + [ECODRIVE_PREFIX + f.name for f in fields(EcoDriveParams)]
+            + list(cs.NETWORK_OPTIONS))
 
 
 def _split(settings: dict) -> tuple[dict, dict]:
-    """Study settings and controller options of a flat ``{key: value}``."""
-    cfg = {k: v for k, v in settings.items() if not k.startswith(ECODRIVE_PREFIX)}
+    """Study settings and controller options of a flat ``{key: value}`` (the network options stay out
+    of both: :func:`_network_of`)."""
+    cfg = {k: v for k, v in settings.items() if not k.startswith(ECODRIVE_PREFIX) and k not in cs.NETWORK_OPTIONS}
     eco = {k[len(ECODRIVE_PREFIX):]: v for k, v in settings.items() if k.startswith(ECODRIVE_PREFIX)}
     return cfg, eco
+
+
+def _network_of(settings: dict) -> dict:
+    """The network options of a flat ``{key: value}`` (empty: the built-in corridor)."""
+    return {k: settings[k] for k in cs.NETWORK_OPTIONS if k in settings}
+
+
+def _spec_words(msg: str, section: str = "fixed") -> str:
+    """A study's message in the spec's words: ``--eco-route`` is the spec's ``fixed.eco_route``, ..."""
+    for k in sorted((*cs.NETWORK_OPTIONS, "direction"), key=len, reverse=True):
+        msg = msg.replace(f"--{k.replace('_', '-')}", f"{section}.{k}")
+    return msg
+
+
+def _resolve_network(p: Path, fixed: dict) -> dict:
+    """``fixed`` with its network options checked as the corridor study pairs them and its files'
+    paths made absolute (a relative path is taken from the spec file's folder)."""
+    net = _network_of(fixed)
+    if not net:
+        return fixed
+    out = dict(fixed)
+    route = net.get("eco_route")
+    if isinstance(route, list):
+        if not route or not all(isinstance(e, (str, int)) and not isinstance(e, bool) for e in route):
+            raise ParameterError(f"--spec {p}: fixed.eco_route must be the route's edges, a list of edge ids or one "
+                                 f"string \"E1 E2 ...\", got {route!r}")
+        out["eco_route"] = " ".join(str(e) for e in route)
+    for k in ("net", "routes"):
+        if k in net:
+            if not isinstance(net[k], str) or not net[k].strip():
+                raise ParameterError(f"--spec {p}: fixed.{k} must be a file path, got {net[k]!r}")
+            path = Path(net[k]).expanduser()
+            out[k] = str((path if path.is_absolute() else p.parent / path).resolve())
+    for k in ("eco_from", "eco_to"):
+        if k in net and (isinstance(net[k], (bool, float, list, dict)) or net[k] is None):
+            raise ParameterError(f"--spec {p}: fixed.{k} must be an edge id, got {net[k]!r}")
+    try:
+        cs.network_of(SimpleNamespace(**{k: out.get(k) for k in cs.NETWORK_OPTIONS}))
+    except ParameterError as exc:
+        raise ParameterError(f"--spec {p}: {_spec_words(str(exc))}") from None
+    return out
 
 
 def load_spec(path) -> SweepSpec:
@@ -215,6 +276,11 @@ def load_spec(path) -> SweepSpec:
         bad = [k for k in d if k not in known]
         if bad:
             raise ParameterError(f"--spec {p}: {section}: unknown setting(s) {bad}; known: {', '.join(known)}")
+    swept_net = [k for k in grid if k in cs.NETWORK_OPTIONS]
+    if swept_net:
+        raise ParameterError(f"--spec {p}: grid.{swept_net[0]}: the network is the base configuration of a sweep; give "
+                             f"{', '.join(swept_net)} in 'fixed' (one network per spec)")
+    fixed = _resolve_network(p, fixed)
     both = sorted(set(fixed) & set(grid))
     if both:
         raise ParameterError(f"--spec {p}: {both} in both 'fixed' and 'grid'; give each setting once")
@@ -225,6 +291,8 @@ def load_spec(path) -> SweepSpec:
             raise ParameterError(f"--spec {p}: grid.{k} repeats a value: {vals}")
     for section, items in (("fixed", [(k, [v]) for k, v in fixed.items()]), ("grid", list(grid.items()))):
         for k, vals in items:
+            if section == "fixed" and k in cs.NETWORK_OPTIONS:
+                continue  # checked by _resolve_network
             bad = [v for v in vals if isinstance(v, (list, dict))]
             if bad:
                 raise ParameterError(f"--spec {p}: {section}.{k}: each value must be a single number or word, got "
@@ -274,7 +342,7 @@ def point_config(settings: dict) -> cs.Config:
     """The corridor study's configuration (:class:`hevptm.studies.corridor.Config`, the study protocol)
     of one point of the grid, ``{key: value}`` of the spec (controller options ``ecodrive.<option>``)."""
     cfg_kw, eco = _split(settings)
-    return cs.Config(**cfg_kw, ecodrive=tuple(sorted(eco.items())))
+    return cs.Config(**cfg_kw, **_network_of(settings), ecodrive=tuple(sorted(eco.items())))
 
 
 def point_configs(spec: SweepSpec) -> list[tuple[str, dict, dict]]:
@@ -319,6 +387,7 @@ def results_table(spec: SweepSpec, scens: list[Scenario], records: dict) -> pd.D
                                              if ECODRIVE_PREFIX + k in spec.grid or ECODRIVE_PREFIX + k in spec.fixed}}
             head = {"scenario": sc.name, **{k: settings[k] for k in spec.grid}}
             head.update({k: v for k, v in settings.items() if k not in head})
+            head.update(_network_of(spec.fixed))  # a user's network: its options (absolute paths)
             frames.append(pd.concat([pd.DataFrame([head] * len(veh)), veh.reset_index(drop=True)], axis=1))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 
@@ -430,8 +499,12 @@ def run(config: Config, rd: rundir.RunDir, engine: engines.Engine) -> Summary:
     rd.check_arguments(dict(study=spec.study, fixed=spec.fixed, grid=spec.grid), refuse=False, what="sweep")
     progress.say(f"sweep: {len(named)} scenario(s) x {len(named[0][2])} seed(s), {len(configs)} corridor "
                  f"stud(ies) -> {out}", quiet=quiet)
-    # every point a corridor study of its Config (the study protocol), all on one engine
-    studies, fleet = cs.run_configs(rd, configs, engine, retry_failed=config.retry_failed, quiet=quiet)
+    # every point a corridor study of its Config (the study protocol), all on one engine; a network the
+    # study cannot use is refused before anything runs, in the spec's words
+    try:
+        studies, fleet = cs.run_configs(rd, configs, engine, retry_failed=config.retry_failed, quiet=quiet)
+    except (NetworkError, ParameterError) as exc:
+        raise type(exc)(f"--spec {config.spec}: {_spec_words(str(exc))}") from None
     scens = scenarios(spec, studies)
     files: list[Path] = []
     for st in studies:
