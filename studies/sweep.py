@@ -92,10 +92,13 @@ from . import io, progress, rundir
 from .corridor_plots import plot_sweep
 from .protocol import StudyConfig, Summary, execute
 
-__all__ = ["Config", "run", "SweepSpec", "Scenario", "load_spec", "add_sweep_arguments", "run_sweep", "SPEC_EXAMPLE"]
+__all__ = ["Config", "run", "SweepSpec", "Scenario", "load_spec", "add_sweep_arguments", "run_sweep", "SPEC_EXAMPLE",
+           "SPEC_NETWORK_EXAMPLE"]
 
 #: The shipped example spec (communication range 200-800 m x 3 seeds).
 SPEC_EXAMPLE = "sweeps/comm_range.yaml"
+#: The shipped example spec on a user's network (data/networks/hilly, two ranges x two seeds).
+SPEC_NETWORK_EXAMPLE = "sweeps/network_hilly.yaml"
 STUDIES = ("corridor",)
 ECODRIVE_PREFIX = "ecodrive."
 #: Most vehicles a sweep may simulate.  Each costs about 11 s of CPU (README, the fleet benchmark:
@@ -435,7 +438,8 @@ def _summary_markdown(summary: pd.DataFrame, params: list[str]) -> str:
 def add_sweep_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add the ``hevptm sweep`` options (``--out`` is added by the CLI)."""
     parser.add_argument("--spec", required=True, metavar="FILE.yaml",
-                        help=f"the sweep spec (YAML: study, fixed, grid); example: data/{SPEC_EXAMPLE}")
+                        help=f"the sweep spec (YAML: study, fixed, grid); example: data/{SPEC_EXAMPLE}; on a user's "
+                             f"network (fixed: net, routes, eco_route or eco_from/eco_to): data/{SPEC_NETWORK_EXAMPLE}")
     parser.add_argument("--retry-failed", action="store_true",
                         help="simulate again the vehicles that failed (gridlock) in an earlier run in --out")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")

@@ -98,7 +98,7 @@ def test_the_sweep_resumes_and_the_network_files_count_by_content(swept, grid, t
 
 
 def test_the_shipped_network_spec_is_valid():
-    spec = sweep.load_spec(rundir.data_dir() / "sweeps" / "network_hilly.yaml")
+    spec = sweep.load_spec(rundir.data_dir() / sweep.SPEC_NETWORK_EXAMPLE)
     net = (rundir.data_dir() / "networks" / "hilly" / "hilly.net.xml").resolve()
     assert spec.fixed["net"] == str(net) and Path(spec.fixed["routes"]).is_file()
     scens = sweep.scenarios(spec)
