@@ -105,7 +105,7 @@ def test_the_shipped_network_spec_is_valid():
     assert [sc.name for sc in scens] == ["comm_range_m=200", "comm_range_m=500"]
     st = scens[0].studies[0]
     route = st.settings.files.eco_route
-    assert route.has_grade and len(route.signals) == 8 and st.cfg.n_vehicles == 5
+    assert route.has_grade and len(route.signals) == 8 and st.cfg.n_vehicles == 2
 
 
 @pytest.mark.parametrize("network, grid_text, message", [

@@ -4,13 +4,13 @@
 # README), each range on two seeds. The network options are hevptm corridor --net's, in 'fixed' only
 # (one network per spec); relative paths are taken from this file's folder.
 study: corridor
-description: "hilly network: communication range 200 and 500 m x 2 seeds, 5 vehicles per seed (isolated design)"
+description: "hilly network: communication range 200 and 500 m x 2 seeds, 2 vehicles per seed (isolated design)"
 fixed:
   net: ../networks/hilly/hilly.net.xml
   routes: ../networks/hilly/hilly.rou.xml
   eco_from: "-1273"     # the eco route: SUMO's shortest path from this edge to eco_to (or eco_route: "E1 E2 ...")
   eco_to: "1262"
-  n_vehicles: 5         # per seed: one batch of five
+  n_vehicles: 2         # per seed: one batch of two
   design: isolated
 grid:
   comm_range_m: [200, 500]   # [m]; 500 m is the study's default
