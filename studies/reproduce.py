@@ -185,11 +185,13 @@ RANGE_FIELDS = ("vehicles", "mean_saving_pct", "mean_saving_ci95_lo_pct", "mean_
 SWEEP_FIELDS = ("vehicles", "seeds", "mean_saving_pct", "mean_saving_ci95_lo_pct", "mean_saving_ci95_hi_pct",
                 "median_saving_pct", "min_saving_pct", "max_saving_pct", "n_negative", "mean_stops_baseline",
                 "mean_stops_eco", "vehicles_more_stops", "mean_travel_time_change_pct", "failed_vehicles")
-SOLVER_FIELDS = ("objective", "replay_energy_mj", "soc_end_pct", "vs_dp_pct")
+SOLVER_FIELDS = ("objective", "replay_energy_mj", "soc_end_pct", "vs_dp_pct", "iterations")
 JOINT_FIELDS = ("sequential_energy_mj", "joint_energy_mj", "coupled_energy_mj", "decomposition_best_energy_mj",
                 "coordinated_energy_mj", "coordinated_gap_recovered_pct", "sequential_gap_pct",
                 "sequential_gap_marginal_pct", "joint_replay_ok", "joint.soc_end_pct", "sequential.soc_end_pct",
-                "joint.comfort_max_excess_c", "planned.sequential_gap_pct")
+                "joint.comfort_max_excess_c", "planned.sequential_gap_pct", "candidates_energy_mj.refined",
+                "joint_relaxation_mismatch_mj", "refinement.final_mismatch_mj", "refinement.rounds",
+                "coordinated.rounds")
 
 JOINT_FLEET_FIELDS = ("vehicles", "gap_pct.mean", "planned_gap_pct.mean", "decomposition_best_gap_pct.mean",
                       "vehicles_joint_loses", "vehicles_returned_sequential", "coordinated_share_pooled_pct")
@@ -199,6 +201,9 @@ PREVIEW_FIELDS = ("preview_error_mps", "ac_energy_mj", "ac_energy_saving_pct", "
 REFERENCE_FIELDS = ("rows", "grid_error_pct.mean", "sequential_to_reference_pct.mean", "joint_to_reference_pct.mean",
                     "coordinated_to_reference_pct.mean", "sequential_beats_reference", "joint_beats_reference",
                     "coordinated_beats_reference")
+APPROACH_FIELDS = ("duration_s", "distance_m", "reference_coarse_mj", "reference_fine_mj", "reference_finest_mj",
+                   "sequential_mj", "joint_mj", "coordinated_mj", "coarse_minus_fine_pct", "grid_error_pct",
+                   "sequential_to_reference_pct", "joint_to_reference_pct", "coordinated_to_reference_pct")
 
 
 def _extract_simulate(d: Path) -> dict:
@@ -275,6 +280,9 @@ def _extract_reference(d: Path) -> dict:
     out["failed_vehicles"] = len(s.get("failed_vehicles") or {})
     for b, r in sorted(s["batteries"].items()):
         out.update(_pick(r, REFERENCE_FIELDS, prefix=f"{b}."))
+    if s.get("approaches"):  # approaches.csv: one row per approach and battery
+        out.update(_rows(io.read_csv(d / "approaches.csv", "reference approaches"),
+                         lambda r: f"{r['battery']}.{r['vehicle_id']}_{int(r['approach'])}", APPROACH_FIELDS))
     return out
 
 

@@ -15,14 +15,25 @@ by the row's, also inside a column's name), ``rows`` names the table's body rows
 ``a/b/c`` matches the numbers of one cell in order (``24.3 [21.4, 27.2]`` is ``mean/lo/hi``,
 ``2.60 → 0.40`` is ``twin/eco``).  A printed number agrees with its figure when they differ by at
 most half a unit of its last printed digit (``59.87`` holds 59.865–59.875).  A blank cell says
-that there is no such figure: it agrees when ``numbers.json`` has none.  Markers inside fenced
-code blocks are examples, not marks.
+that there is no such figure: it agrees when ``numbers.json`` has none; so does a dash standing
+alone among a cell's numbers (``—`` or ``–``: ``+0.09 / — / -0.54`` is three figures, the second
+absent).  Markers inside fenced code blocks are examples, not marks.
+
+A key names its run in its first two parts (``<study>.<run>.…``).  Given the runs a
+``numbers.json`` holds (its ``runs``), the figures of other runs are *pending*: not checked, not
+rewritten, and listed by :func:`pending` — a table of a run that the last full run did not make
+yet keeps the figures of the run its text names.
 
 :func:`check` lists every disagreement (and every marked key ``numbers.json`` lacks);
-:func:`rewrite` prints the figures into the marked cells at the precision already printed, so after a
-new full run ``python -m hevptm.studies.reproduce_readme README.md DIR/numbers.json --rewrite``
-updates every marked table; ``tests/test_reproduce_readme.py`` checks the README against the
-committed numbers of the last full run, ``data/reproduce/numbers-full.json``.
+:func:`rewrite` prints the figures into the marked cells at the precision already printed (a dash
+whose figure exists takes the precision of the same column's numbers in the table's other rows), so
+after a new full run ``python -m hevptm.studies.reproduce_readme README.md DIR/numbers.json
+--rewrite`` updates every marked table; ``tests/test_reproduce_readme.py`` checks the README against
+the committed numbers of the last full run, ``data/reproduce/numbers-full.json``.  Given a reproduce
+run directory instead of a ``numbers.json`` (``... README.md DIR --write-numbers FILE``), the
+figures are read again from the run's files by the present extractors
+(:func:`renumber`), so keys added to an extractor after the run was made
+are filled without running it again.
 """
 
 from __future__ import annotations
@@ -35,13 +46,16 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import io
+from . import io, reproduce, rundir
 
-__all__ = ["MarkedTable", "MarkError", "marked_tables", "check", "rewrite", "main"]
+__all__ = ["MarkedTable", "MarkError", "marked_tables", "check", "marked_keys", "pending", "rewrite", "load_numbers",
+           "renumber", "main"]
 
 _MARK = re.compile(r"^\s*<!--\s*numbers:\s*(.*?)\s*-->\s*$")
 #: A printed number: optional sign (ASCII or Unicode minus), digits, decimals, exponent.
 _NUMBER = re.compile(r"(?<![\w.])([+\-−]?)(\d+(?:\.\d+)?)(?:[eE]([+\-−]?\d+))?(?![\w.])")
+#: A cell's figures in order: printed numbers (as ``_NUMBER``) and dashes standing alone (no figure).
+_TOKEN = re.compile(_NUMBER.pattern + r"|(?<!\S)(?P<dash>[—–])(?!\S)")
 
 
 class MarkError(ValueError):
@@ -123,8 +137,16 @@ def _value(sign: str, digits: str, exp: str | None) -> tuple[float, float]:
     return v, 0.5 * 10.0 ** (e - decimals)
 
 
-def _figures(table: MarkedTable, lines: list[str]):
-    """``(line, cell index, match, key)`` of every checked number of ``table``."""
+def _run_of(key: str) -> str:
+    """The run (``study/run``) a key names in its first two parts."""
+    return "/".join(key.split(".")[:2])
+
+
+def _figures(table: MarkedTable, lines: list[str], runs=None):
+    """``(line, cell index, token, key)`` of every checked figure of ``table``: ``token`` is the match
+    of a printed number or of a lone dash, None for a blank cell (a key per name of its column) or
+    for a cell whose count of figures is not its column's (``key`` is then the message).  With
+    ``runs`` (``study/run`` names), the figures of other runs are left out (:func:`pending`)."""
     for row, ln in zip(table.rows, table.body):
         if row == "-":
             continue
@@ -133,48 +155,78 @@ def _figures(table: MarkedTable, lines: list[str]):
             if col == "-":
                 continue
             subs = col.split("/")
-            found = [mm for mm in _NUMBER.finditer(cell)]
+            keys = [None if sub == "-" else table.key.replace("{col}", sub).replace("{row}", row) for sub in subs]
+            if runs is not None and not any(k is not None and _run_of(k) in runs for k in keys):
+                continue
+            found = list(_TOKEN.finditer(cell))
             if not cell.strip():  # no figure printed: there must be none
-                for sub in subs:
-                    if sub != "-":
-                        yield ln, c, None, table.key.replace("{col}", sub).replace("{row}", row)
+                for key in keys:
+                    if key is not None:
+                        yield ln, c, None, key
                 continue
             if len(found) != len(subs):
                 yield ln, c, None, f"{len(subs)} numbers ({col}) expected, {len(found)} printed: {cell.strip()!r}"
                 continue
-            for mm, sub in zip(found, subs):
-                if sub == "-":
-                    continue
-                yield ln, c, mm, table.key.replace("{col}", sub).replace("{row}", row)
+            for mm, key in zip(found, keys):
+                if key is not None:
+                    yield ln, c, mm, key
 
 
-def check(text: str, numbers: dict) -> list[str]:
+def _measured(runs) -> set | None:
+    return None if runs is None else {str(r) for r in runs}
+
+
+def check(text: str, numbers: dict, runs=None) -> list[str]:
     """The disagreements between the marked tables of ``text`` and ``numbers`` (key → value), one line
     each: a key ``numbers`` lacks, a cell whose numbers do not match its column's names, a printed
-    figure that differs from its value by more than half a unit of its last digit."""
+    figure that differs from its value by more than half a unit of its last digit, a blank or a dash
+    where ``numbers`` has a figure.  With ``runs`` (the ``study/run`` names a ``numbers.json`` holds),
+    only the figures of those runs are checked (the others are :func:`pending`)."""
     lines = text.splitlines()
     problems = []
     for t in marked_tables(text):
-        for ln, c, mm, key in _figures(t, lines):
-            if mm is None:
-                if not _cells(lines[ln])[c].strip():  # a blank cell: no figure expected
+        for ln, c, mm, key in _figures(t, lines, _measured(runs)):
+            if mm is None or mm.group("dash"):
+                if mm is not None or not _cells(lines[ln])[c].strip():  # no figure printed: there must be none
                     if numbers.get(key) is not None:
-                        problems.append(f"README line {ln + 1}: {key} is blank, numbers.json {float(numbers[key]):.10g}")
+                        what = "blank" if mm is None else f"printed {mm.group(0)}"
+                        problems.append(f"README line {ln + 1}: {key} is {what}, numbers.json "
+                                        f"{float(numbers[key]):.10g}")
                 else:
                     problems.append(f"README line {ln + 1}: {key}")
                 continue
             if key not in numbers or numbers[key] is None:
                 problems.append(f"README line {ln + 1}: {key} is not in numbers.json")
                 continue
-            printed, half = _value(*mm.groups())
+            printed, half = _value(*mm.groups()[:3])
             actual = float(numbers[key])
             if not math.isfinite(actual) or abs(printed - actual) > half * (1 + 1e-9) + 1e-12:
                 problems.append(f"README line {ln + 1}: {key} printed {mm.group(0)}, numbers.json {actual:.10g}")
     return problems
 
 
+def marked_keys(text: str) -> list[tuple[int, str, bool]]:
+    """``(README line, key, printed)`` of every figure the marked tables name, pending or not:
+    ``printed`` is False for a blank cell or a lone dash (a figure that must be absent)."""
+    lines = text.splitlines()
+    return [(ln + 1, key, mm is not None and not mm.group("dash"))
+            for t in marked_tables(text) for ln, _, mm, key in _figures(t, lines) if " " not in key]
+
+
+def pending(text: str, runs) -> dict[str, int]:
+    """``{study/run: count}`` of the marked figures of runs not in ``runs`` (left as printed)."""
+    lines = text.splitlines()
+    measured = _measured(runs)
+    out: dict[str, int] = {}
+    for t in marked_tables(text):
+        for _, _, _, key in _figures(t, lines):
+            if " " not in key and _run_of(key) not in measured:
+                out[_run_of(key)] = out.get(_run_of(key), 0) + 1
+    return dict(sorted(out.items()))
+
+
 def _format_like(mm: re.Match, value: float) -> str:
-    sign, digits, exp = mm.groups()
+    sign, digits, exp = mm.groups()[:3]
     decimals = len(digits.split(".")[1]) if "." in digits else 0
     if exp:
         e = int(exp.replace("−", "-"))
@@ -186,16 +238,27 @@ def _format_like(mm: re.Match, value: float) -> str:
     return ("+" if sign == "+" else "") + body
 
 
-def rewrite(text: str, numbers: dict) -> str:
+def rewrite(text: str, numbers: dict, runs=None) -> str:
     """``text`` with every checked figure of the marked tables printed from ``numbers`` at the
-    precision already printed (keys ``numbers`` lacks are left as they are)."""
+    precision already printed (keys ``numbers`` lacks are left as they are; with ``runs``, so are the
+    figures of other runs).  A lone dash whose figure exists is printed like the first number of the
+    same column and position in the table's other rows (left as it is if there is none)."""
     lines = text.splitlines(keepends=True)
     plain = [ln.rstrip("\n") for ln in lines]
     edits: dict[int, list] = {}
     for t in marked_tables(text):
-        for ln, c, mm, key in _figures(t, plain):
-            if mm is not None and numbers.get(key) is not None:
-                edits.setdefault(ln, []).append((c, mm, _format_like(mm, float(numbers[key]))))
+        figs = [f for f in _figures(t, plain, _measured(runs)) if f[2] is not None]
+        # the place of each figure: (cell index, its position among the cell's figures)
+        place = {id(mm): (c, sum(1 for g in figs if g[:2] == (ln, c) and g[2].start() < mm.start()))
+                 for ln, c, mm, _ in figs}
+        like = {}  # place -> the first printed number there in the table
+        for ln, c, mm, key in figs:
+            if not mm.group("dash"):
+                like.setdefault(place[id(mm)], mm)
+        for ln, c, mm, key in figs:
+            model = like.get(place[id(mm)]) if mm.group("dash") else mm
+            if numbers.get(key) is not None and model is not None:
+                edits.setdefault(ln, []).append((c, mm, _format_like(model, float(numbers[key]))))
     for ln, es in edits.items():
         cells = _cells(plain[ln])
         for c in sorted({c for c, _, _ in es}):
@@ -209,25 +272,89 @@ def rewrite(text: str, numbers: dict) -> str:
 
 
 def load_numbers(path: str | Path) -> dict:
-    """The ``numbers`` mapping of a ``numbers.json`` written by ``hevptm reproduce``."""
+    """A ``numbers.json`` written by ``hevptm reproduce`` (``{"profile", "runs", "missing",
+    "numbers"}``); a bare mapping of keys to figures is taken as its ``numbers``, with no ``runs``."""
     doc = json.loads(Path(path).read_text(encoding="utf-8"))
-    return doc["numbers"] if isinstance(doc, dict) and "numbers" in doc else doc
+    return doc if isinstance(doc, dict) and "numbers" in doc else {"numbers": doc}
+
+
+def renumber(out: Path, profile: str | None = None, profiles: str | Path | None = None) -> dict:
+    """The ``numbers.json`` of the reproduce run directory ``out``, its figures read again from its
+    runs' files by the present extractors (:func:`hevptm.studies.reproduce.registry`): keys added to
+    an extractor since the run are filled, the run is not repeated.  ``profile`` defaults to the
+    run's own (``.hevptm/run.json``).  Every figure a run recorded (``units/<study>/<run>.json``) must
+    come out the same: a run whose files give another value was changed after it finished.
+
+    Raises
+    ------
+    ReproduceError
+        ``out`` is not a reproduce run directory, or a run's files no longer give its recorded figures.
+    """
+    out = Path(out)
+    try:
+        marker = io.read_json(out / rundir.META_DIR / "run.json", "run marker")
+    except FileNotFoundError:
+        raise reproduce.ReproduceError(f"{out}: not a run directory of hevptm reproduce (no "
+                                       f"{rundir.META_DIR}/run.json)") from None
+    if marker.get("command") != reproduce.Config.COMMAND:
+        raise reproduce.ReproduceError(f"{out}: a run directory of `hevptm {marker.get('command')}`, not of "
+                                       "hevptm reproduce")
+    profile = profile or (marker.get("arguments") or {}).get("profile")
+    runs = reproduce.load_profiles(profiles).get(profile, [])
+    if not runs:
+        raise reproduce.ReproduceError(f"{out}: profile {profile!r} has no runs in the profiles file")
+    studies = reproduce.registry()
+    records, missing = {}, []
+    for r in runs:
+        try:
+            recorded = io.read_json(out / "units" / f"{r.unit}.json", "reproduce unit")["numbers"]
+        except FileNotFoundError:
+            missing.append(r.unit)
+            continue
+        numbers = dict(studies[r.study].extract(out / r.unit))
+        changed = [k for k, v in recorded.items() if numbers.get(k) != v]
+        if changed:
+            raise reproduce.ReproduceError(f"{out / r.unit}: its files give other figures than it recorded "
+                                           f"({', '.join(changed[:3])}{', ...' if len(changed) > 3 else ''}); "
+                                           "re-run it")
+        records[r.unit] = {"numbers": numbers}
+    return {"profile": profile, "runs": sorted(records), "missing": missing, "numbers": reproduce.numbers_of(records)}
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description="Check (or --rewrite) the README's marked tables against numbers.json.")
     p.add_argument("readme")
-    p.add_argument("numbers")
+    p.add_argument("numbers", help="a numbers.json of hevptm reproduce, or a reproduce run directory (its figures "
+                                   "read again from its runs' files by the present extractors)")
     p.add_argument("--rewrite", action="store_true", help="print the figures into the marked cells")
+    p.add_argument("--write-numbers", metavar="FILE", default=None,
+                   help="with a run directory: write the figures read again from it as a numbers.json")
     a = p.parse_args(argv)
-    text, numbers = Path(a.readme).read_text(encoding="utf-8"), load_numbers(a.numbers)
+    if Path(a.numbers).is_dir():
+        try:
+            doc = renumber(Path(a.numbers))
+        except (reproduce.ReproduceError, io.ResultFileError, FileNotFoundError) as exc:
+            print(f"reproduce_readme: {exc}", file=sys.stderr)
+            return 2
+        if a.write_numbers:
+            io.write_json(Path(a.write_numbers), doc)
+    elif a.write_numbers:
+        p.error("--write-numbers needs a reproduce run directory, not a numbers.json")
+    else:
+        doc = load_numbers(a.numbers)
+    numbers, runs = doc["numbers"], doc.get("runs")
+    text = Path(a.readme).read_text(encoding="utf-8")
     if a.rewrite:
-        io.atomic_write_text(Path(a.readme), rewrite(text, numbers))
+        io.atomic_write_text(Path(a.readme), rewrite(text, numbers, runs))
         text = Path(a.readme).read_text(encoding="utf-8")
-    problems = check(text, numbers)
+    problems = check(text, numbers, runs)
     for line in problems:
         print(line)
     n = sum(1 for t in marked_tables(text))
+    left = pending(text, runs) if runs is not None else {}
+    if left:
+        print("pending (runs not in numbers.json, figures left as printed): " +
+              ", ".join(f"{r} ({k})" for r, k in left.items()), file=sys.stderr)
     print(f"{n} marked tables, {len(problems)} disagreements", file=sys.stderr)
     return 1 if problems else 0
 
