@@ -17,7 +17,10 @@ by the row's, also inside a column's name), ``rows`` names the table's body rows
 most half a unit of its last printed digit (``59.87`` holds 59.865–59.875).  A blank cell says
 that there is no such figure: it agrees when ``numbers.json`` has none; so does a dash standing
 alone among a cell's numbers (``—`` or ``–``: ``+0.09 / — / -0.54`` is three figures, the second
-absent).  Markers inside fenced code blocks are examples, not marks.
+absent).  A column's name may end in ``:N`` or ``:+N`` (``mean_saving_pct:1``): the decimals (and a
+plus sign) the rewrite prints a figure with where the cell holds a dash and no other row a number, so
+that a table of dashes is filled by the first run that has its figures.  Markers inside fenced code
+blocks are examples, not marks.
 
 A key names its run in its first two parts (``<study>.<run>.…``).  Given the runs a
 ``numbers.json`` holds (its ``runs``), the figures of other runs are *pending*: not checked, not
@@ -55,7 +58,9 @@ _MARK = re.compile(r"^\s*<!--\s*numbers:\s*(.*?)\s*-->\s*$")
 #: A printed number: optional sign (ASCII or Unicode minus), digits, decimals, exponent.
 _NUMBER = re.compile(r"(?<![\w.])([+\-−]?)(\d+(?:\.\d+)?)(?:[eE]([+\-−]?\d+))?(?![\w.])")
 #: A cell's figures in order: printed numbers (as ``_NUMBER``) and dashes standing alone (no figure).
-_TOKEN = re.compile(_NUMBER.pattern + r"|(?<!\S)(?P<dash>[—–])(?!\S)")
+_TOKEN = re.compile(_NUMBER.pattern + r"|(?<![\w.])(?P<dash>[—–])(?![\w.])")
+#: A column's name of a figure: its key part, and optionally ``:N`` / ``:+N`` decimals (signed).
+_SUB = re.compile(r"^(?P<name>[^:]+)(?::(?P<plus>\+)?(?P<decimals>\d+))?$")
 
 
 class MarkError(ValueError):
@@ -143,10 +148,11 @@ def _run_of(key: str) -> str:
 
 
 def _figures(table: MarkedTable, lines: list[str], runs=None):
-    """``(line, cell index, token, key)`` of every checked figure of ``table``: ``token`` is the match
-    of a printed number or of a lone dash, None for a blank cell (a key per name of its column) or
-    for a cell whose count of figures is not its column's (``key`` is then the message).  With
-    ``runs`` (``study/run`` names), the figures of other runs are left out (:func:`pending`)."""
+    """``(line, cell index, token, key, decimals)`` of every checked figure of ``table``: ``token`` is
+    the match of a printed number or of a lone dash, None for a blank cell (a key per name of its
+    column) or for a cell whose count of figures is not its column's (``key`` is then the message);
+    ``decimals`` is the column name's ``:N`` (``(N, plus sign)``) or None.  With ``runs`` (``study/run``
+    names), the figures of other runs are left out (:func:`pending`)."""
     for row, ln in zip(table.rows, table.body):
         if row == "-":
             continue
@@ -154,22 +160,26 @@ def _figures(table: MarkedTable, lines: list[str], runs=None):
         for c, (col, cell) in enumerate(zip(table.cols, cells)):
             if col == "-":
                 continue
-            subs = col.split("/")
-            keys = [None if sub == "-" else table.key.replace("{col}", sub).replace("{row}", row) for sub in subs]
+            subs = [_SUB.match(sub) for sub in col.split("/")]
+            if not all(subs):
+                raise MarkError(f"README line {ln + 1}: column {col!r}: a name is KEY or KEY:N or KEY:+N")
+            keys = [None if m["name"] == "-" else table.key.replace("{col}", m["name"]).replace("{row}", row)
+                    for m in subs]
+            fmts = [(int(m["decimals"]), bool(m["plus"])) if m["decimals"] else None for m in subs]
             if runs is not None and not any(k is not None and _run_of(k) in runs for k in keys):
                 continue
             found = list(_TOKEN.finditer(cell))
             if not cell.strip():  # no figure printed: there must be none
-                for key in keys:
+                for key, fmt in zip(keys, fmts):
                     if key is not None:
-                        yield ln, c, None, key
+                        yield ln, c, None, key, fmt
                 continue
             if len(found) != len(subs):
-                yield ln, c, None, f"{len(subs)} numbers ({col}) expected, {len(found)} printed: {cell.strip()!r}"
+                yield ln, c, None, f"{len(subs)} numbers ({col}) expected, {len(found)} printed: {cell.strip()!r}", None
                 continue
-            for mm, key in zip(found, keys):
+            for mm, key, fmt in zip(found, keys, fmts):
                 if key is not None:
-                    yield ln, c, mm, key
+                    yield ln, c, mm, key, fmt
 
 
 def _measured(runs) -> set | None:
@@ -185,7 +195,7 @@ def check(text: str, numbers: dict, runs=None) -> list[str]:
     lines = text.splitlines()
     problems = []
     for t in marked_tables(text):
-        for ln, c, mm, key in _figures(t, lines, _measured(runs)):
+        for ln, c, mm, key, _ in _figures(t, lines, _measured(runs)):
             if mm is None or mm.group("dash"):
                 if mm is not None or not _cells(lines[ln])[c].strip():  # no figure printed: there must be none
                     if numbers.get(key) is not None:
@@ -206,11 +216,13 @@ def check(text: str, numbers: dict, runs=None) -> list[str]:
 
 
 def marked_keys(text: str) -> list[tuple[int, str, bool]]:
-    """``(README line, key, printed)`` of every figure the marked tables name, pending or not:
-    ``printed`` is False for a blank cell or a lone dash (a figure that must be absent)."""
+    """``(README line, key, expected)`` of every figure the marked tables name, pending or not:
+    ``expected`` is True for a printed number and for a figure whose column names its decimals
+    (``:N``, a dash to be filled), False for a blank cell or another lone dash (a figure that may be
+    absent)."""
     lines = text.splitlines()
-    return [(ln + 1, key, mm is not None and not mm.group("dash"))
-            for t in marked_tables(text) for ln, _, mm, key in _figures(t, lines) if " " not in key]
+    return [(ln + 1, key, fmt is not None or (mm is not None and not mm.group("dash")))
+            for t in marked_tables(text) for ln, _, mm, key, fmt in _figures(t, lines) if " " not in key]
 
 
 def pending(text: str, runs) -> dict[str, int]:
@@ -219,10 +231,17 @@ def pending(text: str, runs) -> dict[str, int]:
     measured = _measured(runs)
     out: dict[str, int] = {}
     for t in marked_tables(text):
-        for _, _, _, key in _figures(t, lines):
+        for _, _, _, key, _ in _figures(t, lines):
             if " " not in key and _run_of(key) not in measured:
                 out[_run_of(key)] = out.get(_run_of(key), 0) + 1
     return dict(sorted(out.items()))
+
+
+def _format_decimals(value: float, decimals: int, plus: bool) -> str:
+    body = f"{abs(value):.{decimals}f}"
+    if value < 0 and float(body) != 0:
+        return "-" + body
+    return ("+" if plus else "") + body
 
 
 def _format_like(mm: re.Match, value: float) -> str:
@@ -242,7 +261,8 @@ def rewrite(text: str, numbers: dict, runs=None) -> str:
     """``text`` with every checked figure of the marked tables printed from ``numbers`` at the
     precision already printed (keys ``numbers`` lacks are left as they are; with ``runs``, so are the
     figures of other runs).  A lone dash whose figure exists is printed like the first number of the
-    same column and position in the table's other rows (left as it is if there is none)."""
+    same column and position in the table's other rows, or at the decimals its column names
+    (``:N``, ``:+N``; left as it is without either)."""
     lines = text.splitlines(keepends=True)
     plain = [ln.rstrip("\n") for ln in lines]
     edits: dict[int, list] = {}
@@ -250,15 +270,20 @@ def rewrite(text: str, numbers: dict, runs=None) -> str:
         figs = [f for f in _figures(t, plain, _measured(runs)) if f[2] is not None]
         # the place of each figure: (cell index, its position among the cell's figures)
         place = {id(mm): (c, sum(1 for g in figs if g[:2] == (ln, c) and g[2].start() < mm.start()))
-                 for ln, c, mm, _ in figs}
+                 for ln, c, mm, _, _ in figs}
         like = {}  # place -> the first printed number there in the table
-        for ln, c, mm, key in figs:
+        for ln, c, mm, key, _ in figs:
             if not mm.group("dash"):
                 like.setdefault(place[id(mm)], mm)
-        for ln, c, mm, key in figs:
+        for ln, c, mm, key, fmt in figs:
+            if numbers.get(key) is None:
+                continue
+            v = float(numbers[key])
             model = like.get(place[id(mm)]) if mm.group("dash") else mm
-            if numbers.get(key) is not None and model is not None:
-                edits.setdefault(ln, []).append((c, mm, _format_like(model, float(numbers[key]))))
+            if model is not None:
+                edits.setdefault(ln, []).append((c, mm, _format_like(model, v)))
+            elif fmt is not None:
+                edits.setdefault(ln, []).append((c, mm, _format_decimals(v, *fmt)))
     for ln, es in edits.items():
         cells = _cells(plain[ln])
         for c in sorted({c for c, _, _ in es}):

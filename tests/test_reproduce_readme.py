@@ -236,3 +236,22 @@ def test_figures_of_runs_not_in_numbers_json_are_pending_not_checked_and_not_rew
     assert "| B | 2.0 |" in rr.rewrite(text, numbers, runs=["demo/one"])
     assert "| B | 9.0 |" in rr.rewrite(text, numbers)
     assert rr.marked_keys(text) == [(4, "demo.one.a.x", True), (5, "demo.two.a.x", True)]
+
+
+def test_a_table_of_dashes_is_filled_at_the_decimals_its_marker_names():
+    text = """<!-- numbers: key demo.{row}.{col}; rows a b; cols - x:1/y:1 z:+1 n:0 -->
+| name | x [y] | z | n |
+|---|---|---|---|
+| A | — [—] | — | — |
+| B | — [—] | — | — |
+"""
+    numbers = {"demo.a.x": 24.27, "demo.a.y": -0.04, "demo.a.z": 3.35, "demo.a.n": 0,
+               "demo.b.x": -3.26, "demo.b.y": 7.0, "demo.b.z": -0.26, "demo.b.n": 11}
+    assert rr.check(text, {}) == []   # no figure yet: the dashes agree
+    assert len(rr.check(text, numbers)) == 8
+    new = rr.rewrite(text, numbers)
+    assert "| A | 24.3 [0.0] | +3.4 | 0 |" in new and "| B | -3.3 [7.0] | -0.3 | 11 |" in new
+    assert rr.check(new, numbers) == []
+    assert {k for _, k, expected in rr.marked_keys(text) if expected} == set(numbers)  # dashes to be filled
+    with pytest.raises(rr.MarkError, match="a name is KEY or KEY:N or KEY:\\+N"):
+        rr.check(text.replace("n:0", "n:x"), {})

@@ -67,3 +67,9 @@ sweep:
   runs: [comm_range]
   rows_alike: ["comm_range_m=[0-9]+"]
   source: "summary.csv of run sweep/comm_range (`hevptm sweep --spec data/sweeps/comm_range_quick.yaml`: 200 and 600 m of the full spec's 200, 400, 600 and 800 m, 2 seeds, 1 vehicle a seed; every scenario has the same fields) of a `hevptm reproduce --profile quick` run, 20 Dec 2026 00:45 UTC"
+ranges:
+  study: ranges
+  dirs: [ranges]
+  runs: [ideal-human]
+  rows_alike: ["^(ideal|human)_[0-9]+m"]
+  source: "ranges.csv of run ranges/ideal-human (`hevptm corridor --vehicles 2 --seed 0 --comm-range 200 500 --twin-driver ideal human`: 200 and 500 m of the full profile's 200, 300, 500 and 800 m; every range and twin driver has the same fields) of a `hevptm reproduce --profile quick` run, 20 Dec 2026 00:41 UTC"
