@@ -73,3 +73,8 @@ ranges:
   runs: [ideal-human]
   rows_alike: ["^(ideal|human)_[0-9]+m"]
   source: "ranges.csv of run ranges/ideal-human (`hevptm corridor --vehicles 2 --seed 0 --comm-range 200 500 --twin-driver ideal human`: 200 and 500 m of the full profile's 200, 300, 500 and 800 m; every range and twin driver has the same fields) of a `hevptm reproduce --profile quick` run, 20 Dec 2026 00:41 UTC"
+joint-fleet:
+  study: joint
+  dirs: [joint-fleet]
+  runs: [fleet-20]
+  source: "fleet_summary.json written by studies/joint_fleet.py (`hevptm joint --source corridor --vehicles N`) for a test's fleet of three stand-in vehicles (tests/test_joint_fleet.py), 20 Dec 2026 06:48 UTC: the fields of every fleet summary, not figures of the corridor"
