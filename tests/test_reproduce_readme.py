@@ -83,7 +83,7 @@ def test_the_readme_tables_agree_with_the_last_full_run():
     marked = {t.key.split(".")[0] for t in tables}
     # the tables covered so far stay covered
     assert {"baseline", "main", "joint", "information", "corridor", "sweep", "solvers", "attribution",
-            "cabin_preview", "reference"} <= marked, marked
+            "cabin_preview", "reference", "ranges", "cabin"} <= marked, marked
     assert rr.check(text, doc["numbers"], runs=doc["runs"]) == []
     # the marked figures of runs not in it are runs of the full profile: its next run prints them
     full = {r.unit for r in reproduce.load_profiles()["full"]}

@@ -78,3 +78,9 @@ joint-fleet:
   dirs: [joint-fleet]
   runs: [fleet-20]
   source: "fleet_summary.json written by studies/joint_fleet.py (`hevptm joint --source corridor --vehicles N`) for a test's fleet of three stand-in vehicles (tests/test_joint_fleet.py), 20 Dec 2026 06:48 UTC: the fields of every fleet summary, not figures of the corridor"
+cabin:
+  study: cabin
+  dirs: [cabin]
+  runs: [hmpc]
+  entered_as: hmpc
+  source: "summary.json of run cabin/hmpc (`hevptm cabin --cycle udds --controller hmpc --out DIR`) of the `hevptm reproduce --profile full --workers 2` run started 20 Dec 2026 05:38 UTC on the code of commit edead42 (finished before the rest of that run)"
