@@ -2,14 +2,16 @@
 against the sequential chain's total time in the same process.
 
 Run: ``python benchmarks/joint.py [--battery eq3|physical|both] [--skip-corridor] [--duration N]
-[--mg-loss convex|exact|both] [--skip-coordinated]``.
+[--mg-loss convex|exact|both] [--skip-coordinated] [--start sequential|cycle|both]``.
 
 For each case and battery the script times, in this process:
 
 * the sequential chain — Stage I speed on the blocks, Stage II H-MPC in closed loop on its plan,
   Stage III DP and its plant replay (the reference run);
 * the joint chain — model build and scaling, the IPOPT solve (warm-started from the sequential
-  solution, as the study does), the DP repair and the plant replay;
+  solution, as the study does; ``--start cycle`` from the cycle's own speed, the model's default start
+  for the rest, as ``benchmarks/build.py`` solves it; ``both`` runs the two in turn), the DP repair and
+  the plant replay;
 * the fixed-mode refinement of the joint plan (:func:`hevptm.solvers.joint.refine_fixed_modes`:
   NLP rounds with the repair's engine modes fixed, each scored by DP and replay) and the
   coordinated chain from the sequential plan (:func:`hevptm.solvers.coordinated.coordinate`:
@@ -53,7 +55,7 @@ class Clock:
         return out
 
 
-def bench_case(case, battery_choice: str, mg_forms=("convex",), refine: bool = True):
+def bench_case(case, battery_choice: str, mg_forms=("convex",), refine: bool = True, starts=("sequential",)):
     base = load_scenario()
     clk = Clock()
     s1 = solve_stage1(case.task, base.plant)
@@ -81,15 +83,19 @@ def bench_case(case, battery_choice: str, mg_forms=("convex",), refine: bool = T
         sc, _, _ = scenario_for(case, scn, 0.1, float(ts["t_cab_c"].to_numpy()[k_cool:].mean()), ts["p_ac_w"].to_numpy())
         warm = {"v_mps": tr["v_mps"].to_numpy(), "w_bl_kgps": cmds[0], "t_evap_sp_c": cmds[1],
                 "p_eng_w": ts["p_eng_w"].to_numpy(), "soc_pct": np.append(ts["soc_pct"].to_numpy(), seq.summary["soc_end_pct"])}
-        for form in (mg_forms if b != "eq3" else ("convex",)):
+        # the joint solve's starting points: the sequential solution (the study's), and/or the case's own
+        # speed with the model's default start for the rest (``--start``)
+        for form, start in ((f, st) for f in (mg_forms if b != "eq3" else ("convex",)) for st in starts):
             clk.lap()
-            jo = solve_joint(sc, plant, warm=warm, mg_loss=form)
+            jo = solve_joint(sc, plant, warm=warm if start == "sequential" else {"v_mps": case.reference["v_mps"].to_numpy()},
+                             mg_loss=form)
             jsolve = clk.lap()
             jres, _ = repair_and_replay(jo.policy["v_mps"], jo.policy["w_bl_kgps"], jo.policy["t_evap_sp_c"], scn)
             jrep = clk.lap()
             j_wall, j_cpu = jsolve[0] + jrep[0], jsolve[1] + jrep[1]
-            tag = f"[{b}]" if b == "eq3" else f"[{b}, M/G loss {form}]"
-            if form == mg_forms[0]:
+            tag = (f"[{b}" if b == "eq3" else f"[{b}, M/G loss {form}") + ("" if starts == ("sequential",) else
+                                                                         f", start {start}") + "]"
+            if form == mg_forms[0] and start == starts[0]:
                 print(f"  [{b}] sequential chain {seq_wall:6.1f} s (cpu {seq_cpu:5.1f}; DP + replay {st3[0]:.1f} s) -> "
                       f"{seq.summary['energy_equiv_mj']:.4f} MJ")
             js = jres.summary
@@ -100,7 +106,7 @@ def bench_case(case, battery_choice: str, mg_forms=("convex",), refine: bool = T
                   f"SOC {js['soc_start_pct']:.2f} -> {js['soc_end_pct']:.2f} %, feasible {js['feasible']})")
             print(f"  {tag} joint solve (build + IPOPT) {jo.build_s + jo.solve_s:6.1f} s wall, {jsolve[1]:6.1f} s cpu; "
                   f"joint chain / sequential chain = {j_wall / seq_wall:.2f} (wall), {j_cpu / seq_cpu:.2f} (cpu)")
-            if not refine:
+            if not refine or start != "sequential":
                 continue
 
             def score(p, scn=scn):
@@ -133,15 +139,23 @@ def main(argv=None):
                     help="skip the refinement and the coordinated chain")
     ap.add_argument("--mg-loss", choices=("convex", "exact", "both"), default="convex",
                     help="physical battery: the M/G loss the joint model sees (the replay is exact)")
+    ap.add_argument("--start", choices=("sequential", "cycle", "both"), default="sequential",
+                    help="the joint solve's start: the sequential solution (as the study), the cycle's own "
+                         "speed (UDDS only), or both in turn")
     a = ap.parse_args(argv)
     forms = ("convex", "exact") if a.mg_loss == "both" else (a.mg_loss,)
+    starts = ("sequential", "cycle") if a.start == "both" else (a.start,)
+    if "cycle" in starts and not a.skip_corridor:
+        ap.exit(2, "benchmarks/joint.py: error: --start cycle needs --skip-corridor (the corridor vehicle has no "
+                   "speed of its own to start from)\n")
     try:
         cycle_case("udds", 0, a.duration, load_scenario().plant)   # a bad --duration ends here, with one line
     except ParameterError as exc:
         ap.exit(2, f"benchmarks/joint.py: error: --duration {a.duration}: {exc}\n")
     if not a.skip_corridor:
         bench_case(corridor_case(), a.battery, forms, not a.skip_coordinated)
-    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms, not a.skip_coordinated)
+    bench_case(cycle_case("udds", 0, a.duration, load_scenario().plant), a.battery, forms, not a.skip_coordinated,
+               starts)
 
 
 if __name__ == "__main__":
