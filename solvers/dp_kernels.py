@@ -487,17 +487,18 @@ def backward_pass(x0, h, hi_r, tol, JN, bN_lo, bN_hi, JN_lo, JN_hi,
                 cg = gc[k, g]
                 if not cg < np.inf:
                     continue
-                lo_f, hi_f = i0, i1
+                lo_f, hi_f = i1 + 1, i1                     # no vectorized run: every state exactly below
                 if inner_finite:
                     # states whose next state lies in an inner cell: a contiguous run (the next state
                     # is increasing in the state, |dΔ/dx| << 1), evaluated by a vectorized lerp; the
                     # states before and after it below, exactly
+                    lo_f, hi_f = i0, i1
                     while lo_f <= i1 and not _in_inner(xg[lo_f] + D[g, lo_f], x0, h, i_first, i_last):
                         lo_f += 1
                     while hi_f >= lo_f and not _in_inner(xg[hi_f] + D[g, hi_f], x0, h, i_first, i_last):
                         hi_f -= 1
                     if hi_f >= lo_f and not _lerp_min_run(Jv, Jn, xg, D[g], cg, x0, h, i_first, i_last, lo_f, hi_f):
-                        lo_f, hi_f = i0, i1                 # not one run after all: every state exactly
+                        lo_f, hi_f = i1 + 1, i1             # not one run after all: every state exactly
                 for i in range(i0, i1 + 1):
                     if lo_f <= i <= hi_f:
                         continue

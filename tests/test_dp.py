@@ -252,3 +252,32 @@ def test_physical_lattice_minimum_equals_the_masked_formula():
                                       n_col, c_min)
     np.testing.assert_allclose(Jv, expect, rtol=1e-13)
     assert (Jv < Jv0).sum() > 20                         # the levels did lower the values
+
+
+def test_physical_kernel_evaluates_the_generic_controls_beside_a_hole_in_the_next_cost_to_go(short):
+    """A state the last step cannot continue from (an infinite next cost-to-go inside the finite range)
+    changes the cost-to-go only of the states that can reach it: the generic controls (engine off, the
+    engine-on range's ends, M/G idle) are still evaluated at every other state, exactly."""
+    L = baseline_loads(short[0], SC_PHYS)
+    runs = []
+
+    def run_with(hole):
+        def wrapped(xg, hi_r, tol, terminal, *args, **kwargs):
+            J_n = np.array(terminal[0], float)
+            if hole:
+                finite = np.flatnonzero(np.isfinite(J_n))
+                J_n[finite[finite.size // 2]] = np.inf
+                runs.append((xg, finite[finite.size // 2]))
+            out = dp_kernels.run_backward(xg, hi_r, tol, (J_n, *terminal[1:]), *args, **kwargs)
+            runs.append(out[0][-2].copy())               # the last step's cost-to-go
+            return out
+        with mock.patch.object(dp_module, "run_backward", wrapped):
+            solve_dp(L["p_trac_w"], L["p_ac_w"], SC_PHYS.plant, SOC0, soc_step_pct=0.2, terminal="cost",
+                     soc_range_pct=(40, 80))
+
+    run_with(False)
+    run_with(True)
+    J_plain, (xg, i_hole), J_hole = runs
+    far = np.abs(xg - xg[i_hole]) > 3.0               # [%] of SOC: beyond any one-second increment
+    assert np.isfinite(J_plain[far]).sum() > 50
+    np.testing.assert_array_equal(J_hole[far], J_plain[far])
