@@ -94,6 +94,16 @@ class TwinFitParams(Validated):
     decel_grid_mps2: tuple = param(0.1, 10.0, "m/s^2", length=3)
     action_step_grid_s: tuple = param(0.1, 10.0, "s", length=2)
     tau_grid_s: tuple = param(0.1, 10.0, "s", length=3)
+    target_accel_mean_mps2: float = param(0.01, 10.0, "m/s^2")
+    target_accel_p95_mps2: float = param(0.01, 10.0, "m/s^2")
+    target_decel_mean_mps2: float = param(0.01, 10.0, "m/s^2")
+    target_decel_p95_mps2: float = param(0.01, 10.0, "m/s^2")
+    target_rpa_mps2: float = param(0.001, 10.0, "m/s^2")
+    target_stops_per_km: float = param(0.001, 50.0, "1/km")
+
+    def targets(self) -> dict:
+        """``{statistic: target}`` of the :data:`STATISTICS` (the references' mean, stated in ``study.yaml``)."""
+        return {k: getattr(self, f"target_{k}") for k, _ in STATISTICS}
 
 
 def load_fit_params(path: str | Path | None = None, **overrides) -> TwinFitParams:

@@ -43,6 +43,14 @@ def test_targets_are_the_references_recomputed_from_the_shipped_cycles():
         assert CAL["reference_udds"][k]["value"] == pytest.approx(refs["udds"][k], abs=1e-4)
 
 
+def test_the_stated_targets_are_the_mean_of_the_references():
+    sc = cs.load_settings().scoring
+    fit = load_fit_params()
+    refs = reference_statistics(fit, sc.stop_speed_mps, sc.go_speed_mps)
+    for k, _ in STATISTICS:  # study.yaml states each target to 4 decimals
+        assert fit.targets()[k] == pytest.approx(0.5 * (refs["udds"][k] + refs["tsdc_42648"][k]), abs=6e-5), k
+
+
 def test_residual_to_a_range():
     assert residual_pct(1.0, 0.5, 1.5) == 0.0
     assert residual_pct(1.65, 0.5, 1.5) == pytest.approx(10.0) and residual_pct(0.45, 0.5, 1.5) == pytest.approx(-10.0)

@@ -40,7 +40,21 @@ twin_fit:
   accel_threshold_mps2:   {value: 0.1, unit: m/s^2, source: "chosen: a 1-s step accelerates (decelerates) beyond +-0.1 m/s^2, the usual threshold of driving-cycle statistics that keeps cruising noise out"}
   free_flow_demand_scale: {value: 0.2, unit: "-", source: "chosen: free flow is a fifth of the PM-peak demand (queues of a few vehicles at most); the queued condition is the study's demand 1.0"}
   sumo_seed:              {value: 0, unit: "-", source: "chosen: one SUMO seed per condition (the study's first batch of five vehicles)"}
-  tolerance_pct:          {value: 10.0, unit: "%", source: "chosen: the calibrated twin's RPA, mean positive acceleration and stops per km within 10 % of the range of the real-driving references"}
+  tolerance_pct:          {value: 10.0, unit: "%", source: "issue 19: the calibrated twin's RPA, mean positive acceleration and stops per km each within 10 % of its target (below), |twin - target| / target"}
+  # Targets of the fit, defined before the fit is run: the mean of the two real-world-derived urban references
+  # (hevptm.studies.twin_calibration.REFERENCES: the UDDS, derived from real Los Angeles driving, and the NREL TSDC GPS
+  # trip 42648), each statistic by driving_statistics on the shipped 1-s cycles (data/cycles/udds.csv,
+  # data/cycles/tsdc_42648.csv) with the threshold above and the scoring section's stop hysteresis. Why the mean:
+  # both references are real urban driving and neither is this corridor, so neither is preferred (equal weights);
+  # they differ by 29 % in RPA and 2.6x in stops per km, so no driver is within 10 % of both, and a target "inside
+  # their range" is met by copying either one. The mean is the one point that is no further from either than half
+  # their spread. The 10 % tolerance is tighter than that half-spread for RPA (12.5 %) and stops per km (44 %).
+  target_accel_mean_mps2: {value: 0.5835, unit: m/s^2, source: "mean of the references: UDDS 0.5995, TSDC 42648 0.5675 (mean positive acceleration, steps above the threshold)"}
+  target_accel_p95_mps2:  {value: 1.5048, unit: m/s^2, source: "mean of the references: UDDS 1.4753, TSDC 42648 1.5344 (95th percentile of the positive accelerations; not checked, a quarter weight in the objective)"}
+  target_decel_mean_mps2: {value: 0.7020, unit: m/s^2, source: "mean of the references: UDDS 0.6970, TSDC 42648 0.7071 (mean deceleration; not checked, a quarter weight in the objective)"}
+  target_decel_p95_mps2:  {value: 1.5132, unit: m/s^2, source: "mean of the references: UDDS 1.4753, TSDC 42648 1.5511 (95th percentile of the decelerations; not checked, a quarter weight in the objective)"}
+  target_rpa_mps2:        {value: 0.2000, unit: m/s^2, source: "mean of the references: UDDS 0.1750, TSDC 42648 0.2250 (relative positive acceleration, sum(v a+ dt) / distance)"}
+  target_stops_per_km:    {value: 1.0434, unit: 1/km, source: "mean of the references: UDDS 1.5012, TSDC 42648 0.5857 (stops per km, the scoring section's stop hysteresis)"}
   accel_grid_mps2:        {value: [0.6, 0.8, 1.0, 1.2], unit: m/s^2, source: "chosen: SUMO maximum acceleration tried (the vehicle type's 2.6 m/s^2 and 1.4-1.8 gave mean positive accelerations 0.64-0.95 m/s^2 against the 0.58 target in a first search)"}
   sigma_grid:             {value: [0.1, 0.3, 0.5], unit: "-", source: "chosen: Krauss imperfection tried (SUMO default 0.5; 0.8 raised the RPA above 0.25 m/s^2 in a first search)"}
   decel_grid_mps2:        {value: [2.0, 3.0, 4.5], unit: m/s^2, source: "chosen: SUMO deceleration tried, up to the vehicle type's 4.5"}
