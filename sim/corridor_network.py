@@ -46,6 +46,7 @@ __all__ = [
     "route_speed_limit_mps",
     "sumo_binary",
     "check_xml",
+    "cached_text_file",
 ]
 
 #: Folder with the corridor's plain SUMO inputs.
@@ -121,6 +122,20 @@ def default_cache_dir() -> Path:
     env = os.environ.get("HEVPTM_CACHE_DIR")
     base = Path(env) if env else Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "hevptm"
     return base / "corridor"
+
+
+def cached_text_file(text: str, prefix: str, suffix: str, cache_dir: Path | str | None = None) -> Path:
+    """``text`` written once into the network cache (``cache_dir`` or :func:`default_cache_dir`), named
+    ``{prefix}-{content hash}{suffix}``; written atomically, rewritten only if its content differs."""
+    folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    out = folder / f"{prefix}-{hashlib.sha256(text.encode()).hexdigest()[:16]}{suffix}"
+    if not out.is_file() or out.read_text(encoding="utf-8") != text:
+        fd, tmp = tempfile.mkstemp(suffix=suffix, dir=folder)
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, out)
+    return out
 
 
 def _check_signals(roots: dict[str, ET.Element], inputs: dict[str, Path]) -> None:

@@ -114,7 +114,7 @@ def simulate_run(sumo_seed: int, releases, eco_ids, cfg, settings) -> tuple[dict
     driven = set(eco) if cfg.controller == "ecodrive" else set()
     watch = eco or ids
     with CorridorSimulation(seed=int(sumo_seed), max_time_s=cap, demand_scale=cfg.demand_scale,
-                            files=settings.files, watch_directions=(cfg.direction,)) as sim:
+                            files=settings.files, watch_directions=(cfg.direction,), drivers=(twin,)) as sim:
         for vid, rel, lane in releases:
             sim.release_eco(vid, rel, lane=sim.entry_lane(lane), direction=cfg.direction, driver=None if vid in driven else twin)
         driver = (EcoDriver(information_view(sim, cfg.info, settings.information),

@@ -29,9 +29,6 @@ smoothed rise.
 
 from __future__ import annotations
 
-import hashlib
-import os
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,7 +38,7 @@ import sumolib
 
 from hevptm.formulations.params import Validated, build_section, data_path, param, read_param_file
 
-from .corridor_network import CORRIDOR_DIR, ROUTES_FILE, CorridorFiles, TrafficError, check_xml, default_cache_dir
+from .corridor_network import CORRIDOR_DIR, ROUTES_FILE, CorridorFiles, TrafficError, cached_text_file, check_xml
 
 __all__ = ["NETWORK_PARAMS_FILE", "ECO_ROUTE_ID", "ECO_TYPE_ID", "NetworkError", "NetworkParams", "RouteSignal",
            "EcoRoute", "load_network_params", "read_eco_route", "network_files", "jam_spacing_m"]
@@ -340,13 +337,5 @@ def network_files(net_file, routes_file, route: EcoRoute, cache_dir: Path | str 
     doc = ET.Element("routes")
     ET.SubElement(doc, "vType", attrs)
     ET.SubElement(doc, "route", {"id": ECO_ROUTE_ID, "edges": " ".join(route.edges)})
-    text = ET.tostring(doc, encoding="unicode") + "\n"
-    folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    folder.mkdir(parents=True, exist_ok=True)
-    out = folder / f"eco-{hashlib.sha256(text.encode()).hexdigest()[:16]}.rou.xml"
-    if not out.is_file() or out.read_text(encoding="utf-8") != text:
-        fd, tmp = tempfile.mkstemp(suffix=".rou.xml", dir=folder)
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, out)
+    out = cached_text_file(ET.tostring(doc, encoding="unicode") + "\n", "eco", ".rou.xml", cache_dir)
     return CorridorFiles(net.resolve(), routes.resolve(), eco_routes_file=out, eco_route=route)

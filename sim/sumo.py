@@ -21,7 +21,9 @@ Units are SI throughout; every time is an absolute simulation time [s].
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import libsumo
 import pandas as pd
@@ -43,6 +45,7 @@ from .corridor_network import (
     CorridorFileError,
     CorridorFiles,
     TrafficError,
+    cached_text_file,
     check_xml,
     corridor_files,
     default_cache_dir,
@@ -50,11 +53,19 @@ from .corridor_network import (
 )
 from .network import ECO_ROUTE_ID as NETWORK_ECO_ROUTE
 from .network import ECO_TYPE_ID as NETWORK_ECO_TYPE
-from .sumo_records import DriverParams, EcoState, GridlockCriteria, GridlockError, SimulationTimeLimitError
+from .sumo_records import (
+    CAR_FOLLOW_MODELS,
+    DriverParams,
+    EcoState,
+    GridlockCriteria,
+    GridlockError,
+    SimulationTimeLimitError,
+)
 
 __all__ = [
     "GridlockError",
     "SimulationTimeLimitError",
+    "CAR_FOLLOW_MODELS",
     "DriverParams",
     "EcoState",
     "GridlockCriteria",
@@ -123,6 +134,10 @@ class CorridorSimulation:
         command allows (within accel/decel limits) by more than this [m/s], > 0.
     watch_directions : tuple of str
         Directions (keys of ``ECO_ROUTES``) whose stop bars the crossing log watches.
+    drivers : tuple of DriverParams
+        The drivers :meth:`release_eco` will be given whose car-following model is not the eco type's
+        Krauss (others may be listed too and are ignored): each gets a copy of the eco vehicle type
+        with its model and parameters, loaded at :meth:`start` (a run with none loads nothing more).
 
     Notes
     -----
@@ -142,6 +157,7 @@ class CorridorSimulation:
         gridlock: GridlockCriteria = GridlockCriteria(),
         speed_tolerance_mps: float = 0.05,
         watch_directions: tuple[str, ...] = ("eb", "wb"),
+        drivers: tuple[DriverParams, ...] = (),
     ):
         if isinstance(seed, bool) or int(seed) != seed or seed < 0:
             raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
@@ -169,6 +185,9 @@ class CorridorSimulation:
         self.gridlock = gridlock
         self.speed_tolerance_mps = float(speed_tolerance_mps)
         self.watch_directions = tuple(watch_directions)
+        #: vehicle type of each driver with its own car-following model (written at start)
+        self._driver_types = {d: f"{self.eco_type}_{d.model}_{i}" for i, d in enumerate(
+            dict.fromkeys(d for d in drivers if d.model != "Krauss"))}
         self._traci = None
         self._eco: dict[str, _EcoTrack] = {}
         self._plans: dict[str, tuple[list[float], list[str]]] = {}
@@ -202,10 +221,13 @@ class CorridorSimulation:
                                                         "move it): it is rebuilt from data/corridor") from exc
             raise
         check_xml(self.files.routes, "routes")
+        route_files = [f for f in (self.files.routes, self.files.eco_routes_file) if f]
+        if self._driver_types:
+            route_files.append(self._driver_types_file(route_files))
         cmd = [
             sumo_binary("sumo"),
             "--net-file", str(self.files.net),
-            "--route-files", ",".join(str(f) for f in (self.files.routes, self.files.eco_routes_file) if f),
+            "--route-files", ",".join(str(f) for f in route_files),
             "--step-length", f"{self.step_s}",
             "--seed", str(self.seed),
             "--scale", f"{self.demand_scale}",
@@ -234,6 +256,20 @@ class CorridorSimulation:
         self._next_check_s = self.gridlock.check_every_s
         self._watch_stop_bars()
         return self
+
+    def _driver_types_file(self, route_files) -> Path:
+        """A route file of the vehicle types of :attr:`_driver_types`: the eco type (found in ``route_files``)
+        with each driver's car-following model and parameters (in the network cache, named by content)."""
+        eco = next(t for f in route_files for t in check_xml(f, "routes").iter("vType") if t.get("id") == self.eco_type)
+        doc = ET.Element("routes")
+        for d, type_id in self._driver_types.items():
+            attrs = {k: v for k, v in eco.attrib.items() if k != "sigma"}  # SUMO's IDM takes no sigma
+            attrs.update(id=type_id, carFollowModel=d.model, tau=f"{d.tau_s:g}",
+                         actionStepLength=f"{d.action_step_s:g}")
+            attrs.update({k: f"{v:g}" for k, v in (("accel", d.accel_mps2), ("decel", d.decel_mps2), ("delta", d.delta))
+                          if v is not None})
+            ET.SubElement(doc, "vType", attrs)
+        return cached_text_file(ET.tostring(doc, encoding="unicode") + "\n", "drivers", ".rou.xml")
 
     def close(self) -> None:
         """Stop SUMO (idempotent)."""
@@ -435,7 +471,8 @@ class CorridorSimulation:
             ``"eb"`` (west→east, the peak direction) or ``"wb"``.
         driver : DriverParams, optional
             Driver-model settings applied at insertion; default the ``eco`` vehicle type's
-            (no imperfection).
+            (no imperfection). A driver whose car-following model is not Krauss drives its own
+            vehicle type, so it must be among the simulation's ``drivers``.
         """
         if direction not in self.eco_routes:
             raise ValueError(f"direction must be one of {sorted(self.eco_routes)}, got {direction!r}")
@@ -452,8 +489,14 @@ class CorridorSimulation:
                              f"(max_time_s = {self.max_time_s:g} s); release earlier or simulate longer")
         if vehicle_id in self._eco:
             raise ValueError(f"vehicle_id {vehicle_id!r} is already used")
+        type_id = self.eco_type
+        if driver is not None and driver.model != "Krauss":
+            if driver not in self._driver_types:
+                raise ValueError(f"driver with car_follow_model {driver.model} is not among the simulation's "
+                                 "drivers (CorridorSimulation(drivers=...)): its vehicle type is loaded at start")
+            type_id = self._driver_types[driver]
         self._t.vehicle.add(
-            vehicle_id, self.eco_routes[direction], typeID=self.eco_type, depart=f"{depart_s:.3f}",
+            vehicle_id, self.eco_routes[direction], typeID=type_id, depart=f"{depart_s:.3f}",
             departLane=str(lane), departPos="base", departSpeed="max",
         )
         self._eco[vehicle_id] = _EcoTrack(self.eco_routes[direction], lane, float(depart_s), driver)

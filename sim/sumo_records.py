@@ -6,13 +6,16 @@ thresholds of a gridlock (:class:`GridlockCriteria`) and the errors of a run tha
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from hevptm.formulations.params import Validated, param
+from hevptm.formulations.params import ParameterError, Validated, param
 
 from .corridor_network import TrafficError
 
-__all__ = ["GridlockError", "SimulationTimeLimitError", "DriverParams", "EcoState", "GridlockCriteria"]
+__all__ = ["GridlockError", "SimulationTimeLimitError", "CAR_FOLLOW_MODELS", "DriverParams", "EcoState", "GridlockCriteria"]
+
+#: SUMO car-following models a driver may use (:class:`DriverParams`).
+CAR_FOLLOW_MODELS = ("Krauss", "IDM")
 
 
 class GridlockError(TrafficError):
@@ -25,11 +28,19 @@ class SimulationTimeLimitError(TrafficError):
 
 @dataclass(frozen=True)
 class DriverParams(Validated):
-    """SUMO driver-model settings of an inserted vehicle (Krauss car following), a section of
-    ``data/corridor/study.yaml`` (``twin_ideal``, ``twin_human``).
+    """SUMO driver-model settings of an inserted vehicle, a section of ``data/corridor/study.yaml``
+    (``twin_ideal``, ``twin_human``) or of ``data/corridor/twin_calibration.yaml`` (``twin_calibrated``).
 
     Attributes
     ----------
+    car_follow_model : str or None
+        SUMO car-following model: ``Krauss`` (the eco vehicle type's, also None: a Krauss driver
+        accelerates at its maximum until it reaches its desired speed) or ``IDM`` (the Intelligent Driver Model, whose
+        acceleration falls as the speed nears the desired one, ``accel (1 - (v/v0)^delta - (s*/s)^2)``;
+        the vehicle then drives a copy of the eco type with ``carFollowModel="IDM"``). SUMO's IDM has
+        no imperfection: ``sigma`` must be 0.
+    delta : float or None
+        IDM acceleration exponent [-], in [1, 10]; None: SUMO's default 4. Krauss: must be None.
     sigma : float
         Driver imperfection (random deceleration, "dawdling") [-], in [0, 1].
     action_step_s : float
@@ -48,6 +59,24 @@ class DriverParams(Validated):
     tau_s: float = param(0.01, 10.0, "s", "desired time headway")
     accel_mps2: float | None = param(0.01, 10.0, "m/s^2", "maximum acceleration", default=None)
     decel_mps2: float | None = param(0.01, 10.0, "m/s^2", "comfortable deceleration", default=None)
+    car_follow_model: str | None = field(default=None, metadata={"doc": "SUMO car-following model (None: Krauss)"})
+    delta: float | None = param(1.0, 10.0, "-", "IDM acceleration exponent", default=None)
+
+    @property
+    def model(self) -> str:
+        """The car-following model (``car_follow_model``, Krauss if None)."""
+        return self.car_follow_model or "Krauss"
+
+    def _check(self) -> None:
+        if self.car_follow_model is not None and self.car_follow_model not in CAR_FOLLOW_MODELS:
+            raise ParameterError(f"{self.field_label('car_follow_model')} must be one of {', '.join(CAR_FOLLOW_MODELS)}, "
+                                 f"got {self.car_follow_model!r}")
+        if self.model == "Krauss" and self.delta is not None:
+            raise ParameterError(f"{self.field_label('delta')} applies to car_follow_model IDM only, got {self.delta!r} "
+                                 "with Krauss")
+        if self.model == "IDM" and self.sigma != 0.0:
+            raise ParameterError(f"{self.field_label('sigma')} must be 0 with car_follow_model IDM (SUMO's IDM has no "
+                                 f"imperfection), got {self.sigma!r}")
 
 
 @dataclass(frozen=True)

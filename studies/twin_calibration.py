@@ -1,20 +1,22 @@
 """A twin driver calibrated to real urban driving (``--twin-driver calibrated``).
 
-``python -m hevptm.studies.twin_calibration [--workers N]`` fits SUMO's Krauss car-following
-parameters of the twins (maximum acceleration, deceleration, imperfection sigma, headway tau and
-action step) so that the twins' own SUMO trajectories in the corridor reproduce the acceleration
-statistics of real urban driving, and writes ``data/corridor/twin_calibration.yaml`` (the fitted
-driver, the targets, the twin's statistics and the residuals, each with its source),
-``data/corridor/twin_calibration_search.csv`` (every candidate tried) and
-``data/corridor/twin_calibration.png`` (the twin's and the references' acceleration
-distributions overlaid).
+``python -m hevptm.studies.twin_calibration [--workers N] [--cache DIR]`` fits the SUMO
+car-following parameters of the twins (``study.yaml`` ``twin_fit.car_follow_model``: the IDM's
+maximum acceleration, exponent delta, comfortable deceleration and headway tau, or Krauss's
+acceleration, deceleration, imperfection sigma, tau and action step) so that the twins' own SUMO
+trajectories in the corridor reproduce the acceleration statistics of real urban driving, and writes
+``data/corridor/twin_calibration.yaml`` (the fitted driver, the targets, the twin's statistics and the
+residuals, each with its source), ``data/corridor/twin_calibration_search.csv`` (every candidate
+tried) and ``data/corridor/twin_calibration.png`` (the twin's and the references' acceleration
+distributions overlaid).  With ``--cache DIR`` every finished candidate's traces are kept there (keyed
+by the driver, the SUMO seed and demand and the corridor's files by content): a stopped fit re-run
+with the same command resumes where it stopped.
 
 References (real-world derived urban driving, 1 s; ``data/cycles/``): the UDDS (the EPA's urban
 schedule, derived from real Los Angeles driving) and the NREL TSDC GPS trip 42648 (a real trip,
-as shipped in FASTSim 2.1.5).  The target of each statistic is the range the two references span
-(both are real urban driving; they differ by a factor 2.6 in stops per km): a residual is zero
-inside it and the relative distance to the nearer reference outside (:func:`residual_pct`); the
-residual against the references' mean is reported beside it.
+as shipped in FASTSim 2.1.5).  The target of each statistic is stated in ``study.yaml``
+(``twin_fit.target_*``): the mean of the two references (why, there); the residual is
+``100 (twin - target) / target`` (:func:`residual_pct`).
 
 Statistics (:func:`driving_statistics`, on 1-s speeds): mean and 95th percentile of the positive
 accelerations and of the decelerations (steps beyond ``accel_threshold_mps2``), the relative
@@ -23,13 +25,15 @@ study's stop hysteresis).  The twins are measured in the corridor's queued condi
 peak demand) and in free flow (``free_flow_demand_scale`` of it), one batch of study vehicles
 each (``study.yaml``'s release schedule, SUMO seed ``sumo_seed``), pooled.
 
-The search is coarse and cheap (two SUMO runs a candidate): acceleration x sigma on their grids,
-then deceleration x action step at the best pair, then tau; the best candidate is the one with the
+The search is coarse and cheap (two SUMO runs a candidate; the ideal and human twins first, for
+comparison).  IDM: acceleration x delta on their grids (at the first tau and the middle
+deceleration), then deceleration x tau at the best pair.  Krauss: acceleration x sigma, then
+deceleration x action step at the best pair, then tau.  The best candidate is the one with the
 least objective among those whose checked statistics are within ``tolerance_pct`` (else the one
-closest to it); the objective is the sum of squared
-relative residuals (:func:`residual_pct`) of RPA, mean positive acceleration and stops per km (the
-checked statistics, :data:`CHECKED`) plus a quarter weight on the other three.  The fit must bring the checked
-statistics within ``tolerance_pct`` of their targets; the script says whether it did, and
+closest to it); the objective is the sum of squared relative residuals of RPA, mean positive
+acceleration and stops per km (the checked statistics, :data:`CHECKED`) plus a quarter weight on
+the other three.  The fit must bring the checked statistics within ``tolerance_pct`` of their
+targets; the script says whether it did (exit status 1 if not), and
 ``tests/test_twin_calibration.py`` checks the committed result.
 """
 
@@ -49,9 +53,9 @@ import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
 from hevptm.formulations.cycles import load_trace  # noqa: E402
-from hevptm.formulations.params import Validated, data_path, load_section, param  # noqa: E402
-from hevptm.sim.corridor_run import simulate_run  # noqa: E402
-from hevptm.sim.sumo import DriverParams  # noqa: E402
+from hevptm.formulations.params import Validated, choice, data_path, load_section, param  # noqa: E402
+from hevptm.sim.corridor_run import RUN_ERRORS, simulate_run  # noqa: E402
+from hevptm.sim.sumo import CAR_FOLLOW_MODELS, DriverParams  # noqa: E402
 
 from . import engine as engines  # noqa: E402
 from . import io, progress, rundir  # noqa: E402
@@ -76,7 +80,7 @@ REFERENCES = {
 }
 #: Figures next to the fit (inside ``hevptm.data``).
 SEARCH_FILE, FIGURE_FILE = "corridor/twin_calibration_search.csv", "corridor/twin_calibration.png"
-_DRIVER_FIELDS = (("accel_mps2", "m/s^2"), ("decel_mps2", "m/s^2"), ("sigma", "-"), ("tau_s", "s"),
+_DRIVER_FIELDS = (("car_follow_model", "-"), ("delta", "-"), ("accel_mps2", "m/s^2"), ("decel_mps2", "m/s^2"), ("sigma", "-"), ("tau_s", "s"),
                   ("action_step_s", "s"))
 
 
@@ -85,6 +89,7 @@ class TwinFitParams(Validated):
     """Settings of the fit (``data/corridor/study.yaml``, section ``twin_fit``)."""
 
     SECTION = "twin_fit"
+    car_follow_model: str = choice(CAR_FOLLOW_MODELS)
     accel_threshold_mps2: float = param(0.0, 1.0, "m/s^2")
     free_flow_demand_scale: float = param(0.1, 1.0, "-")
     sumo_seed: int = param(0, 1_000_000, "-")
@@ -94,6 +99,11 @@ class TwinFitParams(Validated):
     decel_grid_mps2: tuple = param(0.1, 10.0, "m/s^2", length=3)
     action_step_grid_s: tuple = param(0.1, 10.0, "s", length=2)
     tau_grid_s: tuple = param(0.1, 10.0, "s", length=3)
+    idm_accel_grid_mps2: tuple = param(0.1, 10.0, "m/s^2", length=3)
+    idm_delta_grid: tuple = param(1.0, 10.0, "-", length=3)
+    idm_decel_grid_mps2: tuple = param(0.1, 10.0, "m/s^2", length=3)
+    idm_tau_grid_s: tuple = param(0.1, 10.0, "s", length=2)
+    idm_action_step_s: float = param(0.1, 10.0, "s")
     target_accel_mean_mps2: float = param(0.01, 10.0, "m/s^2")
     target_accel_p95_mps2: float = param(0.01, 10.0, "m/s^2")
     target_decel_mean_mps2: float = param(0.01, 10.0, "m/s^2")
@@ -157,19 +167,17 @@ def _accelerations(traces, threshold: float) -> np.ndarray:
 
 
 def reference_statistics(fit: TwinFitParams, stop_mps: float, go_mps: float) -> dict:
-    """``{name: statistics}`` of the :data:`REFERENCES`, ``"target"`` (their mean) and
-    ``"target_lo"``, ``"target_hi"`` (the range they span)."""
+    """``{name: statistics}`` of the :data:`REFERENCES` and ``"target"``: the fit's targets as
+    ``study.yaml`` states them (:meth:`TwinFitParams.targets`, the references' mean)."""
     out = {name: driving_statistics([load_trace(spec)["v_mps"]], fit.accel_threshold_mps2, stop_mps, go_mps)
            for name, (spec, _) in REFERENCES.items()}
-    for tag, fn in (("target", np.mean), ("target_lo", np.min), ("target_hi", np.max)):
-        out[tag] = {k: float(fn([out[n][k] for n in REFERENCES])) for k, _ in STATISTICS}
+    out["target"] = fit.targets()
     return out
 
 
-def residual_pct(value: float, lo: float, hi: float) -> float:
-    """Relative distance of ``value`` to the range ``[lo, hi]`` [%]: 0 inside, ``100 (v - hi) / hi``
-    above, ``100 (v - lo) / lo`` below."""
-    return 0.0 if lo <= value <= hi else 100.0 * ((value - hi) / hi if value > hi else (value - lo) / lo)
+def residual_pct(value: float, target: float) -> float:
+    """Relative residual of ``value`` against its target, ``100 (value - target) / target`` [%]."""
+    return 100.0 * (value - target) / target
 
 
 def twin_traces(driver: DriverParams, fit: TwinFitParams) -> list[np.ndarray]:
@@ -191,8 +199,7 @@ def twin_traces(driver: DriverParams, fit: TwinFitParams) -> list[np.ndarray]:
 
 
 def _objective(stats: dict, refs: dict) -> float:
-    return sum((1.0 if k in CHECKED else 0.25)
-               * (residual_pct(stats[k], refs["target_lo"][k], refs["target_hi"][k]) / 100.0) ** 2
+    return sum((1.0 if k in CHECKED else 0.25) * (residual_pct(stats[k], refs["target"][k]) / 100.0) ** 2
                for k, _ in STATISTICS)
 
 
@@ -201,8 +208,10 @@ def _cached_traces(driver: DriverParams, fit: TwinFitParams, cache: Path | None)
     settings, the data and the code version), or None."""
     if cache is None:
         return None, None
-    settings = load_settings()  # what the traces depend on (not the drivers of the other twins)
-    key = rundir.fingerprint("twin traces", driver, fit, settings.files, CorridorConfig.defaults())
+    files = load_settings().files  # what the traces depend on (not the other twins' drivers, nor the targets), by content
+    files = {k: rundir.file_digest(v) if isinstance(v, Path) else v for k, v in dataclasses.asdict(files).items()}
+    key = rundir.fingerprint("twin traces", driver, fit.sumo_seed, fit.free_flow_demand_scale, files,
+                             CorridorConfig.defaults())
     f = Path(cache) / f"{key[:24]}.npz"
     if not f.is_file():
         return None, f
@@ -212,7 +221,7 @@ def _cached_traces(driver: DriverParams, fit: TwinFitParams, cache: Path | None)
 
 def _worst_checked_pct(stats: dict, refs: dict) -> float:
     """The largest residual of the checked statistics [%] (:func:`residual_pct`, in magnitude)."""
-    return max(abs(residual_pct(stats[k], refs["target_lo"][k], refs["target_hi"][k])) for k in CHECKED)
+    return max(abs(residual_pct(stats[k], refs["target"][k])) for k in CHECKED)
 
 
 def fit_twin_driver(fit: TwinFitParams, engine: engines.Engine, quiet: bool = False, cache: Path | None = None):
@@ -238,72 +247,92 @@ def fit_twin_driver(fit: TwinFitParams, engine: engines.Engine, quiet: bool = Fa
                 found.append((d, tr))
             else:
                 engine.submit(twin_traces, d, fit, key=f"twin-{stage}-{i}", meta={"driver": d, "file": f})
-        done = [(task.meta["driver"], task.result(), task.meta["file"]) for task in engine.as_completed()]
-        for d, tr, f in done:
+        done = []
+        for task in engine.as_completed():  # each candidate kept as it finishes: a stopped fit resumes from the cache
+            d, f = task.meta["driver"], task.meta["file"]
+            if isinstance(task.exception(), RUN_ERRORS):  # a jammed candidate is left out (and tried again on a re-run)
+                progress.say(f"  twin fit [{stage}] {d}: {task.exception()}", quiet=quiet)
+                continue
+            tr = task.result()
             if f is not None:
                 f.parent.mkdir(parents=True, exist_ok=True)
-                np.savez(f, **{str(i): v for i, v in enumerate(tr)})
+                tmp = f.with_name(f.stem + ".part.npz")
+                np.savez(tmp, **{str(i): v for i, v in enumerate(tr)})
+                tmp.replace(f)
+            done.append((d, tr, f))
         for d, tr in found + [(d, tr) for d, tr, _ in done]:
             st = driving_statistics(tr, fit.accel_threshold_mps2, scoring.stop_speed_mps, scoring.go_speed_mps)
             obj = _objective(st, refs)
             worst = _worst_checked_pct(st, refs)
             rows.append(dict(stage=stage, **dataclasses.asdict(d), **st, objective=obj, worst_checked_pct=worst))
             tried[d] = (obj, tr, worst)
-            progress.say(f"  twin fit [{stage}] accel {d.accel_mps2} decel {d.decel_mps2} sigma {d.sigma} tau "
-                         f"{d.tau_s} step {d.action_step_s}: RPA {st['rpa_mps2']:.3f}, a+ {st['accel_mean_mps2']:.3f}, "
+            progress.say(f"  twin fit [{stage}] {d.model} accel {d.accel_mps2} decel {d.decel_mps2} delta {d.delta} sigma "
+                         f"{d.sigma} tau {d.tau_s} step {d.action_step_s}: RPA {st['rpa_mps2']:.3f}, a+ {st['accel_mean_mps2']:.3f}, "
                          f"stops/km {st['stops_per_km']:.2f} -> {obj:.4f}", quiet=quiet)
 
     def best(pool) -> DriverParams:
         # within the tolerance on the checked statistics first (the fit's requirement), then the objective
-        return min(pool, key=lambda d: (tried[d][2] > fit.tolerance_pct, tried[d][0] if tried[d][2] <= fit.tolerance_pct
+        return min((d for d in pool if d in tried), key=lambda d: (tried[d][2] > fit.tolerance_pct, tried[d][0] if tried[d][2] <= fit.tolerance_pct
                                         else tried[d][2]))
 
-    d0 = DriverParams(sigma=fit.sigma_grid[1], action_step_s=fit.action_step_grid_s[0], tau_s=fit.tau_grid_s[1],
-                      accel_mps2=fit.accel_grid_mps2[0], decel_mps2=fit.decel_grid_mps2[1])
-    evaluate("accel x sigma", [dataclasses.replace(d0, accel_mps2=a, sigma=s)
-                               for a in fit.accel_grid_mps2 for s in fit.sigma_grid])
-    d = best(tried)
-    evaluate("decel x action step", [dataclasses.replace(d, decel_mps2=b, action_step_s=h)
-                                     for b in fit.decel_grid_mps2 for h in fit.action_step_grid_s])
-    d = best(tried)
-    evaluate("tau", [dataclasses.replace(d, tau_s=t) for t in fit.tau_grid_s])
-    d = best(tried)
-    traces = {"calibrated": tried[d][1]}
     settings = load_settings()
-    for name in ("ideal", "human"):
+    for name in ("ideal", "human"):  # first: cheap to compare with, and a run stopped later keeps them
         evaluate(name, [settings.twin_drivers[name]])
-        traces[name] = tried[settings.twin_drivers[name]][1]
+    fitted = set()
+    for stage, drivers in _search_stages(fit):
+        d = best(fitted) if fitted else None
+        cands = drivers(d)
+        evaluate(stage, cands)
+        fitted.update(cands)
+    d = best(fitted)
+    traces = {"calibrated": tried[d][1], **{name: tried[settings.twin_drivers[name]][1] for name in ("ideal", "human")}}
     return d, pd.DataFrame(rows), refs, traces
 
 
+def _search_stages(fit: TwinFitParams) -> list:
+    """``[(stage, drivers(best so far))]`` of the coarse search of ``fit.car_follow_model`` (module docstring)."""
+    rep = dataclasses.replace
+    if fit.car_follow_model == "IDM":
+        d0 = DriverParams(car_follow_model="IDM", sigma=0.0, action_step_s=fit.idm_action_step_s,
+                          tau_s=fit.idm_tau_grid_s[0], accel_mps2=fit.idm_accel_grid_mps2[0],
+                          decel_mps2=fit.idm_decel_grid_mps2[1], delta=fit.idm_delta_grid[0])
+        return [("accel x delta", lambda _: [rep(d0, accel_mps2=a, delta=x) for a in fit.idm_accel_grid_mps2
+                                             for x in fit.idm_delta_grid]),
+                ("decel x tau", lambda d: [rep(d, decel_mps2=b, tau_s=t) for b in fit.idm_decel_grid_mps2
+                                           for t in fit.idm_tau_grid_s])]
+    d0 = DriverParams(sigma=fit.sigma_grid[1], action_step_s=fit.action_step_grid_s[0], tau_s=fit.tau_grid_s[1],
+                      accel_mps2=fit.accel_grid_mps2[0], decel_mps2=fit.decel_grid_mps2[1])
+    return [("accel x sigma", lambda _: [rep(d0, accel_mps2=a, sigma=x) for a in fit.accel_grid_mps2
+                                         for x in fit.sigma_grid]),
+            ("decel x action step", lambda d: [rep(d, decel_mps2=b, action_step_s=h) for b in fit.decel_grid_mps2
+                                               for h in fit.action_step_grid_s]),
+            ("tau", lambda d: [rep(d, tau_s=t) for t in fit.tau_grid_s])]
+
+
 def _entry(value, unit: str, source: str) -> dict:
-    return dict(value=round(float(value), 4), unit=unit, source=source)
+    return dict(value=value if isinstance(value, str) else round(float(value), 4), unit=unit, source=source)
 
 
 def write_calibration(driver: DriverParams, search: pd.DataFrame, refs: dict, fit: TwinFitParams,
                       twin_stats: dict, folder: Path | None = None) -> list[Path]:
     """Write the calibration file, the search table and the figure's data (see the module docstring)."""
     f = Path(folder) / Path(CALIBRATION_FILE).name if folder else data_path(CALIBRATION_FILE)
-    how = ("fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, "
-           "Krauss; data/corridor/twin_calibration_search.csv)")
-    doc = {"twin_calibrated": {name: _entry(getattr(driver, name), unit, how) for name, unit in _DRIVER_FIELDS}}
-    names = " and ".join(REFERENCES)
+    how = (f"fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, "
+           f"{driver.model}; data/corridor/twin_calibration_search.csv)")
+    doc = {"twin_calibrated": {name: _entry(getattr(driver, name), unit, how) for name, unit in _DRIVER_FIELDS
+                               if getattr(driver, name) is not None}}
     for name, (_, source) in REFERENCES.items():
         doc[f"reference_{name}"] = {k: _entry(refs[name][k], u, source) for k, u in STATISTICS}
-    doc["targets"] = {k: _entry(refs["target"][k], u, f"mean of the references {names}") for k, u in STATISTICS}
-    doc["target_range"] = {f"{k}_{end}": _entry(refs[f"target_{end}"][k], u, f"{'lowest' if end == 'lo' else 'highest'} "
-                                                f"of the references {names}")
-                           for k, u in STATISTICS for end in ("lo", "hi")}
+    doc["targets"] = {k: _entry(refs["target"][k], u, f"data/corridor/study.yaml twin_fit target_{k}: the mean of the "
+                                f"references {' and '.join(REFERENCES)}") for k, u in STATISTICS}
     doc["twin"] = {k: _entry(twin_stats[k], u, "the calibrated twins' SUMO trajectories (1 s): the study's first "
                               f"batch at demand 1.0 and {fit.free_flow_demand_scale:g}, SUMO seed {fit.sumo_seed}")
                    for k, u in STATISTICS}
-    doc["residuals"] = {f"{k}_pct": _entry(
-        residual_pct(twin_stats[k], refs["target_lo"][k], refs["target_hi"][k]), "%",
-        "distance of the twin to the target range, relative to its nearer end (0 inside)") for k, _ in STATISTICS}
-    doc["residuals_vs_mean"] = {f"{k}_pct": _entry(
-        100.0 * (twin_stats[k] - refs["target"][k]) / refs["target"][k], "%", "(twin - mean target) / mean target")
-        for k, _ in STATISTICS}
-    header = ("# The calibrated twin driver (--twin-driver calibrated): fitted Krauss parameters, the real-driving\n"
+    doc["residuals"] = {f"{k}_pct": _entry(residual_pct(twin_stats[k], refs["target"][k]), "%",
+                                           "(twin - target) / target" + (f"; checked, tolerance {fit.tolerance_pct:g} %"
+                                                                        if k in CHECKED else "; not checked"))
+                        for k, _ in STATISTICS}
+    header = ("# The calibrated twin driver (--twin-driver calibrated): fitted SUMO car-following parameters, the real-driving\n"
               "# targets, the twins' statistics and the residuals. Written by python -m\n"
               "# hevptm.studies.twin_calibration; re-run it rather than editing this file.\n")
     paths = [io.atomic_write_text(f, header + yaml.safe_dump(doc, sort_keys=False, width=200))]

@@ -249,6 +249,31 @@ def test_human_driver_settings_are_applied(files):
         tr.DriverParams(sigma=2.0, action_step_s=1.0, tau_s=1.2)
 
 
+def test_an_idm_driver_drives_its_own_vehicle_type(files):
+    idm = tr.DriverParams(car_follow_model="IDM", sigma=0.0, action_step_s=1.0, tau_s=1.4, accel_mps2=1.6,
+                          decel_mps2=2.0, delta=2.0)
+    with tr.CorridorSimulation(seed=0, max_time_s=20.0, files=files, drivers=(idm,)) as sim:
+        sim.release_eco("d", 1.0, lane=0, driver=idm)
+        sim.release_eco("i", 1.0, lane=1)
+        sim.run_until(5.0)
+        v, vt = sim._t.vehicle, sim._t.vehicletype
+        # the eco type's IDM copy (made vehicle-specific, "...@d", by the setters at insertion), the eco type
+        assert v.getTypeID("d").split("@")[0] == "eco_IDM_0" and v.getTypeID("i") == "eco"
+        assert vt.getAccel("eco_IDM_0") == pytest.approx(1.6) and vt.getDecel("eco_IDM_0") == pytest.approx(2.0)
+        assert v.getAccel("d") == pytest.approx(1.6) and v.getAccel("i") == pytest.approx(2.6)
+        assert v.getTau("d") == pytest.approx(1.4) and v.getActionStepLength("d") == pytest.approx(1.0)
+        assert vt.getLength("eco_IDM_0") == vt.getLength("eco") and vt.getMinGap("eco_IDM_0") == vt.getMinGap("eco")
+    with tr.CorridorSimulation(seed=0, max_time_s=20.0, files=files) as sim:
+        with pytest.raises(ValueError, match="not among the simulation's drivers"):
+            sim.release_eco("d", 1.0, lane=0, driver=idm)
+    with pytest.raises(ValueError, match="sigma must be 0 with car_follow_model IDM"):
+        tr.DriverParams(car_follow_model="IDM", sigma=0.5, action_step_s=1.0, tau_s=1.2)
+    with pytest.raises(ValueError, match="delta applies to car_follow_model IDM only"):
+        tr.DriverParams(sigma=0.5, action_step_s=1.0, tau_s=1.2, delta=4.0)
+    with pytest.raises(ValueError, match="car_follow_model must be one of Krauss, IDM"):
+        tr.DriverParams(car_follow_model="Wiedemann", sigma=0.0, action_step_s=1.0, tau_s=1.2)
+
+
 # -- the stop-bar crossing log: one definition of "crossed" ---------------------------------------
 
 

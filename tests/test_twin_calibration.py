@@ -37,10 +37,12 @@ def test_statistics_of_a_trapezoid():
 
 def test_targets_are_the_references_recomputed_from_the_shipped_cycles():
     sc = cs.load_settings().scoring
-    refs = reference_statistics(load_fit_params(), sc.stop_speed_mps, sc.go_speed_mps)
+    fit = load_fit_params()
+    refs = reference_statistics(fit, sc.stop_speed_mps, sc.go_speed_mps)
     for k, _ in STATISTICS:
-        assert CAL["targets"][k]["value"] == pytest.approx(refs["target"][k], abs=1e-4)
+        assert CAL["targets"][k]["value"] == pytest.approx(fit.targets()[k], abs=1e-4)  # the fit used study.yaml's
         assert CAL["reference_udds"][k]["value"] == pytest.approx(refs["udds"][k], abs=1e-4)
+        assert CAL["reference_tsdc_42648"][k]["value"] == pytest.approx(refs["tsdc_42648"][k], abs=1e-4)
 
 
 def test_the_stated_targets_are_the_mean_of_the_references():
@@ -51,30 +53,26 @@ def test_the_stated_targets_are_the_mean_of_the_references():
         assert fit.targets()[k] == pytest.approx(0.5 * (refs["udds"][k] + refs["tsdc_42648"][k]), abs=6e-5), k
 
 
-def test_residual_to_a_range():
-    assert residual_pct(1.0, 0.5, 1.5) == 0.0
-    assert residual_pct(1.65, 0.5, 1.5) == pytest.approx(10.0) and residual_pct(0.45, 0.5, 1.5) == pytest.approx(-10.0)
+def test_residual_against_a_target():
+    assert residual_pct(1.1, 1.0) == pytest.approx(10.0) and residual_pct(0.45, 0.5) == pytest.approx(-10.0)
 
 
 def test_the_fit_is_within_the_tolerance_on_the_checked_statistics():
-    tol = load_fit_params().tolerance_pct
-    rng = CAL["target_range"]
+    fit = load_fit_params()
     for k in CHECKED:
-        twin = CAL["twin"][k]["value"]
-        lo, hi = rng[f"{k}_lo"]["value"], rng[f"{k}_hi"]["value"]
-        res = residual_pct(twin, lo, hi)
-        assert abs(res) <= tol, k  # within 10 % of the nearer real-driving reference (0 inside their range)
+        twin, target = CAL["twin"][k]["value"], CAL["targets"][k]["value"]
+        res = residual_pct(twin, target)
+        assert abs(res) <= fit.tolerance_pct, k  # within 10 % of the mean of the real-driving references
         assert CAL["residuals"][f"{k}_pct"]["value"] == pytest.approx(res, abs=0.05)
-        assert CAL["residuals_vs_mean"][f"{k}_pct"]["value"] == pytest.approx(
-            100.0 * (twin - CAL["targets"][k]["value"]) / CAL["targets"][k]["value"], abs=0.05)
     search = pd.read_csv(data_path("corridor/twin_calibration_search.csv"))
-    fitted = search[search["stage"].isin(["accel x sigma", "decel x action step", "tau"])]
-    best = fitted[fitted["worst_checked_pct"] <= tol]["objective"].min()
+    fitted = search[~search["stage"].isin(["ideal", "human"])]
+    best = fitted[fitted["worst_checked_pct"] <= fit.tolerance_pct]["objective"].min()
     drv = CAL["twin_calibrated"]
-    row = search[(search["sigma"] == drv["sigma"]["value"]) & (search["accel_mps2"] == drv["accel_mps2"]["value"])
-                 & (search["tau_s"] == drv["tau_s"]["value"]) & (search["decel_mps2"] == drv["decel_mps2"]["value"])
-                 & (search["action_step_s"] == drv["action_step_s"]["value"])]
-    assert len(row) >= 1 and row["objective"].min() == pytest.approx(best)  # the best candidate was kept
+    assert drv["car_follow_model"]["value"] == fit.car_follow_model
+    row = fitted[(fitted["accel_mps2"] == drv["accel_mps2"]["value"]) & (fitted["tau_s"] == drv["tau_s"]["value"])
+                 & (fitted["decel_mps2"] == drv["decel_mps2"]["value"]) & (fitted["delta"] == drv["delta"]["value"])
+                 & (fitted["action_step_s"] == drv["action_step_s"]["value"])]
+    assert len(row) == 1 and row["objective"].iloc[0] == pytest.approx(best)  # the best candidate was kept
     # the ideal twin (the study's default) is far from real driving: it launches at the type's 2.6 m/s^2
     ideal = search[search["stage"] == "ideal"].iloc[0]
     assert ideal["accel_mean_mps2"] > 1.2 * CAL["targets"]["accel_mean_mps2"]["value"]
@@ -83,10 +81,11 @@ def test_the_fit_is_within_the_tolerance_on_the_checked_statistics():
 def test_the_calibrated_driver_is_what_the_twins_drive_in_sumo():
     settings = cs.load_settings()
     drv = settings.twin_drivers["calibrated"]
+    assert drv.model == CAL["twin_calibrated"]["car_follow_model"]["value"]
     assert drv.accel_mps2 == CAL["twin_calibrated"]["accel_mps2"]["value"]
     cfg = cs.CorridorConfig.defaults(twin_driver="calibrated", n_vehicles=1, batch_size=1, warmup_s=150.0)
     runs, _ = simulate_run(3, [("veh_000", 150.0, 0)], (), cfg, settings)
     traj = runs["veh_000"].trajectory
     a = np.diff(traj["v_mps"].to_numpy()) / 0.1
-    # SUMO's Krauss driver never exceeds the fitted maximum acceleration (the type's is 2.6 m/s^2)
+    # SUMO's driver never exceeds the fitted maximum acceleration (the type's is 2.6 m/s^2)
     assert a.max() <= drv.accel_mps2 + 1e-6 and a.max() > 0.5 * drv.accel_mps2

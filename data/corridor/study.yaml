@@ -37,10 +37,16 @@ scoring:
   go_speed_mps:   {value: 2.0, unit: m/s, source: "chosen: a stop ends above this speed (creeping in a queue is one stop)"}
 # The fit of the calibrated twin driver (hevptm.studies.twin_calibration.TwinFitParams): result in twin_calibration.yaml.
 twin_fit:
+  car_follow_model:       {value: IDM, unit: "-", source: "chosen: the model fitted. A Krauss driver launches at its maximum acceleration, so it can match the mean positive acceleration only with uniformly gentle launches (95th percentile 0.60 against 1.5 m/s^2 in the first fit, data/corridor/twin_calibration_search.csv before this fit); the IDM's acceleration falls as the speed nears the desired one (exponent delta), so strong starts and a low mean can coexist (Krauss: the grids accel_grid_mps2 ... tau_grid_s below)"}
   accel_threshold_mps2:   {value: 0.1, unit: m/s^2, source: "chosen: a 1-s step accelerates (decelerates) beyond +-0.1 m/s^2, the usual threshold of driving-cycle statistics that keeps cruising noise out"}
   free_flow_demand_scale: {value: 0.2, unit: "-", source: "chosen: free flow is a fifth of the PM-peak demand (queues of a few vehicles at most); the queued condition is the study's demand 1.0"}
   sumo_seed:              {value: 0, unit: "-", source: "chosen: one SUMO seed per condition (the study's first batch of five vehicles)"}
   tolerance_pct:          {value: 10.0, unit: "%", source: "issue 19: the calibrated twin's RPA, mean positive acceleration and stops per km each within 10 % of its target (below), |twin - target| / target"}
+  idm_accel_grid_mps2:    {value: [1.2, 1.6, 2.0], unit: m/s^2, source: "chosen: IDM maximum acceleration tried, around the references' 95th percentile of positive accelerations (1.48-1.53 m/s^2); first stage, with each delta"}
+  idm_delta_grid:         {value: [1.0, 2.0, 4.0], unit: "-", source: "chosen: IDM acceleration exponent tried (SUMO and Treiber's default 4; 1 makes the acceleration fall linearly with speed, free-road mean about (a - 0.1) / ln(a / 0.1))"}
+  idm_decel_grid_mps2:    {value: [1.5, 2.0, 3.0], unit: m/s^2, source: "chosen: IDM comfortable deceleration tried (Treiber's 1.5-2 m/s^2 for city traffic); the first stage uses the middle one, the second tries all with each idm_tau_grid_s"}
+  idm_tau_grid_s:         {value: [1.0, 1.4], unit: s, source: "chosen: IDM desired headway tried (the eco type's 1.0 s; observed urban headways 1-2 s); the first stage uses the first"}
+  idm_action_step_s:      {value: 1.0, unit: s, source: "as twin_human: a 1.0-s action step, a typical human reaction time (0.7-1.5 s are reported)"}
   # Targets of the fit, defined before the fit is run: the mean of the two real-world-derived urban references
   # (hevptm.studies.twin_calibration.REFERENCES: the UDDS, derived from real Los Angeles driving, and the NREL TSDC GPS
   # trip 42648), each statistic by driving_statistics on the shipped 1-s cycles (data/cycles/udds.csv,

@@ -1,27 +1,35 @@
-# The calibrated twin driver (--twin-driver calibrated): fitted Krauss parameters, the real-driving
+# The calibrated twin driver (--twin-driver calibrated): fitted SUMO car-following parameters, the real-driving
 # targets, the twins' statistics and the residuals. Written by python -m
 # hevptm.studies.twin_calibration; re-run it rather than editing this file.
 twin_calibrated:
-  accel_mps2:
-    value: 0.6
-    unit: m/s^2
-    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, Krauss; data/corridor/twin_calibration_search.csv)
-  decel_mps2:
-    value: 2.0
-    unit: m/s^2
-    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, Krauss; data/corridor/twin_calibration_search.csv)
-  sigma:
-    value: 0.1
+  car_follow_model:
+    value: IDM
     unit: '-'
-    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, Krauss; data/corridor/twin_calibration_search.csv)
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
+  delta:
+    value: 2.0
+    unit: '-'
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
+  accel_mps2:
+    value: 1.2
+    unit: m/s^2
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
+  decel_mps2:
+    value: 3.0
+    unit: m/s^2
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
+  sigma:
+    value: 0.0
+    unit: '-'
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
   tau_s:
-    value: 1.4
+    value: 1.0
     unit: s
-    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, Krauss; data/corridor/twin_calibration_search.csv)
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
   action_step_s:
     value: 1.0
     unit: s
-    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, Krauss; data/corridor/twin_calibration_search.csv)
+    source: fitted by python -m hevptm.studies.twin_calibration (coarse search on study.yaml twin_fit's grids, IDM; data/corridor/twin_calibration_search.csv)
 reference_udds:
   accel_mean_mps2:
     value: 0.5995
@@ -76,148 +84,74 @@ targets:
   accel_mean_mps2:
     value: 0.5835
     unit: m/s^2
-    source: mean of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_accel_mean_mps2: the mean of the references udds and tsdc_42648'
   accel_p95_mps2:
     value: 1.5048
     unit: m/s^2
-    source: mean of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_accel_p95_mps2: the mean of the references udds and tsdc_42648'
   decel_mean_mps2:
     value: 0.702
     unit: m/s^2
-    source: mean of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_decel_mean_mps2: the mean of the references udds and tsdc_42648'
   decel_p95_mps2:
     value: 1.5132
     unit: m/s^2
-    source: mean of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_decel_p95_mps2: the mean of the references udds and tsdc_42648'
   rpa_mps2:
     value: 0.2
     unit: m/s^2
-    source: mean of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_rpa_mps2: the mean of the references udds and tsdc_42648'
   stops_per_km:
     value: 1.0434
     unit: 1/km
-    source: mean of the references udds and tsdc_42648
-target_range:
-  accel_mean_mps2_lo:
-    value: 0.5675
-    unit: m/s^2
-    source: lowest of the references udds and tsdc_42648
-  accel_mean_mps2_hi:
-    value: 0.5995
-    unit: m/s^2
-    source: highest of the references udds and tsdc_42648
-  accel_p95_mps2_lo:
-    value: 1.4753
-    unit: m/s^2
-    source: lowest of the references udds and tsdc_42648
-  accel_p95_mps2_hi:
-    value: 1.5344
-    unit: m/s^2
-    source: highest of the references udds and tsdc_42648
-  decel_mean_mps2_lo:
-    value: 0.697
-    unit: m/s^2
-    source: lowest of the references udds and tsdc_42648
-  decel_mean_mps2_hi:
-    value: 0.7071
-    unit: m/s^2
-    source: highest of the references udds and tsdc_42648
-  decel_p95_mps2_lo:
-    value: 1.4753
-    unit: m/s^2
-    source: lowest of the references udds and tsdc_42648
-  decel_p95_mps2_hi:
-    value: 1.5511
-    unit: m/s^2
-    source: highest of the references udds and tsdc_42648
-  rpa_mps2_lo:
-    value: 0.175
-    unit: m/s^2
-    source: lowest of the references udds and tsdc_42648
-  rpa_mps2_hi:
-    value: 0.225
-    unit: m/s^2
-    source: highest of the references udds and tsdc_42648
-  stops_per_km_lo:
-    value: 0.5857
-    unit: 1/km
-    source: lowest of the references udds and tsdc_42648
-  stops_per_km_hi:
-    value: 1.5012
-    unit: 1/km
-    source: highest of the references udds and tsdc_42648
+    source: 'data/corridor/study.yaml twin_fit target_stops_per_km: the mean of the references udds and tsdc_42648'
 twin:
   accel_mean_mps2:
-    value: 0.5359
+    value: 0.5917
     unit: m/s^2
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
   accel_p95_mps2:
-    value: 0.5965
+    value: 1.1184
     unit: m/s^2
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
   decel_mean_mps2:
-    value: 1.456
+    value: 1.1376
     unit: m/s^2
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
   decel_p95_mps2:
-    value: 2.0
+    value: 2.8123
     unit: m/s^2
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
   rpa_mps2:
-    value: 0.2323
+    value: 0.1886
     unit: m/s^2
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
   stops_per_km:
-    value: 0.5439
+    value: 1.0597
     unit: 1/km
     source: 'the calibrated twins'' SUMO trajectories (1 s): the study''s first batch at demand 1.0 and 0.2, SUMO seed 0'
 residuals:
   accel_mean_mps2_pct:
-    value: -5.5701
+    value: 1.4011
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
+    source: (twin - target) / target; checked, tolerance 10 %
   accel_p95_mps2_pct:
-    value: -59.5634
+    value: -25.6801
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
+    source: (twin - target) / target; not checked
   decel_mean_mps2_pct:
-    value: 105.926
+    value: 62.049
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
+    source: (twin - target) / target; not checked
   decel_p95_mps2_pct:
-    value: 28.939
+    value: 85.8535
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
+    source: (twin - target) / target; not checked
   rpa_mps2_pct:
-    value: 3.2851
+    value: -5.6847
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
+    source: (twin - target) / target; checked, tolerance 10 %
   stops_per_km_pct:
-    value: -7.1392
+    value: 1.5663
     unit: '%'
-    source: distance of the twin to the target range, relative to its nearer end (0 inside)
-residuals_vs_mean:
-  accel_mean_mps2_pct:
-    value: -8.1586
-    unit: '%'
-    source: (twin - mean target) / mean target
-  accel_p95_mps2_pct:
-    value: -60.3576
-    unit: '%'
-    source: (twin - mean target) / mean target
-  decel_mean_mps2_pct:
-    value: 107.4056
-    unit: '%'
-    source: (twin - mean target) / mean target
-  decel_p95_mps2_pct:
-    value: 32.1712
-    unit: '%'
-    source: (twin - mean target) / mean target
-  rpa_mps2_pct:
-    value: 16.1818
-    unit: '%'
-    source: (twin - mean target) / mean target
-  stops_per_km_pct:
-    value: -47.8769
-    unit: '%'
-    source: (twin - mean target) / mean target
+    source: (twin - target) / target; checked, tolerance 10 %
