@@ -204,14 +204,15 @@ def _objective(stats: dict, refs: dict) -> float:
 
 
 def _cached_traces(driver: DriverParams, fit: TwinFitParams, cache: Path | None):
-    """The candidate's traces from ``cache`` (a folder of ``.npz`` files keyed by the driver, the fit
-    settings, the data and the code version), or None."""
+    """The candidate's traces from ``cache`` (a folder of ``.npz`` files keyed by the driver, the fit's
+    SUMO seed and free-flow demand, the corridor files by content, the corridor defaults and the code
+    version), or None."""
     if cache is None:
         return None, None
     files = load_settings().files  # what the traces depend on (not the other twins' drivers, nor the targets), by content
     files = {k: rundir.file_digest(v) if isinstance(v, Path) else v for k, v in dataclasses.asdict(files).items()}
     key = rundir.fingerprint("twin traces", driver, fit.sumo_seed, fit.free_flow_demand_scale, files,
-                             CorridorConfig.defaults())
+                             CorridorConfig.defaults(), rundir.code_version())
     f = Path(cache) / f"{key[:24]}.npz"
     if not f.is_file():
         return None, f
