@@ -128,7 +128,8 @@ def _say_sequential(s, config, path, work=None) -> None:
 
 def _say_joint(s, config, path, work=None) -> None:
     if isinstance(config, joint_fleet.JointFleetConfig):
-        print(f"joint vs sequential over {s['vehicles']} corridor vehicles ({s['failed']} failed) -> {path}")
+        which = "corridor vehicles" if s.get("network") is None else f"vehicles of {Path(s['network']['net']).name}"
+        print(f"joint vs sequential over {s['vehicles']} {which} ({s['failed']} failed) -> {path}")
         for b, r in s["batteries"].items():
             g = r["gap_pct"]
             print(f"  {b:9s} gap {g['mean']:.2f} % [{g['ci95'][0]:.2f}, {g['ci95'][1]:.2f}], joint loses on "

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from hevptm.formulations.blocks.joint import MG_LOSS_FORMS
 from hevptm.formulations.params import ParameterError, choice
 
+from . import engine as engines
 from .corridor_config import NetworkOptions
 from .options import (add_battery_argument, add_comfort_arguments, add_cycle_argument, add_network_arguments,
                       add_vehicle_argument, batteries_of, check_vehicle_battery, integer, vehicle_battery)
@@ -117,6 +118,7 @@ def add_joint_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentPar
                         help="skip the coordinated chain (Stage I and II priced at the DP's marginal value of SOC)")
     parser.add_argument("--no-plot", action="store_true", help="skip the figures")
     parser.add_argument("--quiet", action="store_true", help="no progress bar and no progress lines")
+    engines.add_engine_arguments(parser)   # --vehicles: each vehicle's study a task; otherwise its SUMO pair
     add_network_arguments(parser)
     add_battery_argument(parser, allow_both=True, by_vehicle=True)
     add_vehicle_argument(parser)

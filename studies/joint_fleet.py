@@ -7,13 +7,23 @@ background traffic of that seed (:func:`~hevptm.studies.corridor.one_vehicle_tra
 saved corridor vehicle, :func:`~hevptm.studies.sequential.saved_vehicles`, in ``traces/<vehicle_id>/``
 of the run or of the store ``--vehicle-run DIR`` other studies share, reused for the same seed,
 release, lane, data and code), and the joint study of :mod:`hevptm.studies.joint` runs on it as on
-the main study's vehicle — Stage I's windows,
-both sides' plans driven through SUMO in that vehicle's traffic, scored as driven on the plant.  The
-vehicle's files go to ``vehicles/<vehicle_id>/`` (``summary.json`` and the rest of a joint run);
-a vehicle whose study fails (a SUMO gridlock, an IPOPT failure, a task it cannot meet) is recorded
+the main study's vehicle — Stage I's windows, both sides' plans driven through SUMO in that
+vehicle's traffic, scored as driven on the plant.  The SUMO pairs and then the vehicles' studies
+are tasks on the engine (``--workers N`` / ``--scheduler ADDRESS``, :mod:`hevptm.studies.engine`),
+so the vehicles run in parallel.  A vehicle's files go to ``vehicles/<vehicle_id>/``
+(``summary.json`` and the rest of a joint run: the task writes them in a temporary folder where it
+runs and returns their bytes, and the process that holds the run directory saves them, so a worker
+on another machine needs no shared folder and a stopped run leaves no half-written vehicle); a
+vehicle whose study fails (a SUMO gridlock, an IPOPT failure, a task it cannot meet) is recorded
 with its one-line reason in ``vehicles/<vehicle_id>/result.json`` and the fleet goes on.  A stopped
 run resumes vehicle by vehicle; a unit is keyed by the vehicle and every joint option, so a larger
-``N`` with the same options reuses the vehicles already done.
+``N`` with the same options reuses the vehicles already done; where the units run (``--workers``,
+``--scheduler``) is not part of the key and changes no file.
+
+On a user's network (``--net/--routes/--eco-route``, :func:`~hevptm.studies.corridor_config.network_of`)
+the vehicles are the network study's (``hevptm corridor --net ...``: the same release schedule, their
+SUMO pairs on that network) and every plan is driven through SUMO there; the network's and the
+routes' contents are part of every unit's key.
 
 The fleet files: ``vehicles.csv`` (one row per vehicle, per battery: sequential, joint, best
 decomposition and coordinated energy as driven [MJ], the gaps [%], the plan returned, whether the
@@ -30,8 +40,12 @@ of its batch's SUMO seed; the corridor study's other vehicles of its batch are n
 from __future__ import annotations
 
 import math
+import shutil
+import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
+from types import SimpleNamespace
 from typing import ClassVar
 
 import numpy as np
@@ -46,7 +60,7 @@ from hevptm.solvers.joint import JointSolveError
 
 from . import engine as engines
 from . import io, rundir
-from .corridor_config import CorridorConfig, release_schedule
+from .corridor_config import NETWORK_OPTIONS, CorridorConfig, load_settings, network_of, release_schedule
 from .joint import corridor_case, run_joint
 from .options import batteries_of
 from .plots import plt, save_figure
@@ -59,8 +73,9 @@ __all__ = ["JointFleetConfig", "run", "joint_vehicle", "fleet_vehicles", "fleet_
 #: Failures that end one vehicle's study (recorded; the fleet goes on).
 VEHICLE_ERRORS = RUN_ERRORS + (JointSolveError, ParameterError, SocWindowError, TerminalInfeasibleError,
                                InfeasibleDemandError)
-#: Joint options that do not change a vehicle's result (not part of its key).
-_NOT_KEY = ("quiet", "vehicles", "source", "seed", "release", "lane", "out", "vehicle_run")
+#: Joint options that do not change a vehicle's result (not part of its key); ``workers`` and
+#: ``scheduler`` say where the units run.
+_NOT_KEY = ("quiet", "vehicles", "source", "seed", "release", "lane", "out", "vehicle_run", "workers", "scheduler")
 #: Relative tolerance of "the joint procedure loses" [-] (the study's dominance tolerance).
 LOSS_REL_TOL = 1e-6
 
@@ -99,6 +114,7 @@ class JointFleetConfig(StudyConfig):
         if not 1 <= self.n_vehicles <= study_n:
             raise ParameterError(f"--vehicles {self.n_vehicles}: the corridor study has {study_n} vehicles "
                                  f"(data/corridor/study.yaml: study.n_vehicles); allowed range [1, {study_n}]")
+        self.network()
 
     @classmethod
     def from_args(cls, args, **overrides) -> "JointFleetConfig":
@@ -121,37 +137,49 @@ class JointFleetConfig(StudyConfig):
     def joint_options(self) -> dict:
         return dict(self.options)
 
+    def network(self) -> dict | None:
+        """The user's network of the options (:func:`~hevptm.studies.corridor_config.network_of`), None
+        for the built-in corridor."""
+        opts = self.joint_options
+        return network_of(SimpleNamespace(**{k: opts.get(k) for k in NETWORK_OPTIONS}))
+
 
 def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: " + " ".join(str(exc).split())
 
 
-def joint_vehicle(meta: dict, options: dict, out_dir: str, traces) -> dict:
+def joint_vehicle(meta: dict, options: dict, traces, network: dict | None = None) -> dict:
     """Task: the joint study of one corridor vehicle on its saved ``traces`` (its SUMO pair,
-    :func:`~hevptm.studies.sequential.saved_vehicles`), its files written to ``out_dir``.
+    :func:`~hevptm.studies.sequential.saved_vehicles`; ``network``: a user's network, None for the
+    built-in corridor), run in a temporary folder where the task runs.
 
-    Returns ``{"vehicle": meta, "failed": False, "summary": ...}``, or ``failed`` True with the one-line
-    ``error`` when the vehicle's SUMO runs (``traces`` a :class:`~hevptm.studies.sequential.VehicleFailed`)
-    or its study fail (:data:`VEHICLE_ERRORS`)."""
+    Returns ``{"vehicle": meta, "failed": False, "summary": ..., "files": {relative path: bytes}}``
+    (every file the joint study wrote, for the process that holds the run directory to save), or
+    ``failed`` True with the one-line ``error`` when the vehicle's SUMO runs (``traces`` a
+    :class:`~hevptm.studies.sequential.VehicleFailed`) or its study fail (:data:`VEHICLE_ERRORS`)."""
     if isinstance(traces, VehicleFailed):
         return {"vehicle": meta, "failed": True, "error": str(traces)}
     seed, release_s, lane = int(meta["sumo_seed"]), float(meta["release_s"]), int(meta["lane"])
-    try:
-        case = corridor_case(seed, release_s, lane, traces=traces)
-        s = run_joint(dict(options, source="corridor", seed=seed, release=release_s, lane=lane, quiet=True),
-                      out_dir, case=case, progress=False)
-    except VEHICLE_ERRORS as exc:
-        return {"vehicle": meta, "failed": True, "error": _one_line(exc)}
-    return {"vehicle": meta, "failed": False, "summary": s}
+    with tempfile.TemporaryDirectory(prefix="hevptm-joint-") as tmp:
+        try:
+            case = corridor_case(seed, release_s, lane, traces=traces, network=network)
+            s = run_joint(dict(options, source="corridor", seed=seed, release=release_s, lane=lane, quiet=True),
+                          tmp, case=case, progress=False)
+        except VEHICLE_ERRORS as exc:
+            return {"vehicle": meta, "failed": True, "error": _one_line(exc)}
+        files = {p.relative_to(tmp).as_posix(): p.read_bytes() for p in sorted(Path(tmp).rglob("*"))
+                 if p.is_file() and not io.is_temporary(p.name)}
+    return {"vehicle": meta, "failed": False, "summary": s, "files": files}
 
 
 def fleet_vehicles(rd: rundir.RunDir, n_vehicles: int, engine: engines.Engine, vehicle_run: str | None = None,
-                   quiet: bool = False, scenario=None) -> dict:
+                   quiet: bool = False, scenario=None, network: dict | None = None) -> dict:
     """The first ``n_vehicles`` of the corridor study, each its SUMO pair saved as a corridor vehicle
     in ``traces/<vehicle_id>/`` of ``rd`` or of the store ``vehicle_run``
     (:func:`~hevptm.studies.sequential.saved_vehicles`: reused for the same seed, release, lane,
     ``scenario`` (the planner's plant, :func:`~hevptm.studies.sequential.traces_scenario`), data and
     code; a vehicle whose SUMO runs fail is saved as failed); ``{vehicle_id: (meta, traces)}``.
+    ``network``: a user's network (its files' contents part of the key), None for the built-in corridor.
     The joint fleet and the reference study take their vehicles so."""
     schedule = release_schedule(CorridorConfig.defaults()).iloc[:n_vehicles]
     metas = {r.vehicle_id: {"vehicle_id": r.vehicle_id, "sumo_seed": int(r.sumo_seed), "release_s": float(r.release_s),
@@ -159,7 +187,7 @@ def fleet_vehicles(rd: rundir.RunDir, n_vehicles: int, engine: engines.Engine, v
     with vehicle_store(vehicle_run, rd) as store:
         traces = saved_vehicles(store, {f"traces/{vid}": (m["sumo_seed"], m["release_s"], m["lane"])
                                         for vid, m in metas.items()}, engine, quiet=quiet, record_failures=True,
-                                scenario=scenario)
+                                scenario=scenario, network=network)
     return {vid: (m, traces[f"traces/{vid}"]) for vid, m in metas.items()}
 
 
@@ -250,7 +278,9 @@ def fleet_markdown(summary: dict) -> str:
         return "—" if d is None or d["mean"] is None or not np.isfinite(d["mean"]) else \
             f"{d['mean']:.2f} [{d['ci95'][0]:.2f}, {d['ci95'][1]:.2f}]"
 
-    lines = [f"Joint vs sequential over {summary['vehicles']} corridor vehicles ({summary['failed']} failed); "
+    net = summary.get("network")
+    which = "corridor vehicles" if net is None else f"vehicles of the network study on {Path(net['net']).name}"
+    lines = [f"Joint vs sequential over {summary['vehicles']} {which} ({summary['failed']} failed); "
              f"{summary['interval']}.", "",
              "| battery | vehicles | gap as driven [%] | gap as planned [%] | best decomposition's gap [%] | "
              "joint loses | returned the sequential plan | coordinated: gap recovered per vehicle [%] / pooled [%] |",
@@ -286,11 +316,14 @@ def _plot(table: pd.DataFrame, batteries, path: Path) -> None:
 
 # ------------------------------------------------------------------------------------ the run
 def _save(root: Path, name: str, rec: dict) -> list[Path]:
+    """Write a vehicle's unit: its joint run's files (the task's bytes) and ``result.json``; the
+    folder holds only them (what an earlier, stopped computation of it left is removed first)."""
     d = root / name
-    files = [io.write_json(d / "result.json", {k: v for k, v in rec.items() if k != "summary"}
-                           | ({} if rec["failed"] else {"summary_file": "summary.json"}))]
-    if not rec["failed"]:
-        files += [p for p in d.rglob("*") if p.is_file() and not io.is_temporary(p.name) and p.name != "result.json"]
+    if d.exists():
+        shutil.rmtree(d)
+    files = [io.atomic_write_bytes(d / rel, data) for rel, data in (rec.get("files") or {}).items()]
+    files.append(io.write_json(d / "result.json", {k: v for k, v in rec.items() if k not in ("summary", "files")}
+                               | ({} if rec["failed"] else {"summary_file": "summary.json"})))
     return files
 
 
@@ -311,23 +344,37 @@ def run(config: JointFleetConfig, rd: rundir.RunDir, engine: engines.Engine) -> 
     root = rd.work
     opts = config.joint_options
     batteries = batteries_of(opts.get("battery", "both"))
+    network = config.network()
+    if network is not None:
+        load_settings(network=network)   # a network the study cannot use is refused before any run
     units = []
     vehicles = fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet,
-                              scenario=traces_scenario(opts.get("vehicle")))
+                              scenario=traces_scenario(opts.get("vehicle")), network=network)
+    # the network's files count by their content in the key (the built-in corridor's key as it was)
+    net_key = () if network is None else (dict(network, **{k: Path(network[k]) for k in ("net", "routes")}),)
     for vid, (meta, traces) in vehicles.items():
         name = f"vehicles/{vid}"
-        units.append(engines.Unit(name, rd.unit_key(name, meta, opts), joint_vehicle,
-                                  (meta, opts, str(root / name), traces)))
+        units.append(engines.Unit(name, rd.unit_key(name, meta, opts, *net_key), joint_vehicle,
+                                  (meta, opts, traces, network)))
+    t0, count = time.perf_counter(), {"done": 0, "computed": 0}
 
     def done(name, rec, reused):
+        count["done"] += 1
+        count["computed"] += not reused
         if config.quiet:
             return
         vid = rec["vehicle"]["vehicle_id"]
+        where = f"{count['done']} of {len(units)}"
+        if not reused:   # the elapsed time and what it says of the rest, on this engine
+            wall = time.perf_counter() - t0
+            left = len(units) - count["done"]
+            where += f", {wall / 60:.1f} min" + (f", about {wall / count['computed'] * left / 60:.0f} min left"
+                                                 if left else "")
         if rec["failed"]:
-            print(f"  joint fleet: {vid} failed: {rec['error']}", flush=True)
+            print(f"  joint fleet: {vid} failed ({where}): {rec['error']}", flush=True)
             return
         gaps = ", ".join(f"{b} {r['sequential_gap_pct']:.2f} %" for b, r in rec["summary"]["batteries"].items())
-        print(f"  joint fleet: {vid} {'loaded' if reused else 'done'}: gap {gaps}", flush=True)
+        print(f"  joint fleet: {vid} {'loaded' if reused else 'done'} ({where}): gap {gaps}", flush=True)
 
     records = engines.run_units(rd, engine, units, lambda n, rec: _save(root, n, rec), lambda n: _load(root, n),
                                 desc="joint fleet", quiet=config.quiet, on_done=done)
@@ -335,6 +382,8 @@ def run(config: JointFleetConfig, rd: rundir.RunDir, engine: engines.Engine) -> 
     table = fleet_table(records, batteries)
     summary = fleet_summary(table, batteries)
     summary["options"] = {k: v for k, v in opts.items()}
+    if network is not None:
+        summary["network"] = network
     io.write_csv(root / "vehicles.csv", table)
     io.atomic_write_text(root / "fleet.md", fleet_markdown(summary))
     if not opts.get("no_plot") and (~table["failed"]).any():

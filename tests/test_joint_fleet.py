@@ -3,13 +3,19 @@ vehicles' joint summaries, a failed vehicle recorded while the fleet goes on, an
 
 from __future__ import annotations
 
+import json
+import re
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from hevptm.formulations.params import ParameterError
 from hevptm.sim.sumo import GridlockError
 from hevptm.studies import engine as engines
-from hevptm.studies import io, joint_fleet, reference, rundir, sequential
+from hevptm.studies import cli, io, joint_fleet, reference, rundir, sequential
+from test_network_study import DEMAND, ROUTE, _grid
 from test_protocol import _fake
 
 
@@ -59,15 +65,16 @@ def test_fleet_run_records_a_failed_vehicle_goes_on_and_resumes(tmp_path, monkey
     calls = []
     monkeypatch.setattr(sequential, "one_vehicle_traces", _fake_sumo([]))
 
-    def fake(meta, options, out_dir, traces):
+    def fake(meta, options, traces, network):
         assert traces[2]["seed"] == meta["sumo_seed"] and traces[2]["release_s"] == meta["release_s"]
+        assert network is None
         calls.append(meta["vehicle_id"])
         i = int(meta["vehicle_id"][-3:])
         if i == 1:
             return {"vehicle": meta, "failed": True, "error": "JointSolveError: IPOPT returned Maximum_Iterations"}
         rec = _record(i, 4.0, 3.7 + 0.05 * i)
-        io.write_json(joint_fleet.Path(out_dir) / "summary.json", rec["summary"])
-        return {"vehicle": meta, "failed": False, "summary": rec["summary"]}
+        return {"vehicle": meta, "failed": False, "summary": rec["summary"],
+                "files": {"summary.json": io.dumps_json(rec["summary"]).encode()}}
 
     monkeypatch.setattr(joint_fleet, "joint_vehicle", fake)
     cfg = joint_fleet.JointFleetConfig.from_args({"source": "corridor", "vehicles": 3, "battery": "eq3", "no_plot": True,
@@ -138,3 +145,163 @@ def test_fleet_vehicles_are_saved_with_their_crossings_and_shared_through_a_stor
         joint_fleet.fleet_vehicles(rd, 1, engines.Engine(), quiet=True)
     assert (tmp_path / "own" / "traces" / "veh_000" / sequential.TRACE_FILES["eco"]).is_file()
     assert calls[-1] == expected[0]
+
+
+def test_a_stopped_fleet_resumes_vehicle_by_vehicle(tmp_path, monkeypatch):
+    """A run stopped in its third vehicle keeps the two finished ones; the re-run computes only the
+    third, and what the stopped computation left in its folder is not kept."""
+    calls, stop = [], {"veh_002"}
+    monkeypatch.setattr(sequential, "one_vehicle_traces", _fake_sumo([]))
+
+    def fake(meta, options, traces, network):
+        vid = meta["vehicle_id"]
+        calls.append(vid)
+        if vid in stop:
+            stop.discard(vid)
+            raise KeyboardInterrupt   # the run is stopped while this vehicle computes
+        rec = _record(int(vid[-3:]), 4.0, 3.7)
+        return {"vehicle": meta, "failed": False, "summary": rec["summary"],
+                "files": {"summary.json": io.dumps_json(rec["summary"]).encode(), "driven/plan.csv": b"t_s\n0\n"}}
+
+    monkeypatch.setattr(joint_fleet, "joint_vehicle", fake)
+    cfg = joint_fleet.JointFleetConfig.from_args({"source": "corridor", "vehicles": 3, "battery": "eq3", "no_plot": True,
+                                                  "quiet": True})
+    out = tmp_path / "fleet"
+    with pytest.raises(KeyboardInterrupt):
+        with rundir.open_run(out, "joint", config={"vehicles": 3}) as rd, engines.open_engine(workers=1) as eng:
+            joint_fleet.run(cfg, rd, eng)
+    assert calls == ["veh_000", "veh_001", "veh_002"]
+    assert (out / "vehicles" / "veh_001" / "driven" / "plan.csv").read_bytes() == b"t_s\n0\n"
+    assert not (out / "fleet_summary.json").exists()
+    (out / "vehicles" / "veh_002").mkdir(parents=True, exist_ok=True)
+    (out / "vehicles" / "veh_002" / "partial.csv").write_text("half")
+    calls.clear()
+    with rundir.open_run(out, "joint", config={"vehicles": 3}) as rd, engines.open_engine(workers=1) as eng:
+        s = joint_fleet.run(cfg, rd, eng)
+    assert calls == ["veh_002"] and s["vehicles"] == 3 and s["failed"] == 0
+    assert sorted(p.name for p in (out / "vehicles" / "veh_002").rglob("*") if p.is_file()) == \
+        ["plan.csv", "result.json", "summary.json"]
+
+
+def test_a_vehicle_whose_study_fails_is_one_line_and_leaves_no_files(monkeypatch):
+    """The task runs the joint study in a temporary folder and returns its files' bytes; a failure of
+    the study (an IPOPT failure) is its one-line record, with no files."""
+    meta = {"vehicle_id": "veh_004", "sumo_seed": 0, "release_s": 420.0, "lane": 1}
+    seen = {}
+
+    def case(seed, release_s, lane, traces=None, network=None):
+        seen["case"] = (seed, release_s, lane, network)
+        return "case"
+
+    def study(args, out_dir, case=None, progress=True):
+        seen["args"], seen["out"] = args, joint_fleet.Path(out_dir)
+        if args["battery"] == "physical":
+            raise joint_fleet.JointSolveError("IPOPT returned Restoration_Failed\nat iteration 41")
+        io.write_json(seen["out"] / "summary.json", {"batteries": {}})
+        io.atomic_write_text(seen["out"] / "cases" / "eq3" / "joint" / "timeseries.csv", "t_s\n0\n")
+        return {"batteries": {}}
+
+    monkeypatch.setattr(joint_fleet, "corridor_case", case)
+    monkeypatch.setattr(joint_fleet, "run_joint", study)
+    net = {"net": "/n.net.xml", "routes": "/r.rou.xml", "eco_route": "a b"}
+    rec = joint_fleet.joint_vehicle(meta, {"battery": "eq3"}, ("base", "eco", {}), net)
+    assert seen["case"] == (0, 420.0, 1, net) and seen["args"]["release"] == 420.0 and seen["args"]["quiet"]
+    assert rec["failed"] is False and sorted(rec["files"]) == ["cases/eq3/joint/timeseries.csv", "summary.json"]
+    assert rec["files"]["cases/eq3/joint/timeseries.csv"] == b"t_s\n0\n"
+    assert not seen["out"].exists()   # the temporary folder is gone
+    bad = joint_fleet.joint_vehicle(meta, {"battery": "physical"}, ("base", "eco", {}))
+    assert bad == {"vehicle": meta, "failed": True,
+                   "error": "JointSolveError: IPOPT returned Restoration_Failed at iteration 41"}
+    assert not seen["out"].exists()
+    failed_sumo = joint_fleet.joint_vehicle(meta, {}, sequential.VehicleFailed("GridlockError: SUMO gridlock"))
+    assert failed_sumo["failed"] and failed_sumo["error"] == "GridlockError: SUMO gridlock"
+
+
+def test_where_the_units_run_is_not_part_of_a_vehicle_s_key():
+    ns = cli.build_parser().parse_args(["joint", "--source", "corridor", "--vehicles", "2", "--out", "x"])
+    one = joint_fleet.JointFleetConfig.from_args(ns)
+    ns2 = cli.build_parser().parse_args(["joint", "--source", "corridor", "--vehicles", "2", "--out", "x",
+                                         "--workers", "2", "--scheduler", "tcp://127.0.0.1:8786"])
+    two = joint_fleet.JointFleetConfig.from_args(ns2)
+    assert one.options == two.options and "workers" not in one.joint_options and one.network() is None
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--vehicles", "51"], "--vehicles 51: the corridor study has 50 vehicles"),
+    (["--vehicles", "0"], "allowed range [1, 50]"),
+    (["--vehicles", "2", "--workers", "0"], "--workers: expected an integer in the allowed range"),
+    (["--vehicles", "2", "--eco-route", "a b"], "--eco-route needs --net"),
+])
+def test_bad_fleet_options_end_with_one_line(argv, message, tmp_path, capsys):
+    code = cli.main(["joint", "--source", "corridor", *argv, "--out", str(tmp_path / "x")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and message in err, err
+    assert not (tmp_path / "x").exists()
+
+
+#: The joint study's wall-clock fields (they differ between any two runs; every other value must not).
+WALL_FIELDS = {"sim_wall_s", "wall_s", "solve_s", "stage1_s", "stage2_s", "sequential_dp_s", "joint_build_s",
+               "joint_solve_s", "joint_dp_s", "refine_s"}
+
+
+def _without_wall_times(x):
+    if isinstance(x, dict):
+        return {k: _without_wall_times(v) for k, v in x.items() if k not in WALL_FIELDS}
+    return [_without_wall_times(v) for v in x] if isinstance(x, list) else x
+
+
+def _same_vehicle_files(a: Path, b: Path) -> list[str]:
+    """The files of two vehicle folders that differ (JSON without the wall times; comparison.md without
+    its seconds); every other file byte for byte."""
+    names = sorted(p.relative_to(a).as_posix() for p in a.rglob("*") if p.is_file())
+    assert names == sorted(p.relative_to(b).as_posix() for p in b.rglob("*") if p.is_file())
+    differ = []
+    for n in names:
+        x, y = (a / n).read_bytes(), (b / n).read_bytes()
+        if n.endswith(".json"):
+            x, y = (_without_wall_times(json.loads(v)) for v in (x, y))
+        elif n == "comparison.md":
+            x, y = (re.sub(r"[0-9.]+ s\b", "- s", v.decode()) for v in (x, y))
+        if x != y:
+            differ.append(n)
+    return differ
+
+
+@pytest.fixture(scope="module")
+def grid(tmp_path_factory):
+    d = tmp_path_factory.mktemp("grid")
+    routes = d / "grid.rou.xml"
+    routes.write_text(DEMAND.format(we=500))
+    return _grid(d / "grid.net.xml"), routes
+
+
+def test_the_fleet_on_a_user_network_on_two_workers_and_resumed_serially(grid, tmp_path, monkeypatch):
+    """``joint --vehicles 2`` on a netgenerate grid through real SUMO: the vehicles are the network
+    study's (its signals are the windows), both computed on two Dask workers; a copy of the run with
+    one vehicle's files deleted is resumed with ``--workers 1`` (the other vehicle reused) and ends
+    with the same fleet files byte for byte and the same vehicle files but for wall times."""
+    net, routes = grid
+    argv = ["joint", "--source", "corridor", "--vehicles", "2", "--net", str(net), "--routes", str(routes),
+            "--eco-route", ROUTE, "--battery", "eq3", "--no-decomposition", "--no-coordinated", "--no-plot", "--quiet",
+            "--vehicle-run", str(tmp_path / "store")]
+    two = tmp_path / "two"
+    assert cli.main([*argv, "--workers", "2", "--out", str(two)]) == 0
+    s = io.read_json(two / "fleet_summary.json")
+    assert s["vehicles"] == 2 and s["failed"] == 0 and s["network"]["eco_route"] == ROUTE
+    for vid in ("veh_000", "veh_001"):
+        v = io.read_json(two / "vehicles" / vid / "summary.json")
+        assert [w["name"] for w in v["task"]["windows"]] == ["A0", "B0"]   # the grid's signals, not the corridor's
+        assert v["drive"]["follower_check"]["red_crossings"] == 0
+    assert "network study on grid.net.xml" in (two / "fleet.md").read_text()
+    one = tmp_path / "one"
+    shutil.copytree(two, one)
+    shutil.rmtree(one / "vehicles" / "veh_001")
+    computed = []
+    study = joint_fleet.run_joint
+    monkeypatch.setattr(joint_fleet, "run_joint", lambda args, *a, **k: computed.append(args["release"]) or
+                        study(args, *a, **k))
+    assert cli.main([*argv, "--workers", "1", "--out", str(one)]) == 0
+    assert computed == [io.read_json(two / "vehicles" / "veh_001" / "result.json")["vehicle"]["release_s"]]
+    for f in ("vehicles.csv", "fleet_summary.json", "fleet.md"):
+        assert (one / f).read_bytes() == (two / f).read_bytes(), f
+    assert _same_vehicle_files(two / "vehicles" / "veh_001", one / "vehicles" / "veh_001") == []
