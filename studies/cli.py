@@ -294,7 +294,8 @@ STUDIES = {
         help="joint speed + A/C + power split against the sequential chain, on both batteries",
         description="Solve speed, A/C and power split in one model and the sequential chain on the same task (a "
                     "drive-cycle window, or the main study's corridor vehicle; --vehicles N: the corridor study's "
-                    "first N vehicles, resumable), replay both on the plant, decompose the gap by coupling; write "
+                    "first N vehicles, or a network study's with --net, each vehicle a resumable task on the engine: "
+                    "--workers, --scheduler), replay both on the plant, decompose the gap by coupling; write "
                     "summary.json, comparison.md, figures."),
     "reference": Study(
         reference, reference.add_reference_arguments, _say_reference,

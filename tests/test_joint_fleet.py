@@ -305,3 +305,12 @@ def test_the_fleet_on_a_user_network_on_two_workers_and_resumed_serially(grid, t
     for f in ("vehicles.csv", "fleet_summary.json", "fleet.md"):
         assert (one / f).read_bytes() == (two / f).read_bytes(), f
     assert _same_vehicle_files(two / "vehicles" / "veh_001", one / "vehicles" / "veh_001") == []
+
+
+def test_a_network_the_fleet_cannot_use_ends_with_one_line(grid, tmp_path, capsys):
+    net, routes = grid
+    code = cli.main(["joint", "--source", "corridor", "--vehicles", "2", "--net", str(net), "--routes", str(routes),
+                     "--eco-route", "A0B0", "--workers", "1", "--out", str(tmp_path / "x")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "no signal on the eco route" in err, err
+    assert not (tmp_path / "x").exists()
