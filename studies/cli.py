@@ -128,7 +128,8 @@ def _say_sequential(s, config, path, work=None) -> None:
 
 def _say_joint(s, config, path, work=None) -> None:
     if isinstance(config, joint_fleet.JointFleetConfig):
-        print(f"joint vs sequential over {s['vehicles']} corridor vehicles ({s['failed']} failed) -> {path}")
+        which = "corridor vehicles" if s.get("network") is None else f"vehicles of {Path(s['network']['net']).name}"
+        print(f"joint vs sequential over {s['vehicles']} {which} ({s['failed']} failed) -> {path}")
         for b, r in s["batteries"].items():
             g = r["gap_pct"]
             print(f"  {b:9s} gap {g['mean']:.2f} % [{g['ci95'][0]:.2f}, {g['ci95'][1]:.2f}], joint loses on "
@@ -293,7 +294,8 @@ STUDIES = {
         help="joint speed + A/C + power split against the sequential chain, on both batteries",
         description="Solve speed, A/C and power split in one model and the sequential chain on the same task (a "
                     "drive-cycle window, or the main study's corridor vehicle; --vehicles N: the corridor study's "
-                    "first N vehicles, resumable), replay both on the plant, decompose the gap by coupling; write "
+                    "first N vehicles, or a network study's with --net, each vehicle a resumable task on the engine: "
+                    "--workers, --scheduler), replay both on the plant, decompose the gap by coupling; write "
                     "summary.json, comparison.md, figures."),
     "reference": Study(
         reference, reference.add_reference_arguments, _say_reference,
