@@ -7,7 +7,9 @@ study vehicles (:func:`release_schedule`).  The study itself is :mod:`hevptm.stu
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -332,9 +334,11 @@ NETWORK_OPTIONS = ("net", "routes", "eco_route", "eco_from", "eco_to")
 
 
 def network_of(config) -> dict | None:
-    """The user's network of a configuration with the :data:`NETWORK_OPTIONS` fields (None: the
-    built-in corridor); the pairing of the options is checked (one line naming the option)."""
-    given = {k: getattr(config, k) for k in NETWORK_OPTIONS if getattr(config, k) is not None}
+    """The user's network of a configuration with the :data:`NETWORK_OPTIONS` fields, or of a mapping
+    of options (absent: None) (None: the built-in corridor); the pairing of the options is checked
+    (one line naming the option)."""
+    get = config.get if isinstance(config, Mapping) else functools.partial(getattr, config)
+    given = {k: get(k) for k in NETWORK_OPTIONS if get(k) is not None}
     if not given:
         return None
     if "net" not in given:
@@ -350,6 +354,13 @@ def network_of(config) -> dict | None:
             raise ParameterError(f"--{k}: file {given[k]} not found")
     return {k: (str(Path(str(v)).expanduser().resolve()) if k in ("net", "routes") else
                 (" ".join(v) if isinstance(v, (list, tuple)) else str(v))) for k, v in given.items()}
+
+
+def network_key(network: dict | None) -> tuple:
+    """The part of a unit's key that a user's network adds (:func:`network_of`): its options with the
+    network and demand files as paths, so that they count by their content; ``()`` for the built-in
+    corridor (its keys as they were)."""
+    return () if network is None else (dict(network, **{k: Path(network[k]) for k in ("net", "routes")}),)
 
 
 @dataclass(frozen=True)

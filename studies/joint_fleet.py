@@ -45,7 +45,6 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from types import SimpleNamespace
 from typing import ClassVar
 
 import numpy as np
@@ -60,7 +59,7 @@ from hevptm.solvers.joint import JointSolveError
 
 from . import engine as engines
 from . import io, rundir
-from .corridor_config import NETWORK_OPTIONS, CorridorConfig, load_settings, network_of, release_schedule
+from .corridor_config import CorridorConfig, load_settings, network_key, network_of, release_schedule
 from .joint import corridor_case, run_joint
 from .options import batteries_of
 from .plots import plt, save_figure
@@ -140,8 +139,7 @@ class JointFleetConfig(StudyConfig):
     def network(self) -> dict | None:
         """The user's network of the options (:func:`~hevptm.studies.corridor_config.network_of`), None
         for the built-in corridor."""
-        opts = self.joint_options
-        return network_of(SimpleNamespace(**{k: opts.get(k) for k in NETWORK_OPTIONS}))
+        return network_of(self.joint_options)
 
 
 def _one_line(exc: BaseException) -> str:
@@ -350,8 +348,7 @@ def run(config: JointFleetConfig, rd: rundir.RunDir, engine: engines.Engine) -> 
     units = []
     vehicles = fleet_vehicles(rd, config.n_vehicles, engine, config.vehicle_run, config.quiet,
                               scenario=traces_scenario(opts.get("vehicle")), network=network)
-    # the network's files count by their content in the key (the built-in corridor's key as it was)
-    net_key = () if network is None else (dict(network, **{k: Path(network[k]) for k in ("net", "routes")}),)
+    net_key = network_key(network)   # the built-in corridor's key as it was
     for vid, (meta, traces) in vehicles.items():
         name = f"vehicles/{vid}"
         units.append(engines.Unit(name, rd.unit_key(name, meta, opts, *net_key), joint_vehicle,

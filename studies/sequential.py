@@ -52,7 +52,7 @@ from hevptm.sim.simulate import SimResult, simulate
 
 from . import engine as engines
 from . import io, plots, progress, rundir
-from .corridor_config import NetworkOptions
+from .corridor_config import NetworkOptions, network_key
 from .corridor_vehicle import one_vehicle_traces, scored_fields
 from .options import (add_battery_argument, add_network_arguments, add_vehicle_argument, check_vehicle_battery, integer, scenario_from_args,
                       vehicle_battery)
@@ -258,7 +258,7 @@ def saved_vehicles(rd: rundir.RunDir, vehicles: Mapping[str, tuple], eng: engine
     # the reference plant's key is (seed, release, lane); another plant is part of it
     plant = () if scenario is None else (scenario,)
     # a user's network (its files counted by content) is part of the key too
-    net = () if network is None else (dict(network, **{k: Path(network[k]) for k in ("net", "routes")}),)
+    net = network_key(network)
     kwargs = dict(({} if scenario is None else {"scenario": scenario}), **({} if network is None else {"network": network}))
     units = [engines.Unit(name, rd.unit_key(name, *vehicles[folder], *plant, *net), vehicle_task,
                           (*vehicles[folder], record_failures) if record_failures else vehicles[folder],

@@ -77,7 +77,6 @@ import math
 import time
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
-from types import SimpleNamespace
 
 import pandas as pd
 import yaml
@@ -222,7 +221,7 @@ def _resolve_network(p: Path, fixed: dict) -> dict:
         if k in net and (isinstance(net[k], (bool, float, list, dict)) or net[k] is None):
             raise ParameterError(f"--spec {p}: fixed.{k} must be an edge id, got {net[k]!r}")
     try:
-        cs.network_of(SimpleNamespace(**{k: out.get(k) for k in cs.NETWORK_OPTIONS}))
+        cs.network_of(out)
     except ParameterError as exc:
         raise ParameterError(f"--spec {p}: {_spec_words(str(exc))}") from None
     return out
